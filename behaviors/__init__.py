@@ -1,0 +1,1 @@
+"""The py_trees executive and the composition root: nothing imports it."""

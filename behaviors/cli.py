@@ -1,0 +1,85 @@
+"""The `clothsep` command line: the composition root's front door.
+
+Each package contributes its subcommands through a ``register(subparsers)``
+function in its own ``cli`` module, and its benchmarks through a ``run``
+function in its own ``bench`` module; this module only wires them together
+and turns bad input into one clear line on stderr and a non-zero exit.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from perception.errors import PerceptionInputError
+from planning.errors import PlanningInputError
+from twin.errors import TwinInputError
+
+#: Modules whose ``register(subparsers)`` adds subcommands.
+COMMAND_MODULES = ("planning.cli", "perception.cli", "twin.cli", "behaviors.commands")
+
+#: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
+BENCH_MODULES = {
+    "planning": "planning.bench",
+}
+
+INPUT_ERRORS: tuple[type[Exception], ...] = (
+    PlanningInputError,
+    PerceptionInputError,
+    TwinInputError,
+)
+
+EXIT_BAD_INPUT = 2
+
+
+def _bench(args: argparse.Namespace) -> int:
+    module = importlib.import_module(BENCH_MODULES[args.part])
+    run: Callable[[int], dict[str, Any]] = module.run
+    figures = run(args.repeats)
+    if args.json:
+        print(json.dumps(figures, indent=2, sort_keys=False))
+    else:
+        width = max(len(k) for k in figures)
+        for key, value in figures.items():
+            shown = f"{value:.6g}" if isinstance(value, float) else str(value)
+            print(f"{key:<{width}}  {shown}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Return the parser with every package's subcommands registered."""
+    parser = argparse.ArgumentParser(
+        prog="clothsep",
+        description="Robotized clothes separation: digital twin, perception, POMDP planning.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).register(sub)
+    bench = sub.add_parser("bench", help="run a part's benchmarks and print median figures")
+    bench.add_argument("part", choices=sorted(BENCH_MODULES))
+    bench.add_argument("--repeats", type=int, default=7, help="runs per figure (median taken)")
+    bench.add_argument("--json", action="store_true", help="print the figures as JSON")
+    bench.set_defaults(func=_bench)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the process exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        status: int = args.func(args)
+    except INPUT_ERRORS as error:
+        print(f"clothsep: error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except BrokenPipeError:
+        return 0
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
