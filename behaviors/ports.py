@@ -1,0 +1,197 @@
+"""The executive's ports: the small interfaces it needs from the twin, perception and planner.
+
+The tree only talks to these protocols.  Adapters in ``behaviors.adapters``
+wrap the real packages; ``tests/behaviors/fakes.py`` holds scripted fakes.
+Records here are the executive's own vocabulary, so that a change of API in
+another package touches one adapter, not the tree.
+
+Areas are ``"left"`` and ``"right"`` (table areas) and ``"basket"``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+Area = Literal["left", "right"]
+Place = Literal["left", "right", "basket"]
+PointKind = Literal["highest", "wrinkle"]
+MotionKind = Literal["grasp", "remove_grasp", "lift", "leave"]
+MotionState = Literal["running", "success", "failure"]
+
+FloatArray = NDArray[np.float64]
+
+
+class PhysicsFault(Exception):
+    """The simulation broke (a named watchdog fired); the episode is *aborted*.
+
+    Attributes:
+        name: the watchdog's name, e.g. ``"nan_state"`` or ``"penetration"``.
+    """
+
+    def __init__(self, name: str, detail: str = "") -> None:
+        super().__init__(f"{name}: {detail}" if detail else name)
+        self.name = name
+        self.detail = detail
+
+
+@dataclass(frozen=True)
+class GraspPoint:
+    """A point to grasp, world frame, metres."""
+
+    x: float
+    y: float
+    z: float
+
+
+@dataclass(frozen=True)
+class MotionRequest:
+    """One motion for the twin to execute.
+
+    Attributes:
+        kind: ``grasp`` (a move action's grasp), ``remove_grasp`` (the specialised
+            single-garment grasp), ``lift`` or ``leave``.
+        place: for grasps the area grasped in; for ``leave`` where to drop
+            (the other area or ``basket``); for ``lift`` the area lifted from.
+        point: grasp point (world, metres); ``None`` for lift and leave.
+        depth: ``"deep"`` or ``"shallow"`` (grasps); ``""`` otherwise.
+        hand: hand configuration name (grasps); ``""`` otherwise.
+    """
+
+    kind: MotionKind
+    place: Place
+    point: GraspPoint | None = None
+    depth: str = ""
+    hand: str = ""
+
+
+@dataclass(frozen=True)
+class MotionStatus:
+    """What a motion reports after one simulation step.
+
+    Attributes:
+        state: ``running`` (more steps needed), ``success`` or ``failure``.
+        reason: why it failed (empty otherwise), e.g. ``"fingers closed on nothing"``.
+    """
+
+    state: MotionState
+    reason: str = ""
+
+
+class Motion(Protocol):
+    """A started, step-budgeted motion."""
+
+    def step(self) -> MotionStatus:
+        """Advance the simulation exactly one step; may raise :class:`PhysicsFault`."""
+        ...
+
+    def cancel(self) -> None:
+        """Stop commanding the arm (the tree interrupted the motion); no step is taken."""
+        ...
+
+
+@dataclass(frozen=True)
+class GroundTruth:
+    """The twin's truth, read only for scoring, never shown to the planner.
+
+    Attributes:
+        left: garments lying in the left area.
+        right: garments lying in the right area.
+        basket: garments in the basket.
+        held: garments currently held by the hand.
+    """
+
+    left: int
+    right: int
+    basket: int
+    held: int
+
+
+class TwinPort(Protocol):
+    """The simulated world, as the executive uses it."""
+
+    @property
+    def time_step_s(self) -> float:
+        """Simulated seconds per physics step."""
+        ...
+
+    def capture(self) -> object:
+        """Render the camera: an RGB-D frame (``perception.frame.Frame`` for the real twin)."""
+        ...
+
+    def start(self, request: MotionRequest) -> Motion:
+        """Begin a motion; it moves the world only when stepped."""
+        ...
+
+    def step_idle(self) -> None:
+        """Advance the simulation one step with the arm holding still."""
+        ...
+
+    def ground_truth(self) -> GroundTruth:
+        """Read the truth (scoring only)."""
+        ...
+
+
+@dataclass(frozen=True)
+class Percept:
+    """What perception made of one frame.
+
+    Attributes:
+        seen_left: garments seen in the left area (0, 1, 2, ...; not bucketed).
+        seen_right: garments seen in the right area.
+        grasp_points: ``(area, kind)`` → grasp point, for the areas where one was found.
+    """
+
+    seen_left: int
+    seen_right: int
+    grasp_points: dict[tuple[Area, PointKind], GraspPoint]
+
+    def seen(self, area: Area) -> int:
+        """Garments seen in ``area``."""
+        return self.seen_left if area == "left" else self.seen_right
+
+
+class PerceptionPort(Protocol):
+    """Frame → garments seen per area and grasp points per area."""
+
+    def perceive(self, frame: object) -> Percept:
+        """Analyse one frame."""
+        ...
+
+
+@dataclass(frozen=True)
+class BeliefStep:
+    """A belief after an update.
+
+    Attributes:
+        belief: ``(S,)`` float64, sums to 1.
+        note: how it was obtained when not by the plain Bayes rule (e.g. the
+            floor recovery after a zero-likelihood observation); ``""`` otherwise.
+    """
+
+    belief: FloatArray
+    note: str = ""
+
+
+class PlannerPort(Protocol):
+    """Belief → action; belief update."""
+
+    @property
+    def name(self) -> str:
+        """``"pomdp"`` or ``"mdp"``."""
+        ...
+
+    def initial_belief(self) -> FloatArray:
+        """The belief before the first action, ``(S,)``."""
+        ...
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        """The belief after ``action`` (``None`` before the first one) and ``observation``."""
+        ...
+
+    def action(self, belief: FloatArray) -> int:
+        """The index of the next action."""
+        ...

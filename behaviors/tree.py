@@ -1,0 +1,104 @@
+"""The executive's behaviour tree (built without any simulator; ``clothsep tree`` prints it).
+
+::
+
+    [-] Cycle (sequence, memory)                     one planning step per pass
+        --> Perceive                                 frame -> seen per area, grasp points
+        --> Update belief                            b <- update(b, a, o)
+        --> Table not empty?                         goal guard
+        --> Within budget?                           truncation guard
+        --> Plan                                     writes /plan/action
+        [o] Dispatch (selector, no memory)           re-decided on every tick
+            [-] Move branch (sequence, no memory)
+                --> Is move?
+                [-] Move (sequence, memory)
+                    Grasp (timeout) -> Lift (timeout) -> Leave on other area (timeout)
+            [-] Remove branch (sequence, no memory)
+                --> Is remove?
+                [-] Remove (sequence, memory)
+                    Count basket -> Remove grasp -> Lift -> Leave in basket -> Score removal
+
+The runner ticks the root until ``/episode/outcome`` is set; a pass that
+fails (a motion failed) simply starts again at Perceive on the next tick.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import py_trees
+
+from behaviors import leaves
+from behaviors.motions import MotionLeaf
+from behaviors.ports import MotionKind
+from behaviors.timeout import SimTimeout
+
+
+@dataclass(frozen=True)
+class TreeConfig:
+    """What the tree needs to know about an episode.
+
+    Attributes:
+        goal_threshold: P(table empty) at or above which the episode ends as *goal*.
+        step_budget: number of actions after which the episode is *truncated*.
+        motion_timeout_s: simulated seconds after which a running motion fails.
+    """
+
+    goal_threshold: float = 0.95
+    step_budget: int = 40
+    motion_timeout_s: float = 20.0
+
+
+def _motion(name: str, kind: MotionKind, config: TreeConfig) -> py_trees.behaviour.Behaviour:
+    return SimTimeout(
+        name=f"{name} <= {config.motion_timeout_s:g} s",
+        child=MotionLeaf(name=name, kind=kind),
+        timeout_s=config.motion_timeout_s,
+    )
+
+
+def _branch(
+    kind: str, label: str, steps: list[py_trees.behaviour.Behaviour]
+) -> py_trees.behaviour.Behaviour:
+    guard = leaves.IsKind(name=f"Is {kind}?", kind=kind)
+    motions = py_trees.composites.Sequence(name=label, memory=True, children=steps)
+    return py_trees.composites.Sequence(
+        name=f"{label} branch", memory=False, children=[guard, motions]
+    )
+
+
+def build_tree(config: TreeConfig) -> py_trees.behaviour.Behaviour:
+    """The whole executive; no port is touched until ``setup``."""
+    move = _branch(
+        "move",
+        "Move",
+        [
+            _motion("Grasp", "grasp", config),
+            _motion("Lift", "lift", config),
+            _motion("Leave on other area", "leave", config),
+        ],
+    )
+    remove = _branch(
+        "remove",
+        "Remove",
+        [
+            leaves.CountBasket(name="Count basket"),
+            _motion("Remove grasp", "remove_grasp", config),
+            _motion("Lift", "lift", config),
+            _motion("Leave in basket", "leave", config),
+            leaves.ScoreRemoval(name="Score removal"),
+        ],
+    )
+    dispatch = py_trees.composites.Selector(name="Dispatch", memory=False, children=[move, remove])
+    return py_trees.composites.Sequence(
+        name="Cycle",
+        memory=True,
+        children=[
+            leaves.Perceive(name="Perceive"),
+            leaves.UpdateBelief(name="Update belief"),
+            leaves.GoalGuard(name="Table not empty?", threshold=config.goal_threshold),
+            leaves.BudgetGuard(name="Within budget?", budget=config.step_budget),
+            leaves.Plan(name="Plan"),
+            dispatch,
+        ],
+    )

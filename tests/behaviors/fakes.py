@@ -1,0 +1,199 @@
+"""Scripted fakes of the twin, perception and planner (named as fakes: no physics, no camera).
+
+``FakeTwin`` keeps garment counts per area and executes motions in a fixed
+number of steps; what each grasp catches comes from a script.  Used by the
+tree tests to get exact, hand-checkable status traces.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from behaviors.ports import (
+    Area,
+    BeliefStep,
+    FloatArray,
+    GraspPoint,
+    GroundTruth,
+    MotionRequest,
+    MotionStatus,
+    Percept,
+    PhysicsFault,
+    PointKind,
+)
+from behaviors.task import TaskAction, TaskModel
+
+#: A grasp's scripted result: how many garments it catches, or a failure reason.
+GraspScript = int | str
+
+
+@dataclass(frozen=True)
+class FakeFrame:
+    """What the fake camera 'sees': the true counts (plus nothing else)."""
+
+    left: int
+    right: int
+
+
+class FakeMotion:
+    """Takes ``steps`` steps, then applies its effect and reports its result."""
+
+    def __init__(
+        self,
+        twin: FakeTwin,
+        steps: int,
+        result: MotionStatus,
+        effect: Callable[[], None] | None = None,
+    ) -> None:
+        self.twin = twin
+        self.remaining = steps
+        self.result = result
+        self.effect = effect
+        self.cancelled = False
+
+    def step(self) -> MotionStatus:
+        self.twin.tick_physics()
+        self.remaining -= 1
+        if self.remaining > 0:
+            return MotionStatus("running")
+        if self.effect is not None:
+            self.effect()
+        return self.result
+
+    def cancel(self) -> None:
+        self.cancelled = True
+        self.twin.cancelled += 1
+
+
+@dataclass
+class FakeTwin:
+    """A scripted world: counts per area; grasps catch what ``grasps`` says, in order.
+
+    Attributes:
+        left, right, basket, held: garment counts (the ground truth).
+        grasps: results of successive grasps (``int`` caught, ``str`` failure reason);
+            when exhausted, a grasp catches one garment.
+        motion_steps: physics steps every motion takes.
+        fault_at_step: raise a :class:`PhysicsFault` on this physics step (1-based).
+        steps: physics steps taken.
+        calls: ``(kind, place)`` of every motion started.
+    """
+
+    left: int = 0
+    right: int = 3
+    basket: int = 0
+    held: int = 0
+    grasps: list[GraspScript] = field(default_factory=list)
+    motion_steps: int = 2
+    fault_at_step: int | None = None
+    steps: int = 0
+    cancelled: int = 0
+    calls: list[tuple[str, str]] = field(default_factory=list)
+
+    time_step_s: float = 0.01
+
+    def tick_physics(self) -> None:
+        self.steps += 1
+        if self.fault_at_step is not None and self.steps == self.fault_at_step:
+            raise PhysicsFault("fake_watchdog", f"scripted fault at step {self.steps}")
+
+    def capture(self) -> FakeFrame:
+        return FakeFrame(self.left, self.right)
+
+    def _count(self, place: str) -> int:
+        return int(getattr(self, place))
+
+    def _move(self, source: str, target: str, n: int) -> None:
+        setattr(self, source, self._count(source) - n)
+        setattr(self, target, self._count(target) + n)
+
+    def start(self, request: MotionRequest) -> FakeMotion:
+        self.calls.append((request.kind, request.place))
+        if request.kind in ("grasp", "remove_grasp"):
+            script = self.grasps.pop(0) if self.grasps else 1
+            if isinstance(script, str):
+                return FakeMotion(self, self.motion_steps, MotionStatus("failure", script))
+            caught = min(script, self._count(request.place))
+            place = request.place
+            return FakeMotion(
+                self,
+                self.motion_steps,
+                MotionStatus("success"),
+                lambda: self._move(place, "held", caught),
+            )
+        if request.kind == "leave":
+            target = request.place
+            return FakeMotion(
+                self,
+                self.motion_steps,
+                MotionStatus("success"),
+                lambda: self._move("held", target, self.held),
+            )
+        return FakeMotion(self, self.motion_steps, MotionStatus("success"))
+
+    def step_idle(self) -> None:
+        self.tick_physics()
+
+    def ground_truth(self) -> GroundTruth:
+        return GroundTruth(self.left, self.right, self.basket, self.held)
+
+
+@dataclass
+class FakePerception:
+    """Sees the true counts unless ``misses`` says otherwise; a grasp point wherever seen.
+
+    Attributes:
+        misses: successive ``(left, right)`` overrides of what is seen (then the truth).
+    """
+
+    misses: list[tuple[int, int]] = field(default_factory=list)
+
+    def perceive(self, frame: object) -> Percept:
+        assert isinstance(frame, FakeFrame)
+        left, right = self.misses.pop(0) if self.misses else (frame.left, frame.right)
+        points: dict[tuple[Area, PointKind], GraspPoint] = {}
+        areas: list[tuple[Area, int, float]] = [("left", left, -0.3), ("right", right, 0.3)]
+        for area, count, x in areas:
+            if count > 0:
+                points[(area, "highest")] = GraspPoint(x, 0.0, 0.05)
+                points[(area, "wrinkle")] = GraspPoint(x, 0.02, 0.03)
+        return Percept(left, right, points)
+
+
+class ScriptedPlanner:
+    """Plays a fixed list of actions; beliefs are one-hot on the observation (a fake)."""
+
+    name = "scripted"
+
+    def __init__(self, actions: Sequence[int], n_states: int = 25) -> None:
+        self.script = list(actions)
+        self.n_states = n_states
+        self.updates: list[tuple[int | None, int]] = []
+
+    def initial_belief(self) -> FloatArray:
+        return np.full(self.n_states, 1.0 / self.n_states)
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        self.updates.append((action, observation))
+        out = np.zeros(self.n_states)
+        out[observation] = 1.0
+        return BeliefStep(out)
+
+    def action(self, belief: FloatArray) -> int:
+        return self.script.pop(0) if self.script else MOVE_RIGHT_TO_LEFT
+
+
+MOVE_RIGHT_TO_LEFT, MOVE_LEFT_TO_RIGHT, REMOVE_LEFT, REMOVE_RIGHT = 0, 1, 2, 3
+
+#: A four-action model for the tree tests.
+FAKE_MODEL = TaskModel(
+    actions=(
+        TaskAction("move R->L highest deep", "move", "right", "highest", "deep", "h1"),
+        TaskAction("move L->R wrinkle shallow", "move", "left", "wrinkle", "shallow", "h2"),
+        TaskAction("remove left", "remove", "left", "highest", "shallow", "pinch"),
+        TaskAction("remove right", "remove", "right", "highest", "shallow", "pinch"),
+    )
+)
