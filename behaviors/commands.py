@@ -1,10 +1,136 @@
-"""Subcommands contributed by ``behaviors`` (the executive)."""
+"""Subcommands contributed by ``behaviors`` (the executive): ``tree``, ``run``, ``replay``."""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import importlib
+import json
+import sys
+from pathlib import Path
 from typing import Any
+
+from behaviors.episode import StepRecord, tree_statuses
+from behaviors.episode_log import read_log, step_from_line, summary_from_line
+from behaviors.errors import ExecutiveInputError
+from behaviors.render import render_step, render_summary, render_tree, terminal_has_unicode
+from behaviors.scenario import DEFAULT_SCENARIO, load_scenario
+from behaviors.session import Builder, run_scenario, tree_config
+from behaviors.tree import TreeConfig, build_tree
+
+
+def _unicode(args: argparse.Namespace) -> bool:
+    if args.ascii:
+        return False
+    return terminal_has_unicode()
+
+
+def _real_builder() -> Builder:
+    try:
+        wiring = importlib.import_module("behaviors.wiring")
+    except ModuleNotFoundError as error:
+        raise ExecutiveInputError(
+            f"run/replay: the real twin, perception and planner are not wired yet ({error})"
+        ) from None
+    build: Builder = wiring.build_real
+    return build
+
+
+def _tree(args: argparse.Namespace) -> int:
+    config = tree_config(load_scenario(args.scenario)) if args.scenario else TreeConfig()
+    nodes = tree_statuses(build_tree(config))
+    print(render_tree(nodes, show_status=False, unicode=_unicode(args)))
+    return 0
+
+
+def default_log_path(name: str, seed: int) -> Path:
+    """``runs/<scenario>-seed<seed>.jsonl`` (the seed in the file name)."""
+    return Path("runs") / f"{name}-seed{seed}.jsonl"
+
+
+def _run(args: argparse.Namespace) -> int:
+    scenario = load_scenario(args.scenario)
+    log_path = Path(args.log) if args.log else default_log_path(scenario.name, scenario.seed)
+    records: list[StepRecord] = []
+    unicode = _unicode(args)
+    verbose = not (args.quiet or args.json)
+
+    def on_step(record: StepRecord) -> None:
+        records.append(record)
+        if verbose:
+            print(render_step(record, unicode=unicode), flush=True)
+            print(flush=True)
+
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    with log_path.open("w", encoding="utf-8") as log:
+        summary = run_scenario(scenario, _real_builder(), log=log, on_step=on_step)
+    if args.belief_png:
+        from behaviors.belief_png import write_belief_png
+
+        write_belief_png(records, Path(args.belief_png))
+    if args.json:
+        out: dict[str, Any] = dataclasses.asdict(summary)
+        out["scenario"] = scenario.name
+        out["log"] = str(log_path)
+        print(json.dumps(out, indent=2))
+    else:
+        print(render_summary(summary))
+        print(f"episode log: {log_path}")
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    path = Path(args.log)
+    if args.show:
+        lines = read_log(path)
+        unicode = _unicode(args)
+        header = lines[0]
+        name = header["scenario"].get("name")
+        print(f"episode log {path}: scenario {name}, seed {header['seed']}")
+        for obj in lines[1:]:
+            if obj["type"] == "step":
+                print(render_step(step_from_line(obj), unicode=unicode))
+                print()
+            elif obj["type"] == "summary":
+                print(render_summary(summary_from_line(obj)))
+        return 0
+    from behaviors.replay import replay_check
+
+    result = replay_check(path, _real_builder())
+    if result.identical:
+        print(f"{path}: replayed identically")
+        return 0
+    print(f"{path}: differs at {result.first_difference}", file=sys.stderr)
+    print(f"  recorded: {result.recorded[:300]}", file=sys.stderr)
+    print(f"  re-run:   {result.rerun[:300]}", file=sys.stderr)
+    return 1
 
 
 def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     """Add the executive's subcommands to ``clothsep``."""
+    tree = subparsers.add_parser("tree", help="print the executive's behaviour tree")
+    tree.add_argument("scenario", nargs="?", help="take timeouts/thresholds from this scenario")
+    tree.add_argument("--ascii", action="store_true", help="ASCII symbols only")
+    tree.set_defaults(func=_tree)
+
+    run = subparsers.add_parser("run", help="run one clothes-separation episode")
+    run.add_argument(
+        "scenario", nargs="?", default=str(DEFAULT_SCENARIO), help="scenario YAML file"
+    )
+    run.add_argument("--quiet", action="store_true", help="print only the summary")
+    run.add_argument("--json", action="store_true", help="print the summary as JSON")
+    run.add_argument("--belief-png", metavar="PATH", help="write the belief evolution as PNG")
+    run.add_argument(
+        "--log", metavar="PATH", help="episode log (default runs/<scenario>-seed<seed>.jsonl)"
+    )
+    run.add_argument("--ascii", action="store_true", help="ASCII symbols only")
+    run.set_defaults(func=_run)
+
+    replay = subparsers.add_parser("replay", help="re-run an episode log and check it")
+    replay.add_argument("log", help="episode log (JSON lines)")
+    replay.add_argument("--show", action="store_true", help="play back without physics")
+    replay.add_argument("--ascii", action="store_true", help="ASCII symbols only")
+    replay.set_defaults(func=_replay)
+
+
+__all__ = ["ExecutiveInputError", "default_log_path", "register"]

@@ -43,7 +43,7 @@ class NodeStatus:
             ``decorator``, ``behaviour``, ...).
         name: behaviour name.
         status: ``SUCCESS``, ``FAILURE``, ``RUNNING`` or ``INVALID``.
-        message: its ``feedback_message``.
+        message: its ``feedback_message`` ("" when INVALID: that one is stale).
     """
 
     depth: int
@@ -152,9 +152,9 @@ def tree_statuses(root: py_trees.behaviour.Behaviour) -> tuple[NodeStatus, ...]:
     out: list[NodeStatus] = []
 
     def walk(node: py_trees.behaviour.Behaviour, depth: int) -> None:
-        out.append(
-            NodeStatus(depth, node_kind(node), node.name, node.status.name, node.feedback_message)
-        )
+        # an INVALID behaviour's feedback is stale (from an earlier pass): not shown
+        message = "" if node.status == Status.INVALID else node.feedback_message
+        out.append(NodeStatus(depth, node_kind(node), node.name, node.status.name, message))
         for child in node.children:
             walk(child, depth + 1)
 

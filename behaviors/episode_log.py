@@ -27,8 +27,9 @@ from importlib import metadata
 from pathlib import Path
 from typing import IO, Any
 
-from behaviors.episode import StepRecord, Summary
+from behaviors.episode import NodeStatus, StepRecord, Summary
 from behaviors.errors import ExecutiveInputError
+from behaviors.ports import GroundTruth
 
 FORMAT = "clothsep-episode/1"
 
@@ -109,3 +110,34 @@ def read_log(path: Path) -> list[dict[str, Any]]:
         if key not in lines[0]:
             raise ExecutiveInputError(f"{path}: header.{key}: missing")
     return lines
+
+
+def step_from_line(obj: dict[str, Any]) -> StepRecord:
+    """Rebuild a step record from its log object (for ``replay --show``)."""
+    point = obj["grasp_point"]
+    return StepRecord(
+        step=int(obj["step"]),
+        sim_steps=int(obj["sim_steps"]),
+        sim_time_s=float(obj["sim_time_s"]),
+        seen=(int(obj["seen"][0]), int(obj["seen"][1])),
+        observation=int(obj["observation"]),
+        belief=tuple(float(p) for p in obj["belief"]),
+        belief_note=str(obj["belief_note"]),
+        action=None if obj["action"] is None else int(obj["action"]),
+        action_name=str(obj["action_name"]),
+        grasp_point=None if point is None else (float(point[0]), float(point[1]), float(point[2])),
+        reward=None if obj["reward"] is None else float(obj["reward"]),
+        removed=int(obj["removed"]),
+        truth=GroundTruth(**obj["truth"]),
+        tree=tuple(
+            NodeStatus(int(d), str(k), str(n), str(s), str(m)) for d, k, n, s, m in obj["tree"]
+        ),
+        outcome=obj["outcome"],
+        reason=str(obj["reason"]),
+    )
+
+
+def summary_from_line(obj: dict[str, Any]) -> Summary:
+    """Rebuild a summary from its log object."""
+    fields = {f.name for f in dataclasses.fields(Summary)}
+    return Summary(**{k: v for k, v in obj.items() if k in fields})

@@ -36,17 +36,47 @@ def terminal_has_unicode() -> bool:
 def render_tree(
     nodes: Sequence[NodeStatus], *, show_status: bool = True, unicode: bool = False
 ) -> str:
-    """The tree, one behaviour a line, indented by depth (py_trees' symbols)."""
+    """The tree, one behaviour a line (py_trees' kind symbols).
+
+    ASCII: indented by depth.  Unicode: box-drawing branches (├── └── │).
+    """
     marks = UNICODE_STATUS if unicode else ASCII_STATUS
+    prefixes = _branch_prefixes(nodes) if unicode else ["    " * n.depth for n in nodes]
     lines = []
-    for node in nodes:
-        line = "    " * node.depth + KIND_SYMBOLS.get(node.kind, "-->") + " " + node.name
+    for node, prefix in zip(nodes, prefixes, strict=True):
+        line = prefix + KIND_SYMBOLS.get(node.kind, "-->") + " " + node.name
         if show_status:
             line += f" [{marks.get(node.status, '?')}]"
             if node.message:
                 line += f" -- {node.message}"
         lines.append(line)
     return "\n".join(lines)
+
+
+def _is_last_child(nodes: Sequence[NodeStatus], index: int) -> bool:
+    depth = nodes[index].depth
+    for later in nodes[index + 1 :]:
+        if later.depth < depth:
+            return True
+        if later.depth == depth:
+            return False
+    return True
+
+
+def _branch_prefixes(nodes: Sequence[NodeStatus]) -> list[str]:
+    prefixes: list[str] = []
+    open_levels: list[bool] = []  # per ancestor depth: does it have siblings still to come?
+    for i, node in enumerate(nodes):
+        if node.depth == 0:
+            prefixes.append("")
+            open_levels = []
+            continue
+        del open_levels[node.depth - 1 :]
+        last = _is_last_child(nodes, i)
+        stem = "".join("│   " if more else "    " for more in open_levels)
+        prefixes.append(stem + ("└── " if last else "├── "))
+        open_levels.append(not last)
+    return prefixes
 
 
 def render_belief(belief: Sequence[float]) -> str:

@@ -24,6 +24,8 @@ from behaviors.ports import (
     PhysicsFault,
     PointKind,
 )
+from behaviors.scenario import Scenario
+from behaviors.session import Components, SeedStreams
 from behaviors.task import TaskAction, TaskModel
 
 #: A grasp's scripted result: how many garments it catches, or a failure reason.
@@ -80,6 +82,8 @@ class FakeTwin:
         fault_at_step: raise a :class:`PhysicsFault` on this physics step (1-based).
         steps: physics steps taken.
         calls: ``(kind, place)`` of every motion started.
+        rng: when the script is exhausted, grasps catch 0, 1 or 2 garments
+            (p = 0.2, 0.6, 0.2) drawn from it (else always 1).
     """
 
     left: int = 0
@@ -92,6 +96,7 @@ class FakeTwin:
     steps: int = 0
     cancelled: int = 0
     calls: list[tuple[str, str]] = field(default_factory=list)
+    rng: np.random.Generator | None = None
 
     time_step_s: float = 0.01
 
@@ -113,7 +118,12 @@ class FakeTwin:
     def start(self, request: MotionRequest) -> FakeMotion:
         self.calls.append((request.kind, request.place))
         if request.kind in ("grasp", "remove_grasp"):
-            script = self.grasps.pop(0) if self.grasps else 1
+            if self.grasps:
+                script = self.grasps.pop(0)
+            elif self.rng is not None:
+                script = int(self.rng.choice(3, p=[0.2, 0.6, 0.2]))
+            else:
+                script = 1
             if isinstance(script, str):
                 return FakeMotion(self, self.motion_steps, MotionStatus("failure", script))
             caught = min(script, self._count(request.place))
@@ -197,3 +207,25 @@ FAKE_MODEL = TaskModel(
         TaskAction("remove right", "remove", "right", "highest", "shallow", "pinch"),
     )
 )
+
+
+class GreedyPlanner(ScriptedPlanner):
+    """A fake policy: remove where one garment is seen alone, else move right to left."""
+
+    def action(self, belief: FloatArray) -> int:
+        left, right = divmod(int(np.argmax(belief)), 5)
+        if left == 1:
+            return REMOVE_LEFT
+        if right == 1 and left == 0:
+            return REMOVE_RIGHT
+        return MOVE_RIGHT_TO_LEFT if right > 0 else MOVE_LEFT_TO_RIGHT
+
+
+def fake_builder(scenario: Scenario, seeds: SeedStreams) -> Components:
+    """Fakes for a scenario: all garments on the right, seeded random grasps."""
+    return Components(
+        twin=FakeTwin(right=len(scenario.garments), rng=seeds.twin),
+        perception=FakePerception(),
+        planner=GreedyPlanner([]),
+        model=FAKE_MODEL,
+    )
