@@ -15,6 +15,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from behaviors.errors import ExecutiveInputError
 from perception.errors import PerceptionInputError
 from planning.errors import PlanningInputError
 from twin.errors import TwinInputError
@@ -31,6 +32,7 @@ INPUT_ERRORS: tuple[type[Exception], ...] = (
     PlanningInputError,
     PerceptionInputError,
     TwinInputError,
+    ExecutiveInputError,
 )
 
 EXIT_BAD_INPUT = 2
