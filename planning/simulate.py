@@ -1,0 +1,207 @@
+"""Seeded simulation of policies on a POMDP itself (the model is the world).
+
+Episodes run in lockstep, vectorised over episodes: states ``(E,)``, the
+agent's beliefs ``(E, S)``.  An agent is anything with ``start``, ``act`` and
+``observe`` (see :class:`Agent`); :class:`BeliefAgent` runs an alpha-vector
+policy on the Bayes belief, :class:`TrustingAgent` is the paper's MDP
+comparison (it takes what it sees as the state).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from planning.model import POMDP, FloatArray
+
+IntArray = NDArray[np.int64]
+
+
+class BatchPolicy(Protocol):
+    """Chooses an action index per belief row."""
+
+    def actions(self, beliefs: FloatArray) -> IntArray:
+        """``(E,)`` action indices for beliefs ``(E, S)``."""
+        ...
+
+
+class Agent(Protocol):
+    """What a simulated robot does: its internal state is an ``(E, S)`` array."""
+
+    def start(self, episodes: int) -> FloatArray:
+        """Internal state at the start of ``episodes`` episodes, ``(E, S)``."""
+        ...
+
+    def act(self, internal: FloatArray) -> IntArray:
+        """``(E,)`` actions."""
+        ...
+
+    def observe(
+        self, internal: FloatArray, actions: IntArray, observations: IntArray
+    ) -> FloatArray:
+        """Internal state after ``actions`` and ``observations`` (both ``(E,)``)."""
+        ...
+
+
+def bayes_update(
+    model: POMDP, beliefs: FloatArray, actions: IntArray, observations: IntArray
+) -> FloatArray:
+    """Batched Bayes update ``(E, S)``; rows whose observation is impossible keep the prediction."""
+    predicted = np.einsum("es,est->et", beliefs, model.transition[actions])
+    joint = predicted * model.observation[actions, :, observations]
+    total = joint.sum(axis=1, keepdims=True)
+    ok = total[:, 0] > 0.0
+    result: FloatArray = np.where(ok[:, None], joint / np.where(total > 0.0, total, 1.0), predicted)
+    return result
+
+
+@dataclass(frozen=True)
+class BeliefAgent:
+    """Acts on the exact Bayes belief with ``policy``."""
+
+    model: POMDP
+    policy: BatchPolicy
+
+    def start(self, episodes: int) -> FloatArray:
+        """Every episode starts from b0."""
+        return np.tile(self.model.initial_belief, (episodes, 1))
+
+    def act(self, internal: FloatArray) -> IntArray:
+        """The policy's action at each belief."""
+        return self.policy.actions(internal)
+
+    def observe(
+        self, internal: FloatArray, actions: IntArray, observations: IntArray
+    ) -> FloatArray:
+        """Bayes update."""
+        return bayes_update(self.model, internal, actions, observations)
+
+
+def observed_states(model: POMDP) -> IntArray:
+    """``(A, O)``: the state an observation names after each action.
+
+    An observation whose name is a state name names that state; otherwise
+    it names the state most likely to produce it (``argmax_s2 O[a, s2, o]``).
+    """
+    index = {name: i for i, name in enumerate(model.states)}
+    likely = model.observation.argmax(axis=1)  # (A, O)
+    named = np.array([index.get(name, -1) for name in model.observations], dtype=np.int64)
+    result: IntArray = np.where(named[None, :] >= 0, named[None, :], likely).astype(np.int64)
+    return result
+
+
+@dataclass(frozen=True)
+class TrustingAgent:
+    """The paper's MDP comparison: acts by the MDP policy on the state it sees.
+
+    Its internal state is one-hot on the state the last observation names
+    (at the start, b0's most likely state); ``q`` is the MDP's ``(A, S)`` Q-values.
+    """
+
+    model: POMDP
+    q: FloatArray
+
+    def start(self, episodes: int) -> FloatArray:
+        """One-hot on b0's most likely state."""
+        internal = np.zeros((episodes, self.model.n_states))
+        internal[:, int(np.argmax(self.model.initial_belief))] = 1.0
+        return internal
+
+    def act(self, internal: FloatArray) -> IntArray:
+        """MDP-optimal action at the believed state."""
+        result: IntArray = self.q[:, internal.argmax(axis=1)].argmax(axis=0).astype(np.int64)
+        return result
+
+    def observe(
+        self, internal: FloatArray, actions: IntArray, observations: IntArray
+    ) -> FloatArray:
+        """One-hot on the observed state."""
+        seen = observed_states(self.model)[actions, observations]
+        result = np.zeros_like(internal)
+        result[np.arange(len(seen)), seen] = 1.0
+        return result
+
+
+@dataclass(frozen=True, eq=False)
+class SimulationResult:
+    """Outcome of ``episodes`` seeded episodes.
+
+    Attributes:
+        returns: ``(E,)`` discounted return of each episode.
+        steps: ``(E,)`` actions taken in each episode.
+        seed: the seed used.
+        max_steps: the step cap (an episode not terminated by then is cut).
+    """
+
+    returns: FloatArray
+    steps: IntArray
+    seed: int
+    max_steps: int
+
+    @property
+    def mean(self) -> float:
+        """Mean discounted return."""
+        return float(self.returns.mean())
+
+    @property
+    def ci95(self) -> float:
+        """Half-width of the 95 % confidence interval of the mean (normal approximation)."""
+        n = len(self.returns)
+        return float(1.96 * self.returns.std(ddof=1) / math.sqrt(n)) if n > 1 else math.inf
+
+
+def default_horizon(model: POMDP, tolerance: float = 1e-3) -> int:
+    """Steps after which the discounted remainder is below ``tolerance`` (value units)."""
+    span = float(np.max(np.abs(model.reward))) / (1.0 - model.discount)
+    if span <= tolerance:
+        return 1
+    return math.ceil(math.log(tolerance / span) / math.log(model.discount))
+
+
+def simulate(
+    model: POMDP,
+    agent: Agent,
+    episodes: int,
+    seed: int,
+    max_steps: int | None = None,
+) -> SimulationResult:
+    """Run ``episodes`` episodes of ``agent`` on ``model`` from states drawn from b0.
+
+    An episode ends when it reaches a terminal state or after ``max_steps``
+    actions (default: :func:`default_horizon`, so the cut costs < 1e-3).
+    """
+    rng = np.random.default_rng(seed)
+    horizon = default_horizon(model) if max_steps is None else max_steps
+    states = _draw(rng, np.tile(model.initial_belief, (episodes, 1)))
+    internal = agent.start(episodes)
+    returns = np.zeros(episodes)
+    steps = np.zeros(episodes, dtype=np.int64)
+    alive = ~model.terminal[states]
+    weight = 1.0
+    for _ in range(horizon):
+        if not alive.any():
+            break
+        live = np.flatnonzero(alive)
+        actions = agent.act(internal[live])
+        s = states[live]
+        returns[live] += weight * model.reward[actions, s]
+        steps[live] += 1
+        nxt = _draw(rng, model.transition[actions, s])
+        obs = _draw(rng, model.observation[actions, nxt])
+        internal[live] = agent.observe(internal[live], actions, obs)
+        states[live] = nxt
+        alive[live] = ~model.terminal[nxt]
+        weight *= model.discount
+    return SimulationResult(returns=returns, steps=steps, seed=seed, max_steps=horizon)
+
+
+def _draw(rng: np.random.Generator, probabilities: FloatArray) -> IntArray:
+    """One draw per row of ``probabilities`` (E, K)."""
+    cumulative = probabilities.cumsum(axis=1)
+    u = rng.random(len(probabilities)) * cumulative[:, -1]
+    draws: IntArray = (cumulative < u[:, None]).sum(axis=1).astype(np.int64)
+    return np.minimum(draws, probabilities.shape[1] - 1)

@@ -1,0 +1,318 @@
+"""Point-based solving with both bounds: HSVI2 / SARSOP-style trials from b0.
+
+Each trial walks down from the initial belief, taking the action with the
+highest upper bound and the observation with the largest weighted excess
+uncertainty ``P(o) · (gap(b') − ε γ^-(t+1))``, and stops where the gap is small
+enough for its depth; the beliefs on the path are then backed up (both
+bounds) from the deepest one back to b0.  ``ε`` is a fraction of the current
+gap at b0, so trials go deeper as the bounds close.  Every backup is batched
+over all actions and observations at once.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from planning.model import POMDP, FloatArray
+from planning.solver.bounds import blind_alphas, fib_alphas
+from planning.solver.lower import LowerBound
+from planning.solver.prepared import Prepared
+from planning.solver.upper import UpperBound
+
+#: Successors with a smaller probability than this are not evaluated.
+_LIVE = 1e-14
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """How long and how precisely to solve.
+
+    Attributes:
+        precision: stop when ``upper − lower`` at b0 is at most this (value units).
+        timeout: stop after this many seconds (wall clock) at the latest.
+        trial_fraction: ``ε`` of a trial as a fraction of the gap at b0, in (0, 1).
+        progress_every: seconds between progress lines on stderr; 0 for none.
+        max_depth: deepest belief a trial may reach.
+        sweep_share: share of the time spent on batched lower-bound sweeps
+            over the visited beliefs (between trials).
+        sweep_size: beliefs per sweep (the newest half, the rest drawn at random).
+        seed: seeds the draw of the beliefs swept.
+    """
+
+    precision: float = 1e-3
+    timeout: float = 60.0
+    trial_fraction: float = 0.5
+    progress_every: float = 0.0
+    max_depth: int = 300
+    sweep_share: float = 0.3
+    sweep_size: int = 256
+    seed: int = 0
+
+
+@dataclass(frozen=True, eq=False)
+class SolveResult:
+    """What a solve produced.
+
+    Attributes:
+        lower: lower bound at b0 (the policy's guaranteed value).
+        upper: upper bound at b0.
+        seconds: wall-clock time spent.
+        alphas: ``(N, S)`` the lower bound's alpha vectors (the policy).
+        actions: ``(N,)`` the action index of each vector.
+        trace: ``(time s, lower, upper)`` at b0 after each trial, starting at 0.
+        trials: number of trials run.
+        backups: number of belief backups.
+        converged: True if the precision was reached.
+        upper_points: number of sawtooth points in the upper bound.
+    """
+
+    lower: float
+    upper: float
+    seconds: float
+    alphas: FloatArray
+    actions: NDArray[np.int64]
+    trace: tuple[tuple[float, float, float], ...]
+    trials: int
+    backups: int
+    converged: bool
+    upper_points: int = 0
+
+
+@dataclass
+class _Node:
+    q_lower: FloatArray  # (A,)
+    q_upper: FloatArray  # (A,)
+    child_lower: FloatArray  # (A, O) unnormalised
+    child_upper: FloatArray  # (A, O) unnormalised
+    successors: FloatArray  # (A, O, S)
+
+
+class Solver:
+    """The anytime solver state: both bounds and the beliefs visited."""
+
+    def __init__(self, model: POMDP, clock: Callable[[], float] = time.perf_counter) -> None:
+        self.prep = Prepared.of(model)
+        self.clock = clock
+        n_a = self.prep.shape[0]
+        blind = blind_alphas(self.prep)
+        self.lower = LowerBound(blind, np.arange(n_a, dtype=np.int64))
+        fib = fib_alphas(self.prep)
+        self.upper = UpperBound(fib.max(axis=0), fib)
+        self.beliefs: list[FloatArray] = []
+        self.backups = 0
+
+    # -- one belief ---------------------------------------------------------------
+
+    def _evaluate(self, belief: FloatArray) -> _Node:
+        prep = self.prep
+        n_a, n_s, n_o = prep.shape
+        succ = prep.successors(belief)
+        flat = succ.reshape(n_a * n_o, n_s)
+        prob = flat.sum(axis=1)
+        live = np.flatnonzero(prob > _LIVE)
+        child_lower = np.zeros(n_a * n_o)
+        child_upper = np.zeros(n_a * n_o)
+        live_succ = flat[live]
+        child_lower[live] = self.lower.value(live_succ)
+        child_upper[live] = self.upper.value(live_succ)
+        immediate = prep.reward @ belief
+        g = prep.discount
+        cl = child_lower.reshape(n_a, n_o)
+        cu = child_upper.reshape(n_a, n_o)
+        return _Node(
+            q_lower=immediate + g * cl.sum(axis=1),
+            q_upper=immediate + g * cu.sum(axis=1),
+            child_lower=cl,
+            child_upper=cu,
+            successors=succ,
+        )
+
+    def _alpha(self, action: int, succ: FloatArray) -> FloatArray:
+        """The backed-up alpha vector for ``action`` given successors ``succ[a]`` (O, S)."""
+        prep = self.prep
+        alphas = self.lower.alphas
+        x = succ[action]
+        prob = x.sum(axis=1)
+        # Unreachable observations: use the vector best at the predicted belief.
+        predicted = prep.transition[action].sum(axis=0)
+        x = np.where(prob[:, None] > _LIVE, x, predicted[None, :] * prep.obs_t[action])
+        best = np.argmax(x @ alphas.T, axis=1)  # (O,)
+        chosen = alphas[best]  # (O, S2)
+        future = (prep.obs_t[action] * chosen).sum(axis=0)  # (S2,)
+        alpha: FloatArray = prep.reward[action] + prep.discount * (prep.transition[action] @ future)
+        return alpha
+
+    def backup(self, belief: FloatArray) -> _Node:
+        """Back up both bounds at ``belief``; return the evaluation (before the update)."""
+        node = self._evaluate(belief)
+        self.backups += 1
+        a_low = int(np.argmax(node.q_lower))
+        if node.q_lower[a_low] > float(self.lower.value(belief)) + 1e-12:
+            self.lower.add(self._alpha(a_low, node.successors), a_low)
+        self.upper.add(belief, float(node.q_upper.max()))
+        return node
+
+    def sweep_lower(self, beliefs: FloatArray, chunk: int = 32) -> int:
+        """Back up the lower bound at each row of ``beliefs`` (K, S); return vectors added."""
+        prep = self.prep
+        added = 0
+        for start in range(0, len(beliefs), chunk):
+            batch = beliefs[start : start + chunk]  # (B, S)
+            alphas = self.lower.alphas.copy()
+            predicted = np.einsum("bs,ast->bat", batch, prep.transition)
+            succ = predicted[:, :, None, :] * prep.obs_t[None]  # (B, A, O, S)
+            values = succ @ alphas.T  # (B, A, O, N)
+            best = values.argmax(axis=3)  # (B, A, O)
+            q = batch @ prep.reward.T + prep.discount * values.max(axis=3).sum(axis=2)  # (B, A)
+            action = q.argmax(axis=1)  # (B,)
+            current = self.lower.value(batch)
+            improving = np.flatnonzero(q[np.arange(len(batch)), action] > current + 1e-12)
+            for j in improving:
+                a = int(action[j])
+                chosen = alphas[best[j, a]]  # (O, S)
+                future = (prep.obs_t[a] * chosen).sum(axis=0)
+                alpha = prep.reward[a] + prep.discount * (prep.transition[a] @ future)
+                added += self.lower.add(alpha, a)
+            self.backups += len(batch)
+        return added
+
+    def backup_corners(self) -> None:
+        """Back up the upper bound at every corner (unit belief)."""
+        n_s = self.prep.shape[1]
+        corners = self.upper.corners.copy()
+        for s in range(n_s):
+            unit = np.zeros(n_s)
+            unit[s] = 1.0
+            corners[s] = min(corners[s], float(self._evaluate(unit).q_upper.max()))
+        self.upper.set_corners(corners)
+
+    # -- bounds at b0 ---------------------------------------------------------------
+
+    def bounds(self) -> tuple[float, float]:
+        """``(lower, upper)`` at b0."""
+        b0 = self.prep.initial_belief[None, :]
+        return float(self.lower.value(b0)[0]), float(self.upper.value(b0)[0])
+
+    # -- trials ---------------------------------------------------------------------
+
+    def trial(self, epsilon: float, max_depth: int, deadline: float) -> None:
+        """One depth-first trial from b0 with target gap ``epsilon`` at b0."""
+        g = self.prep.discount
+        belief = self.prep.initial_belief
+        path: list[FloatArray] = []
+        threshold = epsilon
+        for _ in range(max_depth):
+            node = self.backup(belief)
+            path.append(belief)
+            if self.clock() > deadline:
+                break
+            action = int(np.argmax(node.q_upper))
+            threshold /= g
+            prob = node.successors[action].sum(axis=1)
+            excess = node.child_upper[action] - node.child_lower[action] - prob * threshold
+            o = int(np.argmax(excess))
+            if excess[o] <= 0.0:
+                break
+            belief = node.successors[action, o] / prob[o]
+        self.beliefs.extend(path)
+        for belief in reversed(path[:-1]):
+            self.backup(belief)
+
+    def prune(self) -> None:
+        """Prune alpha vectors by the visited beliefs and redundant upper points."""
+        if self.beliefs:
+            stacked = np.unique(np.round(np.array(self.beliefs), 12), axis=0)
+            self.beliefs = list(stacked)
+            self.lower.prune(np.vstack([stacked, self.prep.initial_belief[None, :]]))
+
+
+def solve(
+    model: POMDP,
+    settings: SolverSettings | None = None,
+    clock: Callable[[], float] = time.perf_counter,
+) -> SolveResult:
+    """Solve ``model`` from its initial belief until the precision or the timeout.
+
+    Anytime: the returned bounds are valid whenever it stops.
+    """
+    return run(Solver(model, clock), settings or SolverSettings())
+
+
+def run(solver: Solver, settings: SolverSettings) -> SolveResult:
+    """Run trials on ``solver`` until the precision or the timeout; return the result.
+
+    ``solver`` keeps both bounds afterwards (``solver.lower``, ``solver.upper``)
+    and may be run again to continue.
+    """
+    clock = solver.clock
+    start = clock()
+    deadline = start + settings.timeout
+    backups_before = solver.backups
+    lower, upper = solver.bounds()
+    trace = [(0.0, lower, upper)]
+    trials = 0
+    rng = np.random.default_rng(settings.seed)
+    sweep_time = 0.0
+    next_progress = start + settings.progress_every
+    next_prune = start + 1.0
+    next_corners = start + 2.0
+    gamma = solver.prep.discount
+    span = float(np.ptp(solver.prep.reward)) or 1.0
+    depth_cap = int(math.log(settings.precision * (1 - gamma) / span) / math.log(gamma)) + 1
+    max_depth = max(1, min(settings.max_depth, depth_cap))
+    while upper - lower > settings.precision and clock() < deadline:
+        solver.trial(settings.trial_fraction * (upper - lower), max_depth, deadline)
+        trials += 1
+        now = clock()
+        if sweep_time < settings.sweep_share * (now - start) and solver.beliefs:
+            solver.sweep_lower(_sample(solver.beliefs, settings.sweep_size, rng))
+            sweep_time += clock() - now
+            now = clock()
+        if now >= next_prune:
+            solver.prune()
+            next_prune = now + max(1.0, 0.1 * (now - start))
+        if now >= next_corners:
+            solver.backup_corners()
+            next_corners = now + max(2.0, 0.2 * (now - start))
+        lower, upper = solver.bounds()
+        trace.append((now - start, lower, upper))
+        if settings.progress_every > 0 and now >= next_progress:
+            print(
+                f"solve: {now - start:7.1f} s  lower {lower:.5f}  upper {upper:.5f}  "
+                f"gap {upper - lower:.5f}  vectors {len(solver.lower)}  points {len(solver.upper)}",
+                file=sys.stderr,
+            )
+            next_progress = now + settings.progress_every
+    solver.prune()
+    lower, upper = solver.bounds()
+    seconds = clock() - start
+    trace.append((seconds, lower, upper))
+    return SolveResult(
+        lower=lower,
+        upper=upper,
+        seconds=seconds,
+        alphas=solver.lower.alphas.copy(),
+        actions=solver.lower.actions.copy(),
+        trace=tuple(trace),
+        trials=trials,
+        backups=solver.backups - backups_before,
+        converged=upper - lower <= settings.precision,
+        upper_points=len(solver.upper),
+    )
+
+
+def _sample(beliefs: list[FloatArray], size: int, rng: np.random.Generator) -> FloatArray:
+    """The newest ``size // 2`` beliefs and the rest drawn without replacement; ``(≤size, S)``."""
+    if len(beliefs) <= size:
+        return np.array(beliefs)
+    newest = beliefs[-(size // 2) :]
+    older = len(beliefs) - len(newest)
+    drawn = rng.choice(older, size=min(older, size - len(newest)), replace=False)
+    return np.array(newest + [beliefs[i] for i in drawn])

@@ -1,0 +1,128 @@
+"""The upper bound: sawtooth interpolation over belief–value points (Hauskrecht 2000).
+
+Corner values ``c`` (S,) bound the value of each state; each point
+``(b_k, v_k)`` with ``v_k < c · b_k`` lowers the bound near ``b_k``:
+
+``V_U(x) = min( c·x + min_k (v_k − c·b_k) · min_{s: b_k(s)>0} x(s)/b_k(s),
+               max_a F[a] · x )``
+
+where ``F`` (A, S) are upper-bound alpha vectors (the fast informed bound).
+Every term is positively homogeneous in ``x``, so unnormalised beliefs work.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from planning.model import FloatArray
+
+
+class UpperBound:
+    """Sawtooth points plus corner values plus upper-bound alpha vectors."""
+
+    def __init__(self, corners: FloatArray, alphas: FloatArray) -> None:
+        n_s = corners.shape[0]
+        self.corners = corners.astype(np.float64).copy()
+        self._alphas = alphas.astype(np.float64).copy()
+        self._points = np.empty((64, n_s))
+        self._inverse_t = np.empty((n_s, 64))
+        self._deltas = np.empty(64)
+        self._values = np.empty(64)
+        self._n = 0
+
+    def __len__(self) -> int:
+        return self._n
+
+    @property
+    def points(self) -> FloatArray:
+        """Beliefs of the points, ``(K, S)``."""
+        return self._points[: self._n]
+
+    @property
+    def point_values(self) -> FloatArray:
+        """Values of the points, ``(K,)``."""
+        return self._values[: self._n]
+
+    def value(self, beliefs: FloatArray) -> FloatArray:
+        """Upper bound at each row of ``beliefs`` (m, S); shape ``(m,)``."""
+        beliefs = np.atleast_2d(beliefs)
+        corner = beliefs @ self.corners
+        bound = np.minimum(corner, (beliefs @ self._alphas.T).max(axis=1))
+        if self._n == 0:
+            return bound
+        inverse_t = self._inverse_t[:, : self._n]  # (S, K)
+        deltas = self._deltas[: self._n]
+        ratio = np.full((beliefs.shape[0], self._n), np.inf)
+        term = np.empty_like(ratio)
+        with np.errstate(invalid="ignore"):
+            # ratio[m, k] = min over supp(b_k) of x(s) / b_k(s); 0·inf → NaN is skipped by fmin.
+            for s in np.flatnonzero(np.isfinite(inverse_t).any(axis=1)):
+                np.multiply(beliefs[:, s, None], inverse_t[s][None, :], out=term)
+                np.fmin(ratio, term, out=ratio)
+        ratio *= deltas
+        saw = corner + ratio.min(axis=1)
+        np.minimum(bound, saw, out=bound)
+        return bound
+
+    def add(self, belief: FloatArray, value: float) -> bool:
+        """Add the point ``(belief, value)`` (belief normalised) if it lowers the bound there."""
+        delta = value - float(belief @ self.corners)
+        if delta >= 0.0 or value >= float(self.value(belief[None, :])[0]) - 1e-12:
+            return False
+        if self._n == len(self._points):
+            grow = len(self._points)
+            self._points = np.concatenate([self._points, np.empty_like(self._points[:grow])])
+            self._inverse_t = np.concatenate(
+                [self._inverse_t, np.empty_like(self._inverse_t)], axis=1
+            )
+            self._deltas = np.concatenate([self._deltas, np.empty(grow)])
+            self._values = np.concatenate([self._values, np.empty(grow)])
+        with np.errstate(divide="ignore"):
+            inverse = np.where(belief > 0.0, 1.0 / np.where(belief > 0.0, belief, 1.0), np.inf)
+        self._points[self._n] = belief
+        self._inverse_t[:, self._n] = inverse
+        self._deltas[self._n] = delta
+        self._values[self._n] = value
+        self._n += 1
+        return True
+
+    def set_corners(self, corners: FloatArray) -> None:
+        """Lower the corner values to ``corners`` (element-wise min); recompute deltas."""
+        np.minimum(self.corners, corners, out=self.corners)
+        if self._n:
+            self._deltas[: self._n] = self._values[: self._n] - self.points @ self.corners
+            keep = self._deltas[: self._n] < 0.0
+            if not keep.all():
+                self._compact(keep)
+
+    def prune(self) -> int:
+        """Drop points the other points (and corners) already bound as tightly; return K."""
+        order = np.argsort(self._values[: self._n] - self.points @ self.corners)
+        keep = np.ones(self._n, dtype=bool)
+        for k in order[::-1]:
+            keep[k] = False
+            others = self._bound_without(keep, self._points[k])
+            if others > self._values[k] + 1e-12:
+                keep[k] = True
+        self._compact(keep)
+        return self._n
+
+    def _bound_without(self, keep: NDArray[np.bool_], belief: FloatArray) -> float:
+        inverse = self._inverse_t[:, : self._n][:, keep].T
+        deltas = self._deltas[: self._n][keep]
+        corner = float(belief @ self.corners)
+        bound = min(corner, float((self._alphas @ belief).max()))
+        if len(deltas):
+            with np.errstate(invalid="ignore"):
+                ratio = np.fmin.reduce(belief[None, :] * inverse, axis=1)
+            bound = min(bound, corner + float((ratio * deltas).min()))
+        return bound
+
+    def _compact(self, keep: NDArray[np.bool_]) -> None:
+        n = int(keep.sum())
+        self._points[:n] = self._points[: self._n][keep]
+        self._inverse_t[:, :n] = self._inverse_t[:, : self._n][:, keep]
+        self._deltas[:n] = self._deltas[: self._n][keep]
+        self._values[:n] = self._values[: self._n][keep]
+        self._n = n
