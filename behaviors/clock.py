@@ -2,48 +2,54 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
+
+class LockstepError(RuntimeError):
+    """More than one physics step happened during one tick."""
+
 
 class SimClock:
-    """Counts physics steps and lets at most one happen per tick.
+    """Simulated time, read from the twin's physics-step counter.
 
-    Motion leaves ask :meth:`may_step` before stepping the twin and call
-    :meth:`record_step` after; the episode runner calls :meth:`begin_tick`
-    before each tick and idles the twin one step when no leaf stepped, so
-    that tick *k* is simulation step *k*.
+    Motion leaves ask :meth:`may_step` before stepping the twin; the episode
+    runner calls :meth:`begin_tick` before each tick and :meth:`end_tick`
+    after it, idling the twin one step when nothing stepped, so that tick
+    *k* is physics step *k*.
 
-    Attributes:
+    Args:
         time_step_s: simulated seconds per physics step.
-        steps: physics steps taken so far.
+        steps: returns the physics steps the twin has taken so far.
     """
 
-    def __init__(self, time_step_s: float) -> None:
+    def __init__(self, time_step_s: float, steps: Callable[[], int]) -> None:
         if not time_step_s > 0:
             raise ValueError(f"time_step_s must be > 0, got {time_step_s}")
         self.time_step_s = time_step_s
-        self.steps = 0
-        self._stepped = False
+        self._steps = steps
+        self._tick_start = steps()
+
+    @property
+    def steps(self) -> int:
+        """Physics steps taken so far."""
+        return self._steps()
 
     @property
     def time_s(self) -> float:
         """Simulated seconds elapsed (steps × time step)."""
-        return self.steps * self.time_step_s
+        return self._steps() * self.time_step_s
 
     def begin_tick(self) -> None:
         """A new tick starts: one step is allowed again."""
-        self._stepped = False
+        self._tick_start = self._steps()
 
     def may_step(self) -> bool:
         """Has nothing stepped the simulation during this tick yet?"""
-        return not self._stepped
+        return self._steps() == self._tick_start
 
-    @property
-    def stepped(self) -> bool:
-        """Did something step the simulation during this tick?"""
-        return self._stepped
-
-    def record_step(self) -> None:
-        """One physics step was taken during this tick."""
-        if self._stepped:
-            raise RuntimeError("two physics steps in one tick: lockstep broken")
-        self._stepped = True
-        self.steps += 1
+    def end_tick(self) -> bool:
+        """Check the tick stepped at most once; True if it stepped (once)."""
+        taken = self._steps() - self._tick_start
+        if taken > 1:
+            raise LockstepError(f"{taken} physics steps in one tick: lockstep broken")
+        return taken == 1

@@ -14,7 +14,7 @@ from behaviors.episode import StepRecord, tree_statuses
 from behaviors.episode_log import read_log, step_from_line, summary_from_line
 from behaviors.errors import ExecutiveInputError
 from behaviors.render import render_step, render_summary, render_tree, terminal_has_unicode
-from behaviors.scenario import DEFAULT_SCENARIO, load_scenario
+from behaviors.scenario import DEFAULT_SCENARIO, PLANNERS, load_scenario
 from behaviors.session import Builder, run_scenario, tree_config
 from behaviors.tree import TreeConfig, build_tree
 
@@ -50,6 +50,10 @@ def default_log_path(name: str, seed: int) -> Path:
 
 def _run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
+    if args.planner:
+        scenario = dataclasses.replace(scenario, planner=args.planner)
+    if args.seed is not None:
+        scenario = dataclasses.replace(scenario, seed=args.seed)
     log_path = Path(args.log) if args.log else default_log_path(scenario.name, scenario.seed)
     records: list[StepRecord] = []
     unicode = _unicode(args)
@@ -117,6 +121,8 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     run.add_argument(
         "scenario", nargs="?", default=str(DEFAULT_SCENARIO), help="scenario YAML file"
     )
+    run.add_argument("--planner", choices=PLANNERS, help="override the scenario's planner")
+    run.add_argument("--seed", type=int, help="override the scenario's seed")
     run.add_argument("--quiet", action="store_true", help="print only the summary")
     run.add_argument("--json", action="store_true", help="print the summary as JSON")
     run.add_argument("--belief-png", metavar="PATH", help="write the belief evolution as PNG")

@@ -169,7 +169,7 @@ def step_reward(is_remove: bool, removed: int, truth: GroundTruth) -> float:
     if removed >= 2:
         return REWARD_SEVERAL
     if removed == 1:
-        on_table = truth.left + truth.right + truth.held
+        on_table = truth.left + truth.right
         return REWARD_LAST if on_table == 0 else REWARD_ONE
     return REWARD_OTHER
 
@@ -188,7 +188,7 @@ class _Runner:
         self.root = root
         self.twin = twin
         self.model = model
-        self.clock = SimClock(twin.time_step_s)
+        self.clock = SimClock(twin.time_step_s, lambda: twin.steps)
         self.board = py_trees.blackboard.Client(name="Episode runner")
         for key in keys.ALL:
             self.board.register_key(key=key, access=Access.WRITE)
@@ -226,8 +226,8 @@ class _Runner:
         self.clock.begin_tick()
         try:
             self.root.tick_once()
-            if self.board.get(keys.OUTCOME) is None and not self.clock.stepped:
-                self.clock.record_step()
+            stepped = self.clock.end_tick()
+            if self.board.get(keys.OUTCOME) is None and not stepped:
                 self.twin.step_idle()
         except PhysicsFault as fault:
             self.board.set(keys.OUTCOME, "aborted")
@@ -293,7 +293,7 @@ class _Runner:
             distinct_actions=len(set(tally.actions)),
             first_removal_action=tally.first_removal,
             garments_removed=truth.basket,
-            garments_total=truth.left + truth.right + truth.basket + truth.held,
+            garments_total=truth.left + truth.right + truth.basket + truth.elsewhere,
             total_reward=tally.reward,
             planning_steps=tally.steps,
             sim_steps=self.clock.steps,

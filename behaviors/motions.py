@@ -28,7 +28,8 @@ class MotionLeaf(py_trees.behaviour.Behaviour):
         name: behaviour name.
         kind: ``grasp`` (at the action's grasp point, with its depth and hand
             configuration), ``remove_grasp`` (the specialised grasp), ``lift``
-            or ``leave`` (on the action's target: the other area or the basket).
+            ``leave`` (on the action's target: the other area or the basket) or
+            ``settle`` (wait until the garments are at rest).
     """
 
     def __init__(self, name: str, kind: MotionKind) -> None:
@@ -53,8 +54,8 @@ class MotionLeaf(py_trees.behaviour.Behaviour):
 
     def _request(self, action: TaskAction) -> MotionRequest | str:
         """The twin request for this motion, or why there is none."""
-        if self.kind == "lift":
-            return MotionRequest(kind="lift", place=action.source)
+        if self.kind in ("lift", "settle"):
+            return MotionRequest(kind=self.kind, place=action.source)
         if self.kind == "leave":
             return MotionRequest(kind="leave", place=action.target)
         kind = "highest" if self.kind == "remove_grasp" else action.grasp_point
@@ -89,7 +90,6 @@ class MotionLeaf(py_trees.behaviour.Behaviour):
         if not self._clock.may_step():
             self.feedback_message = "waiting for the next tick"
             return Status.RUNNING
-        self._clock.record_step()
         try:
             status = self._motion.step()
         except PhysicsFault as fault:

@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 Area = Literal["left", "right"]
 Place = Literal["left", "right", "basket"]
 PointKind = Literal["highest", "wrinkle"]
-MotionKind = Literal["grasp", "remove_grasp", "lift", "leave"]
+MotionKind = Literal["grasp", "remove_grasp", "lift", "leave", "settle"]
 MotionState = Literal["running", "success", "failure"]
 
 FloatArray = NDArray[np.float64]
@@ -53,9 +53,11 @@ class MotionRequest:
 
     Attributes:
         kind: ``grasp`` (a move action's grasp), ``remove_grasp`` (the specialised
-            single-garment grasp), ``lift`` or ``leave``.
+            single-garment grasp), ``lift``, ``leave`` or ``settle`` (step until
+            the garments are at rest).
         place: for grasps the area grasped in; for ``leave`` where to drop
-            (the other area or ``basket``); for ``lift`` the area lifted from.
+            (the other area or ``basket``); for ``lift`` and ``settle`` the
+            action's source area (informative only).
         point: grasp point (world, metres); ``None`` for lift and leave.
         depth: ``"deep"`` or ``"shallow"`` (grasps); ``""`` otherwise.
         hand: hand configuration name (grasps); ``""`` otherwise.
@@ -85,7 +87,11 @@ class Motion(Protocol):
     """A started, step-budgeted motion."""
 
     def step(self) -> MotionStatus:
-        """Advance the simulation exactly one step; may raise :class:`PhysicsFault`."""
+        """Advance the simulation at most one step; may raise :class:`PhysicsFault`.
+
+        A motion may end without stepping (e.g. an unreachable target is
+        refused before the arm moves); the runner then idles one step.
+        """
         ...
 
     def cancel(self) -> None:
@@ -101,13 +107,14 @@ class GroundTruth:
         left: garments lying in the left area.
         right: garments lying in the right area.
         basket: garments in the basket.
-        held: garments currently held by the hand.
+        elsewhere: garments neither on the table nor in the basket (dropped, or
+            in the hand mid-motion).
     """
 
     left: int
     right: int
     basket: int
-    held: int
+    elsewhere: int
 
 
 class TwinPort(Protocol):
@@ -116,6 +123,11 @@ class TwinPort(Protocol):
     @property
     def time_step_s(self) -> float:
         """Simulated seconds per physics step."""
+        ...
+
+    @property
+    def steps(self) -> int:
+        """Physics steps taken so far (the simulation clock)."""
         ...
 
     def capture(self) -> object:

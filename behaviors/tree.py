@@ -12,11 +12,12 @@
             [-] Move branch (sequence, no memory)
                 --> Is move?
                 [-] Move (sequence, memory)
-                    Grasp (timeout) -> Lift (timeout) -> Leave on other area (timeout)
+                    Grasp -> Lift -> Leave on other area -> Settle (each with a sim-time timeout)
             [-] Remove branch (sequence, no memory)
                 --> Is remove?
                 [-] Remove (sequence, memory)
-                    Count basket -> Remove grasp -> Lift -> Leave in basket -> Score removal
+                    Count basket -> Remove grasp -> Lift -> Leave in basket -> Settle
+                    -> Score removal
 
 The runner ticks the root until ``/episode/outcome`` is set; a pass that
 fails (a motion failed) simply starts again at Perceive on the next tick.
@@ -76,6 +77,7 @@ def build_tree(config: TreeConfig) -> py_trees.behaviour.Behaviour:
             _motion("Grasp", "grasp", config),
             _motion("Lift", "lift", config),
             _motion("Leave on other area", "leave", config),
+            _motion("Settle", "settle", config),
         ],
     )
     remove = _branch(
@@ -86,6 +88,7 @@ def build_tree(config: TreeConfig) -> py_trees.behaviour.Behaviour:
             _motion("Remove grasp", "remove_grasp", config),
             _motion("Lift", "lift", config),
             _motion("Leave in basket", "leave", config),
+            _motion("Settle", "settle", config),
             leaves.ScoreRemoval(name="Score removal"),
         ],
     )

@@ -148,7 +148,7 @@ class FakeTwin:
         self.tick_physics()
 
     def ground_truth(self) -> GroundTruth:
-        return GroundTruth(self.left, self.right, self.basket, self.held)
+        return GroundTruth(self.left, self.right, self.basket, elsewhere=self.held)
 
 
 @dataclass

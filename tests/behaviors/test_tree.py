@@ -3,7 +3,7 @@
 Letters: S success, F failure, R running, - invalid.  Motions take 2 physics
 steps; a motion that starts in the tick where the previous one finished
 waits one tick (lockstep: one physics step per tick), so a whole move or
-remove takes 6 ticks.
+remove (grasp, lift, leave, settle) takes 8 ticks.
 """
 
 from __future__ import annotations
@@ -58,24 +58,27 @@ def test_dispatch_redecides_after_every_plan_step() -> None:
     twin = FakeTwin(right=2)
     planner = ScriptedPlanner([MOVE_RIGHT_TO_LEFT, REMOVE_LEFT, REMOVE_RIGHT])
     summary, records, traces = _run(twin, planner, TreeConfig(goal_threshold=0.95))
-    # move (6 ticks), remove left (6), remove right (6), then the goal tick.
-    assert traces["Move branch"] == "RRRRRS" + "FFFFFF" + "FFFFFF" + "-"
-    assert traces["Remove branch"] == "------" + "RRRRRS" + "RRRRRS" + "-"
+    # move (8 ticks), remove left (8), remove right (8), then the goal tick.
+    assert traces["Move branch"] == "RRRRRRRS" + "F" * 8 + "F" * 8 + "-"
+    assert traces["Remove branch"] == "-" * 8 + "RRRRRRRS" + "RRRRRRRS" + "-"
     # a finished motion keeps SUCCESS until its sequence restarts
-    assert traces["Grasp"] == "RSSSSS" + "------" + "------" + "-"
-    assert traces["Remove grasp"] == "------" + "RSSSSS" + "RSSSSS" + "-"
-    assert traces["Plan"] == "SSSSSS" * 3 + "-"
-    assert traces["Cycle"] == "RRRRRS" * 3 + "F"
+    assert traces["Grasp"] == "RSSSSSSS" + "-" * 8 + "-" * 8 + "-"
+    assert traces["Remove grasp"] == "-" * 8 + "RSSSSSSS" + "RSSSSSSS" + "-"
+    assert traces["Plan"] == "S" * 24 + "-"
+    assert traces["Cycle"] == "RRRRRRRS" * 3 + "F"
     assert twin.calls == [
         ("grasp", "right"),
         ("lift", "right"),
         ("leave", "left"),
+        ("settle", "right"),
         ("remove_grasp", "left"),
         ("lift", "left"),
         ("leave", "basket"),
+        ("settle", "left"),
         ("remove_grasp", "right"),
         ("lift", "right"),
         ("leave", "basket"),
+        ("settle", "right"),
     ]
     assert [r.action for r in records] == [MOVE_RIGHT_TO_LEFT, REMOVE_LEFT, REMOVE_RIGHT, None]
     assert [r.reward for r in records] == [-1.0, 1.0, 5.0, None]
@@ -83,7 +86,7 @@ def test_dispatch_redecides_after_every_plan_step() -> None:
     assert summary.garments_removed == 2
     assert summary.first_removal_action == 2
     # lockstep: every tick but the last stepped the physics exactly once
-    assert twin.steps == summary.sim_steps == 18
+    assert twin.steps == summary.sim_steps == 24
 
 
 def test_failed_grasp_goes_back_to_perceive() -> None:
@@ -91,9 +94,9 @@ def test_failed_grasp_goes_back_to_perceive() -> None:
     planner = ScriptedPlanner([REMOVE_RIGHT, REMOVE_RIGHT])
     summary, records, traces = _run(twin, planner, TreeConfig())
     # failed remove grasp (2 ticks) -> Cycle fails -> next tick starts at Perceive
-    assert traces["Remove grasp"] == "RF" + "RSSSSS" + "-"
-    assert traces["Cycle"] == "RF" + "RRRRRS" + "F"
-    assert traces["Perceive"] == "SS" + "SSSSSS" + "S"
+    assert traces["Remove grasp"] == "RF" + "RSSSSSSS" + "-"
+    assert traces["Cycle"] == "RF" + "RRRRRRRS" + "F"
+    assert traces["Perceive"] == "SS" + "S" * 8 + "S"
     assert records[0].tree[[n.name for n in records[0].tree].index("Remove grasp")].message == (
         "fingers closed on nothing"
     )
@@ -107,18 +110,18 @@ def test_missing_grasp_point_fails_without_stepping() -> None:
     twin = FakeTwin(left=0, right=1)
     planner = ScriptedPlanner([REMOVE_LEFT, REMOVE_RIGHT])
     summary, records, traces = _run(twin, planner, TreeConfig())
-    assert traces["Remove grasp"] == "F" + "RSSSSS" + "-"
+    assert traces["Remove grasp"] == "F" + "RSSSSSSS" + "-"
     node = next(n for n in records[0].tree if n.name == "Remove grasp")
     assert node.message == "no highest grasp point in the left area"
     assert twin.calls[0] == ("remove_grasp", "right")  # nothing started for the refused grasp
-    assert summary.sim_steps == 1 + 6  # the refused tick idled the physics once
+    assert summary.sim_steps == 1 + 8  # the refused tick idled the physics once
 
 
 def test_budget_truncates() -> None:
     twin = FakeTwin(right=3)
     planner = ScriptedPlanner([MOVE_RIGHT_TO_LEFT, MOVE_LEFT_TO_RIGHT] * 5)
     summary, records, traces = _run(twin, planner, TreeConfig(step_budget=3))
-    assert traces["Cycle"] == "RRRRRS" * 3 + "F"
+    assert traces["Cycle"] == "RRRRRRRS" * 3 + "F"
     assert summary.outcome == "truncated"
     assert summary.actions == 3 and len(records) == 4
     assert records[-1].action is None
