@@ -1,0 +1,82 @@
+"""``clothsep bench perception``: median timings on a synthetic 640×480 frame.
+
+The frame is :func:`perception.synthetic.demo_frame` (2 garments left, 4 right,
+1 mm depth noise), rendered once; each figure is the median over ``repeats``
+runs of one step, with its inputs computed beforehand.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from statistics import median
+from typing import Any
+
+import numpy as np
+
+from perception.areas import Area, area_labels, garment_mask
+from perception.cloud import organised_points, table_point_cloud
+from perception.garments import colour_classes, count_components, min_component_pixels
+from perception.highest import highest_point, robust_heights
+from perception.normals import depth_normals
+from perception.params import PerceptionParams
+from perception.perceive import perceive
+from perception.plane import fit_table_plane
+from perception.synthetic import demo_frame
+from perception.wrinkles import most_wrinkled, wrinkle_map
+
+
+def _median_ms(fn: Callable[[], object], repeats: int) -> float:
+    fn()  # warm-up (imports, first-touch allocations)
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return 1000.0 * median(times)
+
+
+def run(repeats: int) -> dict[str, Any]:
+    """Median milliseconds of each perception step (see the module doc)."""
+    params = PerceptionParams()
+    frame = demo_frame(np.random.default_rng(0), garments_left=2, garments_right=4)
+    pts = organised_points(frame)
+    plane = fit_table_plane(pts, frame.table, params.plane, np.random.default_rng(0))
+    heights = plane.heights(pts.world)
+    labels = area_labels(pts.world, frame.table)
+    garments = garment_mask(heights, labels, params.foreground)
+    masks = [garments & (labels == a) for a in (Area.LEFT, Area.RIGHT)]
+
+    def cloud() -> object:
+        p = organised_points(frame)
+        pl = fit_table_plane(p, frame.table, params.plane, np.random.default_rng(0))
+        labels = area_labels(p.world, frame.table).reshape(-1)
+        cloud, flat = table_point_cloud(frame, pl.normal, pl.offset)
+        return cloud, labels[flat]
+
+    def wrinkles() -> object:
+        wmap = wrinkle_map(
+            depth_normals(frame, params.wrinkle), garments, plane.normal, params.wrinkle
+        )
+        return [most_wrinkled(wmap, m, heights, pts, params.wrinkle) for m in masks]
+
+    def highest() -> object:
+        robust = robust_heights(heights, garments, params.highest)
+        return [highest_point(robust, m, heights, pts) for m in masks]
+
+    def seen() -> object:
+        g = garment_mask(heights, labels, params.foreground)
+        classes = colour_classes(frame.color, g, params.count)
+        k = frame.intrinsics
+        min_px = min_component_pixels(frame.depth, g, k.fx, k.fy, params.count)
+        return [count_components(classes, g & (labels == a), min_px, params.count) for a in Area]
+
+    return {
+        "frame": f"{frame.shape[1]}x{frame.shape[0]} synthetic, 2 + 4 garments",
+        "repeats": repeats,
+        "depth_to_point_cloud_ms_median": _median_ms(cloud, repeats),
+        "wrinkle_map_and_max_ms_median": _median_ms(wrinkles, repeats),
+        "highest_point_ms_median": _median_ms(highest, repeats),
+        "garments_seen_ms_median": _median_ms(seen, repeats),
+        "perceive_total_ms_median": _median_ms(lambda: perceive(frame, params), repeats),
+    }

@@ -1,0 +1,190 @@
+"""Parameters of every perception step, with their defaults and what they mean.
+
+Pixel sizes refer to the full-resolution image; the defaults are tuned for a
+640×480 Kinect-like camera about 1 m above the table (one pixel ≈ 1.7 mm
+there).  Every record is frozen; build a variant with ``dataclasses.replace``.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+from perception.errors import PerceptionInputError
+
+
+@dataclass(frozen=True)
+class PlaneParams:
+    """RANSAC fit of the table plane, checked against the known geometry.
+
+    Attributes:
+        sample_stride_px: fit on every ``n``-th pixel in each direction.
+        search_band_m: only points within this height of the known table top
+            take part (keeps the floor and tall piles out).
+        inlier_m: a point is on a candidate plane within this distance.
+        iterations: RANSAC hypotheses (drawn from the run's Generator).
+        max_tilt_deg: a fit tilted more than this from the known table normal
+            is rejected and the known geometry used instead.
+        max_offset_m: likewise for a fit whose height at the image centre
+            differs from the known table top by more than this.
+        min_inliers: fewer inliers than this → the known geometry is used.
+        seed: seeds the RANSAC Generator when ``perceive`` is not given one.
+    """
+
+    sample_stride_px: int = 8
+    search_band_m: float = 0.03
+    inlier_m: float = 0.003
+    iterations: int = 64
+    max_tilt_deg: float = 3.0
+    max_offset_m: float = 0.01
+    min_inliers: int = 200
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class ForegroundParams:
+    """Which pixels belong to garments: those above the table.
+
+    Attributes:
+        min_height_m: a pixel is garment if its (median-filtered) height above the
+            table plane exceeds this.  Must exceed the depth noise by several σ.
+        median_px: median filter on the height image before thresholding (3 or 5).
+        open_px: morphological opening of the mask (removes specks this small).
+    """
+
+    min_height_m: float = 0.005
+    median_px: int = 5
+    open_px: int = 3
+
+
+@dataclass(frozen=True)
+class HighestParams:
+    """Highest grasp point.
+
+    Attributes:
+        min_filter_px: the height image is min-filtered (grey erosion) with a
+            square this wide before the argmax, so a spike narrower than it
+            cannot win (default 5: robust to spikes up to 4 px wide).
+    """
+
+    min_filter_px: int = 5
+
+
+@dataclass(frozen=True)
+class WrinkleParams:
+    """Wrinkledness: entropy of surface-normal orientations in a window.
+
+    Normals come from the organised depth image (smoothed, then finite
+    differences of the back-projected points), computed at ``1/stride``
+    resolution.  Each normal falls in one bin: a *flat* bin for inclinations
+    below ``inclination_edges_deg[1]`` (where the azimuth is only noise), and
+    ``azimuth_bins`` azimuth sectors for each further inclination ring.  The
+    score is the Shannon entropy of the bin histogram over the garment pixels
+    in a square window, divided by ``log(n_bins)`` so it lies in [0, 1].
+
+    Attributes:
+        window_px: side of the square window (full-resolution pixels).
+        inclination_edges_deg: ring edges from 0 to 90 degrees, increasing.
+        azimuth_bins: sectors per inclination ring above the flat one.
+        depth_sigma_px: Gaussian smoothing of depth before the normals.
+        depth_median_px: median filter of depth before that (kills spikes).
+        map_sigma_px: Gaussian smoothing of the entropy map.
+        stride: normals and histograms at this subsampling (1 or 2).
+        edge_px: only garment pixels at least this far inside the garment mask
+            enter the histograms: the depth step at a garment's edge, once
+            smoothed, gives steep false normals about this far in.
+        min_fill: a window whose histogram holds fewer than this fraction of its
+            pixels scores 0 (too few normals for an entropy).
+        border_px: the maximum is taken this far inside the garment mask.
+    """
+
+    window_px: int = 21
+    inclination_edges_deg: tuple[float, ...] = (0.0, 10.0, 30.0, 50.0, 90.0)
+    azimuth_bins: int = 8
+    depth_sigma_px: float = 2.0
+    depth_median_px: int = 5
+    map_sigma_px: float = 3.0
+    stride: int = 2
+    edge_px: int = 8
+    min_fill: float = 0.25
+    border_px: int = 12
+
+    @property
+    def n_bins(self) -> int:
+        """Flat bin plus ``azimuth_bins`` per further inclination ring."""
+        return 1 + (len(self.inclination_edges_deg) - 2) * self.azimuth_bins
+
+
+@dataclass(frozen=True)
+class CountParams:
+    """Garments seen per area: colour classes, then connected components.
+
+    Attributes:
+        stride: work at this subsampling of the image (speed).
+        min_saturation: HSV saturation (0-255) below which a pixel is
+            achromatic (grey, white, black garments form one class).
+        min_value: HSV value (0-255) below which a pixel is achromatic too.
+        hue_smooth_bins: circular box smoothing of the 180-bin hue histogram.
+        valley_ratio: neighbouring hue peaks are one class unless the
+            histogram between them drops below this fraction of the lower one.
+        min_class_fraction: a hue class must hold this fraction of the
+            garment pixels to be kept (the rest is ignored as noise).
+        min_area_m2: a connected component smaller than this (on the table)
+            is not a garment.
+        open_px: morphological opening of each class mask (full-res pixels).
+        cap: counts above this are reported as ``cap + 1`` (meaning ">cap").
+    """
+
+    stride: int = 2
+    min_saturation: int = 60
+    min_value: int = 40
+    hue_smooth_bins: int = 5
+    valley_ratio: float = 0.5
+    min_class_fraction: float = 0.01
+    min_area_m2: float = 0.0015
+    open_px: int = 5
+    cap: int = 3
+
+
+@dataclass(frozen=True)
+class PerceptionParams:
+    """All perception parameters; ``PerceptionParams()`` is the documented default."""
+
+    plane: PlaneParams = field(default_factory=PlaneParams)
+    foreground: ForegroundParams = field(default_factory=ForegroundParams)
+    highest: HighestParams = field(default_factory=HighestParams)
+    wrinkle: WrinkleParams = field(default_factory=WrinkleParams)
+    count: CountParams = field(default_factory=CountParams)
+
+    def __post_init__(self) -> None:
+        w = self.wrinkle
+        edges = w.inclination_edges_deg
+        if len(edges) < 3 or edges[0] != 0.0 or edges[-1] != 90.0:
+            raise PerceptionInputError(
+                "params: wrinkle.inclination_edges_deg: expected 0, ..., 90 with at least "
+                f"3 edges, found {edges}"
+            )
+        if any(b <= a for a, b in itertools.pairwise(edges)):
+            raise PerceptionInputError(
+                f"params: wrinkle.inclination_edges_deg: expected increasing, found {edges}"
+            )
+        if w.stride not in (1, 2) or self.count.stride not in (1, 2, 4):
+            raise PerceptionInputError(
+                "params: stride: expected wrinkle.stride in {1, 2} and count.stride in "
+                f"{{1, 2, 4}}, found {w.stride}, {self.count.stride}"
+            )
+        if w.window_px < 3 or w.azimuth_bins < 1:
+            raise PerceptionInputError(
+                f"params: wrinkle: expected window_px >= 3 and azimuth_bins >= 1, found "
+                f"{w.window_px}, {w.azimuth_bins}"
+            )
+        for name, k in (
+            ("foreground.median_px", self.foreground.median_px),
+            ("wrinkle.depth_median_px", w.depth_median_px),
+        ):
+            if k not in (1, 3, 5):
+                raise PerceptionInputError(f"params: {name}: expected 1, 3 or 5, found {k}")
+        if self.highest.min_filter_px < 1:
+            raise PerceptionInputError(
+                f"params: highest.min_filter_px: expected >= 1, found {self.highest.min_filter_px}"
+            )

@@ -1,0 +1,166 @@
+"""One call per planning step: a frame in, what the robot sees out.
+
+>>> from perception.synthetic import demo_frame
+>>> p = perceive(demo_frame(np.random.default_rng(0), garments_left=1, garments_right=2))
+>>> p.observation
+(1, 2)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import open3d as o3d
+from numpy.typing import NDArray
+
+from perception.areas import Area, area_labels, garment_mask
+from perception.cloud import OrganisedPoints, organised_points, table_point_cloud
+from perception.frame import Frame
+from perception.garments import (
+    cap_count,
+    colour_classes,
+    count_components,
+    count_label,
+    min_component_pixels,
+)
+from perception.grasp import GraspPoint, WrinkledPoint
+from perception.highest import highest_point, robust_heights
+from perception.normals import depth_normals
+from perception.params import PerceptionParams
+from perception.plane import TablePlane, fit_table_plane
+from perception.wrinkles import WrinkleMap, most_wrinkled, wrinkle_map
+
+
+@dataclass(frozen=True, eq=False)
+class AreaView:
+    """What is seen in one table area.
+
+    Attributes:
+        area: :attr:`Area.LEFT` or :attr:`Area.RIGHT`.
+        seen: garments seen, capped: 0, 1, 2, 3, or 4 meaning ">3".
+        raw_count: garments seen before capping.
+        highest: the highest garment point, None if no garment pixel.
+        wrinkled: the most wrinkled garment point, None if no garment pixel.
+        mask: ``(H, W)`` bool, this area's garment pixels.
+    """
+
+    area: Area
+    seen: int
+    raw_count: int
+    highest: GraspPoint | None
+    wrinkled: WrinkledPoint | None
+    mask: NDArray[np.bool_]
+
+    @property
+    def seen_label(self) -> str:
+        """``"0"`` … ``"3"`` or ``">3"``."""
+        return count_label(self.seen, 3)
+
+
+@dataclass(frozen=True, eq=False)
+class Perception:
+    """Everything perceived in one frame.
+
+    Attributes:
+        left: the left area.
+        right: the right area.
+        plane: the table plane used (fitted or known).
+        heights: ``(H, W)`` float32, metres above the table plane; NaN = no return.
+        labels: ``(H, W)`` int8 :class:`Area` of each pixel.
+        garments: ``(H, W)`` bool, garment pixels in either area.
+        wrinkles: the wrinkledness map.
+        points: the organised points (camera and world frames).
+    """
+
+    left: AreaView
+    right: AreaView
+    plane: TablePlane
+    heights: NDArray[np.float32]
+    labels: NDArray[np.int8]
+    garments: NDArray[np.bool_]
+    wrinkles: WrinkleMap
+    points: OrganisedPoints
+
+    @property
+    def observation(self) -> tuple[int, int]:
+        """``(seen_left, seen_right)``, each in 0..4 (4 = ">3"): the POMDP's observation."""
+        return (self.left.seen, self.right.seen)
+
+    def area(self, which: Area) -> AreaView:
+        """The view of ``Area.LEFT`` or ``Area.RIGHT``."""
+        return self.left if which == Area.LEFT else self.right
+
+
+@dataclass(frozen=True, eq=False)
+class TableCloud:
+    """A frame's open3d point cloud in the table frame.
+
+    Attributes:
+        cloud: valid pixels; x, y world, z = height above the table plane (m);
+            colours RGB in [0, 1].
+        pixels: ``(N,)`` flat pixel index of each point.
+        areas: ``(N,)`` int8 :class:`Area` of each point.
+        plane: the table plane used.
+    """
+
+    cloud: o3d.geometry.PointCloud
+    pixels: NDArray[np.intp]
+    areas: NDArray[np.int8]
+    plane: TablePlane
+
+
+def _rng(params: PerceptionParams, rng: np.random.Generator | None) -> np.random.Generator:
+    return rng if rng is not None else np.random.default_rng(params.plane.seed)
+
+
+def table_cloud(
+    frame: Frame, params: PerceptionParams | None = None, rng: np.random.Generator | None = None
+) -> TableCloud:
+    """Depth + intrinsics + pose → open3d cloud in the table frame, split into areas."""
+    p = params or PerceptionParams()
+    pts = organised_points(frame)
+    plane = fit_table_plane(pts, frame.table, p.plane, _rng(p, rng))
+    cloud, flat = table_point_cloud(frame, plane.normal, plane.offset)
+    areas = area_labels(pts.world, frame.table).reshape(-1)[flat]
+    return TableCloud(cloud, flat, areas, plane)
+
+
+def perceive(
+    frame: Frame, params: PerceptionParams | None = None, rng: np.random.Generator | None = None
+) -> Perception:
+    """Garments seen per area and both grasp points per area, from one RGB-D frame.
+
+    Args:
+        frame: the RGB-D frame with its camera and table geometry.
+        params: every parameter (default :class:`PerceptionParams()`).
+        rng: draws the RANSAC hypotheses; default: seeded from ``params.plane.seed``
+            (so the same frame always gives the same answer).
+    """
+    p = params or PerceptionParams()
+    pts = organised_points(frame)
+    plane = fit_table_plane(pts, frame.table, p.plane, _rng(p, rng))
+    heights = plane.heights(pts.world)
+    labels = area_labels(pts.world, frame.table)
+    garments = garment_mask(heights, labels, p.foreground)
+    normals = depth_normals(frame, p.wrinkle)
+    wmap = wrinkle_map(normals, garments, plane.normal, p.wrinkle)
+    robust = robust_heights(heights, garments, p.highest)
+    classes = colour_classes(frame.color, garments, p.count)
+    k = frame.intrinsics
+    min_px = min_component_pixels(frame.depth, garments, k.fx, k.fy, p.count)
+    views = []
+    for area in (Area.LEFT, Area.RIGHT):
+        mask = garments & (labels == area)
+        raw = count_components(classes, mask, min_px, p.count)
+        views.append(
+            AreaView(
+                area=area,
+                seen=cap_count(raw, p.count.cap),
+                raw_count=raw,
+                highest=highest_point(robust, mask, heights, pts),
+                wrinkled=most_wrinkled(wmap, mask, heights, pts, p.wrinkle),
+                mask=mask,
+            )
+        )
+    return Perception(views[0], views[1], plane, heights, labels, garments, wmap, pts)
