@@ -26,6 +26,7 @@ COMMAND_MODULES = ("planning.cli", "perception.cli", "twin.cli", "behaviors.comm
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
 BENCH_MODULES = {
     "planning": "planning.bench",
+    "perception": "perception.bench",
 }
 
 INPUT_ERRORS: tuple[type[Exception], ...] = (
