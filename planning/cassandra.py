@@ -512,7 +512,8 @@ def _identifiers(names: Sequence[str], prefix: str) -> list[str]:
     for name in names:
         ident = name
         if not _IDENTIFIER.match(ident) or ident in _RESERVED:
-            ident = re.sub(r"[^A-Za-z0-9_\-]+", "_", name).strip("_")
+            ident = name.replace("->", "-to-")
+            ident = re.sub(r"[^A-Za-z0-9_\-]+", "_", ident).strip("_")
             if not ident or not ident[0].isalpha() or ident in _RESERVED:
                 ident = f"{prefix}_{ident}" if ident else prefix
         base, k = ident, 2

@@ -1,10 +1,78 @@
-"""Subcommands contributed by ``planning``."""
+"""Subcommands contributed by ``planning``: ``clothsep model check|export``."""
 
 from __future__ import annotations
 
 import argparse
+import json
 from typing import Any
+
+import numpy as np
+
+from planning.cassandra import write_pomdp
+from planning.loading import load_clothes_or_none, load_model
+from planning.model import POMDP
+
+
+def summary(model: POMDP, source: str) -> dict[str, Any]:
+    """What ``model check`` reports: sizes, discount, start belief (non-zero entries)."""
+    start = {
+        model.states[s]: float(model.initial_belief[s])
+        for s in np.flatnonzero(model.initial_belief)
+    }
+    return {
+        "file": source,
+        "states": model.n_states,
+        "actions": model.n_actions,
+        "observations": model.n_observations,
+        "discount": float(model.discount),
+        "terminal_states": [model.states[s] for s in np.flatnonzero(model.terminal)],
+        "start_belief": start,
+        "digest": model.digest(),
+    }
+
+
+def _check(args: argparse.Namespace) -> int:
+    clothes = load_clothes_or_none(args.file)
+    model = clothes.pomdp if clothes is not None else load_model(args.file)
+    info = summary(model, args.file)
+    info["kind"] = "statistics" if clothes is not None else "pomdp"
+    if clothes is not None:
+        info["action_names"] = list(model.actions)
+        info["more_than_three"] = {str(m): p for m, p in clothes.more_than_three}
+    if args.json:
+        print(json.dumps(info, indent=2))
+        return 0
+    print(f"{args.file}: valid {info['kind']} model")
+    print(f"  states        {info['states']}")
+    print(f"  actions       {info['actions']}")
+    print(f"  observations  {info['observations']}")
+    print(f"  discount      {info['discount']:g}")
+    terminal = ", ".join(info["terminal_states"]) or "none"
+    print(f"  terminal      {terminal}")
+    start = ", ".join(f"{name} {p:.4g}" for name, p in info["start_belief"].items())
+    print(f"  start belief  {start}")
+    print(f"  digest        {info['digest'][:16]}")
+    return 0
+
+
+def _export(args: argparse.Namespace) -> int:
+    model = load_model(args.file)
+    write_pomdp(model, args.output)
+    print(f"{args.file}: wrote {args.output} ({model.n_states} states, {model.n_actions} actions)")
+    return 0
 
 
 def register(subparsers: argparse._SubParsersAction[Any]) -> None:
-    """Add this package's subcommands to ``clothsep``."""
+    """Add ``model check`` and ``model export`` to ``clothsep``."""
+    model = subparsers.add_parser(
+        "model", help="check or export a model (statistics file or .pomdp)"
+    )
+    sub = model.add_subparsers(dest="model_command", required=True, metavar="ACTION")
+    check = sub.add_parser("check", help="validate a model file and print a summary")
+    check.add_argument("file", help="a statistics file (.yaml/.json) or a .pomdp file")
+    check.add_argument("--json", action="store_true", help="print the summary as JSON")
+    check.set_defaults(func=_check)
+    export = sub.add_parser("export", help="write a model in Cassandra's .pomdp format")
+    export.add_argument("file", help="a statistics file (.yaml/.json) or a .pomdp file")
+    export.add_argument("-o", "--output", required=True, help="the .pomdp file to write")
+    export.set_defaults(func=_export)

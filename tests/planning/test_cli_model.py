@@ -1,0 +1,64 @@
+"""``clothsep model check|export`` through the real command line."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from behaviors.cli import main
+from planning.cassandra import read_pomdp
+from planning.clothes import load_clothes_model
+
+PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
+
+
+def test_check_prints_summary(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["model", "check", str(PAPER)]) == 0
+    out = capsys.readouterr().out
+    assert "valid statistics model" in out
+    assert "states        25" in out and "actions       22" in out
+    assert "L0-R1 0.25" in out
+
+
+def test_check_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["model", "check", str(PAPER), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert (info["states"], info["actions"], info["observations"]) == (25, 22, 25)
+    assert info["discount"] == 0.95
+    assert info["start_belief"] == {"L0-R1": 0.25, "L0-R2": 0.25, "L0-R3": 0.25, "L0-Rgt3": 0.25}
+    assert info["terminal_states"] == ["L0-R0"]
+    assert info["action_names"][9] == "move R->L wrinkle shallow/config-3"
+
+
+def test_export_writes_pomdp_that_checks(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "paper.pomdp"
+    assert main(["model", "export", str(PAPER), "-o", str(out)]) == 0
+    assert read_pomdp(out).digest() == load_clothes_model(PAPER).pomdp.digest()
+    assert main(["model", "check", str(out), "--json"]) == 0
+    capsys.readouterr()
+
+
+@pytest.mark.parametrize(
+    ("name", "content", "fragment"),
+    [
+        ("bad.yaml", "format: clothsep-statistics/1\nactions: paper\n", "bad.yaml: grasp"),
+        ("bad.pomdp", "discount: 0.95\nstates: 2\nactions: 1\nobservations: 1\nT: 0 x\n", "line 5"),
+    ],
+)
+def test_bad_file_is_one_line_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], name: str, content: str, fragment: str
+) -> None:
+    path = tmp_path / name
+    path.write_text(content)
+    out = tmp_path / "out.pomdp"
+    assert main(["model", "export", str(path), "-o", str(out)]) == 2
+    assert not out.exists()
+    assert main(["model", "check", str(path)]) == 2
+    err = capsys.readouterr().err
+    lines = err.strip().splitlines()
+    assert len(lines) == 2 and all(line.startswith("clothsep: error: ") for line in lines)
+    assert fragment in lines[0] and "Traceback" not in err
