@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from behaviors.ports import BeliefStep, FloatArray
 from planning.belief import update_with_floor
 from planning.model import POMDP
+from planning.simulate import observed_states
 
 
 class PolicyLike(Protocol):
@@ -76,30 +77,31 @@ class MdpPlanner:
     """The fully observable baseline: perception taken as the state.
 
     Args:
-        pomdp: the model (for ``b0`` and the number of states).
-        state_actions: ``(S,)`` int, the MDP policy's action in each state.
+        pomdp: the model (for ``b0`` and the observation → state naming).
+        q: ``(A, S)`` Q-values of the underlying MDP
+            (``planning.solver.baselines.mdp_baseline(model).q``).
     """
 
     name = "mdp"
 
-    def __init__(self, pomdp: POMDP, state_actions: NDArray[np.int64]) -> None:
-        if state_actions.shape != (pomdp.n_states,):
+    def __init__(self, pomdp: POMDP, q: FloatArray) -> None:
+        if q.shape != (pomdp.n_actions, pomdp.n_states):
             raise ValueError(
-                f"state_actions has shape {state_actions.shape}, expected ({pomdp.n_states},)"
+                f"q has shape {q.shape}, expected ({pomdp.n_actions}, {pomdp.n_states})"
             )
-        if pomdp.n_observations != pomdp.n_states:
-            raise ValueError("the MDP baseline needs one observation per state")
         self.pomdp = pomdp
-        self.state_actions = np.array(state_actions, dtype=np.int64)
+        self.state_actions: NDArray[np.int64] = np.asarray(q.argmax(axis=0), dtype=np.int64)
+        self.named = observed_states(pomdp)  # (A, O): the state each observation names
 
     def initial_belief(self) -> FloatArray:
         """The model's ``b0`` (replaced by the first perception)."""
         return np.array(self.pomdp.initial_belief, dtype=np.float64)
 
     def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
-        """One-hot on the observed state."""
+        """One-hot on the state the observation names (``planning.simulate.observed_states``)."""
+        state = int(self.named[0 if action is None else action, observation])
         out = np.zeros(self.pomdp.n_states, dtype=np.float64)
-        out[observation] = 1.0
+        out[state] = 1.0
         return BeliefStep(out)
 
     def action(self, belief: FloatArray) -> int:
