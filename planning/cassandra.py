@@ -4,9 +4,10 @@ Import (:func:`parse_pomdp`, :func:`read_pomdp`) accepts the whole format:
 
 - preamble, in any order: ``discount: %f``, ``values: reward|cost`` (``cost``
   negates every reward; default ``reward``), ``states:``, ``actions:``,
-  ``observations:`` each as a count or as a list of names (names start with a
-  letter, then letters, digits, ``_`` or ``-``); later entries may refer to an
-  element by name or by its 0-based index;
+  ``observations:`` each as a count or as a list of names (the format's names
+  are a letter, then letters, digits, ``_`` or ``-``; this reader also takes
+  other characters after the first letter, except ``:``, ``*`` and ``#``);
+  later entries may refer to an element by name or by its 0-based index;
 - an optional start belief: ``start:`` followed by a vector of S
   probabilities, ``uniform``, or one state (name or index);
   ``start include: s ...`` (uniform over the listed states) or
@@ -68,7 +69,7 @@ _IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*\Z")
 _TOKEN = re.compile(
     r"(?P<colon>:)|(?P<star>\*)"
     r"|(?P<number>[+-]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?)"
-    r"|(?P<name>[A-Za-z][A-Za-z0-9_\-]*)|(?P<other>\S+)"
+    r"|(?P<name>[A-Za-z][^\s:*]*)|(?P<other>[^\s:*]+)"
 )
 _NAMES_COMMENT = re.compile(r"\s*#\s*clothsep-names\s+(states|actions|observations)\s+(.*)$")
 

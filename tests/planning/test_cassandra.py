@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from planning.cassandra import format_pomdp, parse_pomdp, read_pomdp, write_pomdp
 from planning.errors import PlanningInputError
@@ -220,3 +222,69 @@ def test_shared_benchmarks_round_trip() -> None:
 def test_missing_file_is_an_input_error(tmp_path: Path) -> None:
     with pytest.raises(PlanningInputError, match=r"nope\.pomdp"):
         read_pomdp(tmp_path / "nope.pomdp")
+
+
+def test_layout_freedom_crlf_tabs_exponents_and_comments_inside_matrices() -> None:
+    text = (
+        "# header\r\ndiscount:\t9.5e-1\r\nvalues: reward\r\n"
+        "states: s.one s.two\r\nactions: a\r\nobservations: x y\r\n"
+        "start exclude: s.two # all on s.one\r\n"
+        "T: a\r\n  1.0 0.0   # row s.one\r\n  0.5e0\t5E-1 # row s.two\r\n"
+        "O: a : * : * 0.0\r\nO: a : * : y 1.\r\n"
+        "R: a : s.two : * : * +4\r\n"
+    )
+    model = parse_pomdp(text)
+    assert model.discount == 0.95
+    assert model.states == ("s.one", "s.two")
+    np.testing.assert_array_equal(model.initial_belief, [1.0, 0.0])
+    np.testing.assert_array_equal(model.transition[0], [[1.0, 0.0], [0.5, 0.5]])
+    np.testing.assert_array_equal(model.observation[0], [[0.0, 1.0], [0.0, 1.0]])
+    np.testing.assert_array_equal(model.reward, [[0.0, 4.0]])
+    np.testing.assert_array_equal(model.terminal, [True, False])
+
+
+def test_later_entries_overwrite_earlier_ones() -> None:
+    text = (
+        "discount: 0.9\nstates: 3\nactions: 2\nobservations: 1\n"
+        "T: * uniform\nT: 1 : 2 identity_is_not_a_row\n"
+    )
+    with pytest.raises(PlanningInputError, match="line 6"):
+        parse_pomdp(text)
+    text = (
+        "discount: 0.9\nstates: 3\nactions: 2\nobservations: 1\n"
+        "T: * uniform\nT: 1 : 2\n0.0 0.0 1.0\nO: * uniform\n"
+        "R: * : * : * : * 1.0\nR: 1 : * : 2 : * 7.0\nR: 1 : 0 : * : * -2.0\n"
+    )
+    model = parse_pomdp(text)
+    np.testing.assert_array_equal(model.transition[0], np.full((3, 3), 1 / 3))
+    np.testing.assert_array_equal(model.transition[1, 2], [0.0, 0.0, 1.0])
+    # R(1, s, 2, .) = 7, else 1, except R(1, 0, ., .) = -2 set last
+    assert model.reward[1, 0] == -2.0
+    assert model.reward[1, 1] == pytest.approx(1 / 3 * 7 + 2 / 3 * 1)
+    assert model.reward[1, 2] == 7.0
+    assert list(model.reward[0]) == [1.0, 1.0, 1.0]
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    names=st.lists(st.text(min_size=0, max_size=6), min_size=2, max_size=5, unique=True),
+    scale=st.sampled_from([1e-300, 1e-9, 1.0, 3.3e5, 1e300]),
+)
+def test_round_trip_property(seed: int, names: list[str], scale: float) -> None:
+    rng = np.random.default_rng(seed)
+    n = len(names)
+    t = rng.dirichlet(np.full(n, 0.3), size=(2, n))
+    o = rng.dirichlet(np.full(3, 0.3), size=(2, n))
+    model = POMDP(
+        states=tuple(names),
+        actions=(names[0], "b"),
+        observations=("o1", "o2", names[-1]),
+        transition=t,
+        observation=o,
+        reward=rng.normal(size=(2, n)) * scale,
+        discount=float(rng.uniform(0.01, 0.99)),
+        initial_belief=rng.dirichlet(np.ones(n)),
+    )
+    again = parse_pomdp(format_pomdp(model))
+    _assert_same(model, again)
