@@ -50,8 +50,8 @@ import os
 import re
 import tempfile
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -74,8 +74,7 @@ _TOKEN = re.compile(
 _NAMES_COMMENT = re.compile(r"\s*#\s*clothsep-names\s+(states|actions|observations)\s+(.*)$")
 
 
-@dataclass(frozen=True)
-class _Token:
+class _Token(NamedTuple):
     kind: str  # "colon" | "star" | "number" | "name" | "other"
     text: str
     line: int
@@ -94,10 +93,9 @@ def _tokenize(text: str) -> tuple[list[_Token], dict[str, list[str]]]:
             if isinstance(value, list) and all(isinstance(v, str) for v in value):
                 names[hint.group(1)] = value
         line = raw.split("#", 1)[0]
-        for match in _TOKEN.finditer(line):
-            kind = match.lastgroup
-            assert kind is not None
-            tokens.append(_Token(kind, match.group(), lineno))
+        tokens.extend(
+            _Token(m.lastgroup or "other", m.group(), lineno) for m in _TOKEN.finditer(line)
+        )
     return tokens, names
 
 

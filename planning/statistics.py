@@ -186,6 +186,8 @@ class _Reader:
         return PlanningInputError(f"{self.source}: {field}: {message}")
 
     def mapping(self, value: Any, field: str, allowed: tuple[str, ...]) -> dict[str, Any]:
+        if value is None:
+            raise self.fail(field, "expected a mapping, missing")
         if not isinstance(value, dict):
             raise self.fail(field, f"expected a mapping, found {type(value).__name__}")
         for key in value:
