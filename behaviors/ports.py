@@ -146,6 +146,10 @@ class TwinPort(Protocol):
         """Read the truth (scoring only)."""
         ...
 
+    def close(self) -> None:
+        """Release the simulator (physics clients)."""
+        ...
+
 
 @dataclass(frozen=True)
 class Percept:

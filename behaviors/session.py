@@ -22,7 +22,7 @@ from behaviors.episode_log import (
     step_line,
     summary_line,
 )
-from behaviors.ports import PerceptionPort, PlannerPort, TwinPort
+from behaviors.ports import PerceptionPort, PhysicsFault, PlannerPort, TwinPort
 from behaviors.scenario import Scenario
 from behaviors.task import TaskModel
 from behaviors.tree import TreeConfig, build_tree
@@ -84,6 +84,23 @@ def header(scenario: Scenario) -> dict[str, Any]:
     }
 
 
+def aborted_before_start(scenario: Scenario, reason: str) -> Summary:
+    """The summary of an episode whose scene could not be built."""
+    return Summary(
+        outcome="aborted",
+        reason=reason,
+        actions=0,
+        distinct_actions=0,
+        first_removal_action=None,
+        garments_removed=0,
+        garments_total=len(scenario.garments),
+        total_reward=0.0,
+        planning_steps=0,
+        sim_steps=0,
+        sim_time_s=0.0,
+    )
+
+
 def run_scenario(
     scenario: Scenario,
     build: Builder,
@@ -96,7 +113,13 @@ def run_scenario(
     writer = EpisodeLogWriter(log) if log is not None else None
     if writer is not None:
         writer.write(header(scenario))
-    parts = build(scenario, seed_streams(scenario.seed))
+    try:
+        parts = build(scenario, seed_streams(scenario.seed))
+    except PhysicsFault as fault:
+        summary = aborted_before_start(scenario, f"physics fault while building the scene: {fault}")
+        if writer is not None:
+            writer.write(summary_line(summary))
+        return summary
 
     def each_step(record: StepRecord) -> None:
         if writer is not None:
@@ -104,15 +127,18 @@ def run_scenario(
         if on_step is not None:
             on_step(record)
 
-    summary = run_episode(
-        build_tree(tree_config(scenario)),
-        twin=parts.twin,
-        perception=parts.perception,
-        planner=parts.planner,
-        model=parts.model,
-        on_step=each_step,
-        on_tick=on_tick,
-    )
+    try:
+        summary = run_episode(
+            build_tree(tree_config(scenario)),
+            twin=parts.twin,
+            perception=parts.perception,
+            planner=parts.planner,
+            model=parts.model,
+            on_step=each_step,
+            on_tick=on_tick,
+        )
+    finally:
+        parts.twin.close()
     if writer is not None:
         writer.write(summary_line(summary))
     return summary

@@ -97,6 +97,7 @@ class FakeTwin:
     cancelled: int = 0
     calls: list[tuple[str, str]] = field(default_factory=list)
     rng: np.random.Generator | None = None
+    closed: bool = False
 
     time_step_s: float = 0.01
 
@@ -149,6 +150,9 @@ class FakeTwin:
 
     def ground_truth(self) -> GroundTruth:
         return GroundTruth(self.left, self.right, self.basket, elsewhere=self.held)
+
+    def close(self) -> None:
+        self.closed = True
 
 
 @dataclass
