@@ -587,14 +587,24 @@ def format_pomdp(model: POMDP) -> str:
 
 
 def write_pomdp(model: POMDP, path: str | os.PathLike[str]) -> None:
-    """Write ``format_pomdp(model)`` to ``path`` atomically (temp file + rename)."""
+    """Write ``format_pomdp(model)`` to ``path`` atomically (temp file + rename).
+
+    Raises:
+        PlanningInputError: if ``path`` cannot be written (nothing is left behind).
+    """
     text = format_pomdp(model)
     target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    except OSError as error:
+        raise PlanningInputError(f"{path}: expected a writable location ({error})") from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             handle.write(text)
         os.replace(tmp, target)
+    except OSError as error:
+        Path(tmp).unlink(missing_ok=True)
+        raise PlanningInputError(f"{path}: expected a writable location ({error})") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

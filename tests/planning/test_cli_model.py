@@ -62,3 +62,21 @@ def test_bad_file_is_one_line_exit_2(
     lines = err.strip().splitlines()
     assert len(lines) == 2 and all(line.startswith("clothsep: error: ") for line in lines)
     assert fragment in lines[0] and "Traceback" not in err
+
+
+def test_export_to_unwritable_place_is_one_line_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "no-such-dir" / "paper.pomdp"
+    assert main(["model", "export", str(PAPER), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("clothsep: error: ") and "no-such-dir" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_bench_reports_its_figures(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "planning", "--repeats", "1", "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert figures["build_paper_model_ms_median"] > 0
+    assert figures["belief_update_us_median"] > 0
+    assert "import_hallway_ms_median" in figures
