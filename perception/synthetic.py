@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
@@ -172,6 +173,36 @@ def _shade(field: HeightField) -> NDArray[np.float64]:
     return out
 
 
+def _fill_walls(
+    depth: NDArray[np.float32], color: NDArray[np.uint8], passes: int = 3
+) -> tuple[NDArray[np.float32], NDArray[np.uint8]]:
+    """Fill the pixels no sample reached: the vertical sides of steps (which a
+    height field has no samples on) get the depth and colour of their nearest
+    neighbour, as a real renderer would draw the wall."""
+    d = depth.copy()
+    c = color.copy()
+    h, w = d.shape
+    for _ in range(passes):
+        hole = d == 0
+        near = cv2.dilate((~hole).astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+        rows, cols = np.nonzero(hole & near)
+        if rows.size == 0:
+            break
+        best = np.full(rows.size, np.inf, np.float32)
+        best_at = np.zeros((rows.size, 2), np.intp)
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                r = np.clip(rows + dy, 0, h - 1)
+                q = np.clip(cols + dx, 0, w - 1)
+                nd = d[r, q]
+                better = (nd > 0) & (nd < best)
+                best[better] = nd[better]
+                best_at[better] = np.stack([r[better], q[better]], axis=1)
+        d[rows, cols] = best
+        c[rows, cols] = c[best_at[:, 0], best_at[:, 1]]
+    return d, c
+
+
 def render(
     field: HeightField,
     intrinsics: Intrinsics,
@@ -232,8 +263,7 @@ def render(
     rgb = field.colors.reshape(-1, 3)[chosen].astype(np.float64) * shade[:, None]
     color = np.zeros((h * w, 3), dtype=np.uint8)
     color[pix_sorted[first]] = np.clip(np.rint(rgb), 0, 255).astype(np.uint8)
-    depth_img = depth.reshape(h, w)
-    color_img = color.reshape(h, w, 3)
+    depth_img, color_img = _fill_walls(depth.reshape(h, w), color.reshape(h, w, 3))
     if depth_noise_m > 0 or spike_fraction > 0 or color_noise > 0:
         if rng is None:
             raise ValueError("render: noise asked for without a Generator")

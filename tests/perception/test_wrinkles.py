@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import cache
 
 import numpy as np
 import pytest
 
 from perception.errors import PerceptionInputError
+from perception.frame import Frame
 from perception.normals import NormalImage
 from perception.params import PerceptionParams, WrinkleParams
 from perception.perceive import perceive
@@ -27,13 +29,20 @@ def _sheet(fold: bool) -> HeightField:
     return add_layer(field, sheet, PALETTE[3])
 
 
+@cache
+def _sheet_frame(fold: bool, seed: int | None) -> Frame:
+    """The sheet rendered clean (seed None) or with the stated noise; cached (read only!)."""
+    rng = None if seed is None else np.random.default_rng(seed)
+    return shoot(_sheet(fold), rng, noisy=seed is not None)
+
+
 def _distance_to_fold(x: float, y: float) -> float:
     return abs(-np.sin(FOLD_ANGLE) * (x - FOLD_POINT[0]) + np.cos(FOLD_ANGLE) * (y - FOLD_POINT[1]))
 
 
 @pytest.mark.parametrize("noisy", [False, True])
 def test_a_flat_sheet_has_near_zero_wrinkledness(noisy: bool) -> None:
-    result = perceive(shoot(_sheet(fold=False), np.random.default_rng(5), noisy=noisy))
+    result = perceive(_sheet_frame(False, 5 if noisy else None))
     w = result.right.wrinkled
     assert w is not None
     assert w.score < 0.02
@@ -43,7 +52,7 @@ def test_a_flat_sheet_has_near_zero_wrinkledness(noisy: bool) -> None:
 
 @pytest.mark.parametrize("noisy", [False, True])
 def test_a_fold_has_the_maximum_on_its_crest(noisy: bool) -> None:
-    result = perceive(shoot(_sheet(fold=True), np.random.default_rng(6), noisy=noisy))
+    result = perceive(_sheet_frame(True, 6 if noisy else None))
     w = result.right.wrinkled
     assert w is not None
     assert w.score > 0.3
@@ -55,7 +64,7 @@ def test_a_fold_has_the_maximum_on_its_crest(noisy: bool) -> None:
 
 
 def test_the_map_is_read_only_and_zero_off_the_garments() -> None:
-    result = perceive(shoot(_sheet(fold=True)))
+    result = perceive(_sheet_frame(True, None))
     m = result.wrinkles.score
     assert not m.flags.writeable
     assert np.all(m[~result.garments] == 0)
@@ -107,7 +116,7 @@ def test_only_garment_pixels_count_in_a_window() -> None:
 def test_bins_and_window_are_parameters() -> None:
     p = WrinkleParams(inclination_edges_deg=(0.0, 15.0, 90.0), azimuth_bins=4, window_px=11)
     assert p.n_bins == 5
-    result = perceive(shoot(_sheet(fold=True)), PerceptionParams(wrinkle=p))
+    result = perceive(_sheet_frame(True, None), PerceptionParams(wrinkle=p))
     w = result.right.wrinkled
     assert w is not None
     assert _distance_to_fold(w.position[0], w.position[1]) < 0.01

@@ -1,0 +1,87 @@
+"""Garments seen per area: k coloured patches → k, capped; documented failures behave as stated."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from perception.garments import cap_count, count_label
+from perception.perceive import perceive
+from perception.synthetic import PALETTE, add_layer, rectangle
+from tests.perception.scenes import patches, shoot, table
+
+
+@pytest.mark.parametrize("k", range(6))
+def test_k_patches_in_one_area_and_5_minus_k_in_the_other(k: int) -> None:
+    field = patches(patches(table(), "left", k), "right", 5 - k, first_colour=k)
+    result = perceive(shoot(field, np.random.default_rng(k), noisy=True))
+    assert (result.left.raw_count, result.right.raw_count) == (k, 5 - k)
+    assert result.observation == (cap_count(k, 3), cap_count(5 - k, 3))
+
+
+def test_noise_free_and_noisy_frames_give_the_same_counts() -> None:
+    field = patches(patches(table(), "left", 2), "right", 4, first_colour=2)
+    clean = perceive(shoot(field)).observation
+    for seed in range(3):
+        assert perceive(shoot(field, np.random.default_rng(seed), noisy=True)).observation == clean
+    assert clean == (2, 4)
+
+
+def test_garments_of_different_grey_levels_are_one_achromatic_class() -> None:
+    field = table()
+    for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
+        shape = rectangle(field, (0.2 + 0.2 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
+        field = add_layer(field, shape, rgb)
+    separate = perceive(shoot(field))
+    assert separate.right.raw_count == 2
+    # Touching: one blob of one (achromatic) class.
+    field = table()
+    for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
+        shape = rectangle(field, (0.25 + 0.13 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
+        field = add_layer(field, shape, rgb)
+    assert perceive(shoot(field)).right.raw_count == 1
+
+
+def test_touching_garments_of_different_hues_are_told_apart() -> None:
+    field = table()
+    for n in range(3):
+        shape = rectangle(
+            field, (0.15 + 0.12 * n, 0.05 * n), (0.16, 0.14), 0.2 * n, 0.01 + 0.005 * n
+        )
+        field = add_layer(field, shape, PALETTE[n])
+    assert perceive(shoot(field)).right.raw_count == 3
+
+
+def test_documented_failure_same_colour_garments_touching_count_as_one() -> None:
+    field = table()
+    for n in range(2):
+        shape = rectangle(field, (0.25 + 0.12 * n, 0.0), (0.14, 0.12), 0.0, 0.01 + 0.005 * n)
+        field = add_layer(field, shape, PALETTE[1])
+    assert perceive(shoot(field)).right.raw_count == 1
+
+
+def test_documented_failure_a_hidden_garment_is_not_seen() -> None:
+    field = table()
+    small = rectangle(field, (0.3, 0.0), (0.10, 0.08), 0.0, 0.005)
+    field = add_layer(field, small, PALETTE[0])
+    big = rectangle(field, (0.3, 0.0), (0.18, 0.16), 0.0, 0.01)
+    field = add_layer(field, big, PALETTE[2])
+    assert perceive(shoot(field)).right.raw_count == 1
+
+
+def test_documented_failure_a_garment_across_the_border_counts_in_both_areas() -> None:
+    field = table()
+    across = rectangle(field, (0.0, 0.0), (0.30, 0.12), 0.0, 0.01)
+    field = add_layer(field, across, PALETTE[4])
+    assert perceive(shoot(field)).observation == (1, 1)
+
+
+def test_a_garment_off_the_areas_is_not_counted() -> None:
+    field = table()
+    field = add_layer(field, rectangle(field, (0.0, 0.2), (0.06, 0.12), 0.0, 0.01), PALETTE[0])
+    assert perceive(shoot(field)).observation == (0, 0)
+
+
+def test_caps_and_labels() -> None:
+    assert [cap_count(n, 3) for n in range(7)] == [0, 1, 2, 3, 4, 4, 4]
+    assert [count_label(cap_count(n, 3), 3) for n in (0, 3, 4, 9)] == ["0", "3", ">3", ">3"]
