@@ -57,7 +57,10 @@ class FakeMotion:
         self.cancelled = False
 
     def step(self) -> MotionStatus:
-        self.twin.tick_physics()
+        if self.remaining <= 0:  # refused before moving: no physics step
+            return self.result
+        for _ in range(self.twin.steps_per_call):
+            self.twin.tick_physics()
         self.remaining -= 1
         if self.remaining > 0:
             return MotionStatus("running")
@@ -76,12 +79,14 @@ class FakeTwin:
 
     Attributes:
         left, right, basket, held: garment counts (the ground truth).
-        grasps: results of successive grasps (``int`` caught, ``str`` failure reason);
+        grasps: results of successive grasps (``int`` caught, ``str`` failure reason;
+            a reason starting "unreachable" fails at once, without a physics step);
             when exhausted, a grasp catches one garment.
         motion_steps: physics steps every motion takes.
         fault_at_step: raise a :class:`PhysicsFault` on this physics step (1-based).
         steps: physics steps taken.
         calls: ``(kind, place)`` of every motion started.
+        steps_per_call: physics steps per ``Motion.step`` call (2 breaks lockstep).
         rng: when the script is exhausted, grasps catch 0, 1 or 2 garments
             (p = 0.2, 0.6, 0.2) drawn from it (else always 1).
     """
@@ -98,6 +103,7 @@ class FakeTwin:
     calls: list[tuple[str, str]] = field(default_factory=list)
     rng: np.random.Generator | None = None
     closed: bool = False
+    steps_per_call: int = 1
 
     time_step_s: float = 0.01
 
@@ -126,7 +132,8 @@ class FakeTwin:
             else:
                 script = 1
             if isinstance(script, str):
-                return FakeMotion(self, self.motion_steps, MotionStatus("failure", script))
+                steps = 0 if script.startswith("unreachable") else self.motion_steps
+                return FakeMotion(self, steps, MotionStatus("failure", script))
             caught = min(script, self._count(request.place))
             place = request.place
             return FakeMotion(

@@ -9,7 +9,9 @@ remove (grasp, lift, leave, settle) takes 8 ticks.
 from __future__ import annotations
 
 import py_trees
+import pytest
 
+from behaviors.clock import LockstepError
 from behaviors.episode import StepRecord, Summary, run_episode
 from behaviors.tree import TreeConfig, build_tree
 from tests.behaviors.fakes import (
@@ -166,3 +168,18 @@ def test_tree_is_built_without_ports() -> None:
     assert "Dispatch" in names and "Perceive" in names and "Score removal" in names
     dispatch = next(n for n in root.iterate() if n.name == "Dispatch")
     assert isinstance(dispatch, py_trees.composites.Selector) and not dispatch.memory
+
+
+def test_motion_refused_without_a_step_idles_the_physics_once() -> None:
+    twin = FakeTwin(right=1, grasps=["unreachable: out of reach"])
+    planner = ScriptedPlanner([REMOVE_RIGHT, REMOVE_RIGHT])
+    summary, records, traces = _run(twin, planner, TreeConfig())
+    assert traces["Remove grasp"] == "F" + "RSSSSSSS" + "-"
+    assert twin.steps == summary.sim_steps == 1 + 8  # tick 1 stepped idle, not twice, not never
+    assert records[0].reward == -1.0
+
+
+def test_two_physics_steps_in_one_tick_break_lockstep() -> None:
+    twin = FakeTwin(right=1, steps_per_call=2)
+    with pytest.raises(LockstepError, match="2 physics steps in one tick"):
+        _run(twin, ScriptedPlanner([REMOVE_RIGHT]), TreeConfig())
