@@ -26,10 +26,7 @@ from planning.clothes import load_clothes_model
 _ROOT = Path(__file__).resolve().parents[1]
 PAPER_MODEL = _ROOT / "models" / "paper.yaml"
 #: Where Hallway's .pomdp is looked for, in order.
-HALLWAY_CANDIDATES = (
-    _ROOT / "models" / "benchmarks" / "Hallway.pomdp",
-    _ROOT.parent / "shared" / "pomdp" / "Hallway.pomdp",
-)
+HALLWAY_CANDIDATES = (_ROOT / "models" / "benchmarks" / "Hallway.pomdp",)
 _BATCH = 2000
 
 

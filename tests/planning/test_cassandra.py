@@ -209,11 +209,10 @@ def test_round_trip_of_awkward_numbers_and_names(tmp_path: Path) -> None:
     assert list(tmp_path.iterdir()) == [path]  # no temp file left behind
 
 
-def test_shared_benchmarks_round_trip() -> None:
-    shared = Path(__file__).resolve().parents[3] / "shared" / "pomdp"
-    files = sorted(shared.glob("*.pomdp"))
-    if not files:
-        pytest.skip("../shared/pomdp is not present")
+def test_benchmark_files_round_trip() -> None:
+    bundled = Path(__file__).resolve().parents[2] / "models" / "benchmarks"
+    files = sorted(bundled.glob("*.pomdp"))
+    assert [f.name for f in files] == ["Hallway.pomdp", "Tiger.pomdp"]
     for path in files:
         model = read_pomdp(path)
         _assert_same(model, parse_pomdp(format_pomdp(model)))
