@@ -1,0 +1,95 @@
+"""The twin's physics, kept few and small: grasps, untouched cloth, faults, determinism."""
+
+from __future__ import annotations
+
+import multiprocessing
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from twin import layout
+from twin.config import make_config
+from twin.errors import HandStuckFault, ThroughTableFault
+from twin.motions import GraspDepth, Status, Target
+from twin.scene import Twin
+
+pytestmark = pytest.mark.physics
+
+
+def _top_point(twin: Twin) -> np.ndarray:
+    nodes = np.concatenate(twin.node_positions())
+    return nodes[int(np.argmax(nodes[:, 2]))]
+
+
+def _carried(seed: int, depth: GraspDepth) -> int:
+    with Twin(make_config(3, seed)) as twin:
+        twin.make_pile()
+        assert twin.run(twin.grasp(_top_point(twin), depth, "tripod-wide"))
+        assert twin.run(twin.lift())
+        return len(twin.ground_truth().carried)
+
+
+def test_deep_grasp_carries_more_than_shallow_on_average() -> None:
+    seeds = (1, 2, 3)
+    deep = [_carried(s, GraspDepth.DEEP) for s in seeds]
+    shallow = [_carried(s, GraspDepth.SHALLOW) for s in seeds]
+    assert np.mean(deep) > np.mean(shallow), (deep, shallow)
+
+
+def test_untouched_garment_stays_where_it_was() -> None:
+    with Twin(make_config(1, 4)) as twin:
+        twin.make_pile()
+        before = twin.node_positions()[0]
+        empty = layout.area_centre(layout.LEFT_AREA)
+        assert twin.run(twin.grasp(empty, GraspDepth.DEEP, "tripod-wide"))
+        assert twin.run(twin.lift())
+        assert twin.ground_truth().carried == ()
+        after = twin.node_positions()[0]
+        # resting cloth jitters by a few millimetres in the deformable world
+        assert np.linalg.norm(after - before, axis=1).max() < 0.01
+        assert np.linalg.norm(after.mean(axis=0) - before.mean(axis=0)) < 0.003
+
+
+def test_unreachable_target_fails_with_a_reason_without_moving() -> None:
+    with Twin(make_config(1, 5)) as twin:
+        motion = twin.grasp([2.0, 0.0, 0.0], GraspDepth.DEEP, "pinch")
+        status = motion.step()
+        assert status.state is Status.FAILURE and "unreachable" in status.reason
+        assert twin.steps == 0
+
+
+def test_watchdog_names_the_fault_step_and_body() -> None:
+    with Twin(make_config(1, 6)) as twin:
+        twin.make_pile()
+        body = twin.garments[0].body
+        pb.resetBasePositionAndOrientation(
+            body, [0.5, -0.2, -0.15], [0, 0, 0, 1], physicsClientId=twin.client
+        )
+        with pytest.raises(ThroughTableFault) as fault:
+            twin.step()
+        assert fault.value.body == body and fault.value.step == twin.steps
+    with Twin(make_config(1, 6)) as twin:  # no garments dropped: only the hand can fault
+        motion = twin.grasp(layout.area_centre(layout.LEFT_AREA), GraspDepth.DEEP, "pinch")
+        motion.budget = 5
+        with pytest.raises(HandStuckFault, match="grasp"):
+            twin.run(motion)
+
+
+def _after_grasp_lift_leave(seed: int) -> list[np.ndarray]:
+    with Twin(make_config(3, seed)) as twin:
+        twin.make_pile()
+        point = _top_point(twin)
+        assert twin.run(twin.grasp(point, GraspDepth.DEEP, "tripod-narrow"))
+        assert twin.run(twin.lift())
+        assert twin.run(twin.leave(Target.LEFT))
+        return twin.node_positions()
+
+
+def test_same_config_and_seed_give_the_same_nodes_bit_for_bit() -> None:
+    # Each run in a fresh process: PyBullet keeps process-wide soft-body state, so a
+    # second world built in the same process differs (README "The twin").
+    with multiprocessing.get_context("spawn").Pool(2, maxtasksperchild=1) as pool:
+        a, b = pool.map(_after_grasp_lift_leave, [7, 7])
+    for x, y in zip(a, b, strict=True):
+        assert x.tobytes() == y.tobytes()

@@ -1,0 +1,111 @@
+"""Soft-body garments: loading, reading node positions, gripping and letting go.
+
+Each garment is one PyBullet soft body made from a generated grid mesh
+(twin/cloth_mesh.py).  Physics caveats, measured on this machine:
+
+- ``collisionMargin`` 0.006 m: with 0.004 m, cloth passes through cloth in
+  the deformable world (no pile forms); with 0.01 m, layers push each other
+  through the table.
+- ``springElasticStiffness`` is honoured only by the deformable world; the
+  classic world ignores stiffness, damping and friction arguments.
+- A soft-body anchor (``createSoftBodyAnchor``) to a multibody link holds a
+  node at its current offset from the link; in the deformable world
+  ``removeConstraint`` releases it.  (The classic world attaches anchors
+  only to maximal-coordinate bodies and never releases them.)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as pb
+from numpy.typing import NDArray
+
+from twin.cloth_mesh import grid_obj_file
+from twin.config import GarmentSpec
+
+COLLISION_MARGIN_M = 0.006
+FRICTION = 0.6
+SPRING_DAMPING = 0.1
+BENDING_STIFFNESS = 0.5
+
+
+@dataclass
+class Garment:
+    """A garment in the scene.
+
+    Attributes:
+        index: position in the config's garment list.
+        body: PyBullet body id of the soft body.
+        spec: its size, mass, colour.
+        anchors: constraint ids currently holding its nodes to the arm.
+    """
+
+    index: int
+    body: int
+    spec: GarmentSpec
+    client: int
+    anchors: list[int] = field(default_factory=list)
+
+    def nodes(self) -> NDArray[np.float64]:
+        """(N, 3) node positions, world metres."""
+        _, positions = pb.getMeshData(
+            self.body, -1, flags=pb.MESH_DATA_SIMULATION_MESH, physicsClientId=self.client
+        )
+        return np.asarray(positions, dtype=np.float64)
+
+    def anchor(self, node_ids: NDArray[np.int64], arm_body: int, link: int) -> None:
+        """Hold the given nodes to ``link`` of ``arm_body`` at their current offsets."""
+        for node in node_ids:
+            self.anchors.append(
+                pb.createSoftBodyAnchor(
+                    self.body, int(node), arm_body, link, physicsClientId=self.client
+                )
+            )
+
+    def release(self) -> None:
+        """Let go of every anchored node."""
+        for constraint in self.anchors:
+            pb.removeConstraint(constraint, physicsClientId=self.client)
+        self.anchors.clear()
+
+
+def load_garment(
+    client: int,
+    index: int,
+    spec: GarmentSpec,
+    nodes_per_side: int,
+    stiffness: float,
+    position: NDArray[np.float64],
+    orientation: tuple[float, float, float, float],
+) -> Garment:
+    """Create the soft body for ``spec`` at a pose; colour it."""
+    mesh = grid_obj_file(nodes_per_side, spec.width_m, spec.length_m)
+    body = pb.loadSoftBody(
+        str(mesh),
+        basePosition=[float(v) for v in position],
+        baseOrientation=list(orientation),
+        scale=1.0,
+        mass=spec.mass_kg,
+        useNeoHookean=0,
+        useBendingSprings=1,
+        useMassSpring=1,
+        springElasticStiffness=stiffness,
+        springDampingStiffness=SPRING_DAMPING,
+        springBendingStiffness=BENDING_STIFFNESS,
+        springDampingAllDirections=1,
+        useSelfCollision=1,
+        frictionCoeff=FRICTION,
+        useFaceContact=1,
+        collisionMargin=COLLISION_MARGIN_M,
+        physicsClientId=client,
+    )
+    pb.changeVisualShape(
+        body,
+        -1,
+        rgbaColor=list(spec.color),
+        flags=pb.VISUAL_SHAPE_DOUBLE_SIDED,
+        physicsClientId=client,
+    )
+    return Garment(index=index, body=body, spec=spec, client=client)

@@ -1,0 +1,295 @@
+"""Step-budgeted, resumable motions: grasp, lift, leave, the remove grasp, settle.
+
+A motion is an object whose :meth:`Motion.step` advances the world by one
+physics step (through ``Twin.step``) and returns a :class:`MotionStatus`:
+RUNNING, then SUCCESS or FAILURE with a reason.  Nothing blocks, so a
+behaviour tree can tick a motion once per tick; calling ``step()`` on a
+finished motion returns its final status without stepping.
+
+- FAILURE (with a reason) — the target cannot be reached (checked with the
+  arm's IK before the arm moves); the world is unchanged.
+- :class:`twin.errors.HandStuckFault` — a motion ran past its step budget.
+- Any other :class:`twin.errors.TwinFault` comes from the watchdog.
+
+Motions move the hand pointing down along straight Cartesian lines at
+``TRANSIT_SPEED_M_S`` (``APPROACH_SPEED_M_S`` into and out of the pile), by
+IK and joint motors, one waypoint per step.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Generator
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as pb
+from numpy.typing import NDArray
+
+from twin import layout, pile
+from twin.arm import DOWN, REACH_TOLERANCE_M
+from twin.errors import TwinInputError
+from twin.hand import CLOSED_FLEX_RAD, CONFIGURATIONS, REMOVE_CONFIGURATION, HandConfiguration
+from twin.watchdog import check_budget
+
+if TYPE_CHECKING:
+    from twin.scene import Twin
+
+TRANSIT_SPEED_M_S = 0.9
+APPROACH_SPEED_M_S = 0.4
+#: The flange counts as arrived within this distance of its goal, metres.
+ARRIVED_M = 0.006
+#: Fingertips this high above the table top for a deep grasp, metres.
+DEEP_CLEARANCE_M = 0.008
+#: Fingertips this far below the grasp point for a shallow grasp, metres.
+SHALLOW_BELOW_M = 0.006
+#: Fingertips this high above the grasp point before descending, metres.
+APPROACH_ABOVE_M = 0.12
+
+GRASP_BUDGET = 1500
+LIFT_BUDGET = 600
+LEAVE_BUDGET = 2400
+
+
+class Status(enum.Enum):
+    """Where a motion stands."""
+
+    RUNNING = "running"
+    SUCCESS = "success"
+    FAILURE = "failure"
+
+
+@dataclass(frozen=True)
+class MotionStatus:
+    """A motion's state after a step.
+
+    Attributes:
+        state: running, success or failure.
+        reason: why it failed (or a short note on success); "" while running.
+        steps: physics steps the motion has taken.
+    """
+
+    state: Status
+    reason: str
+    steps: int
+
+    @property
+    def done(self) -> bool:
+        """Has the motion ended (success or failure)?"""
+        return self.state is not Status.RUNNING
+
+    @property
+    def succeeded(self) -> bool:
+        """Did it end in success?"""
+        return self.state is Status.SUCCESS
+
+
+class GraspDepth(enum.Enum):
+    """The grasp's height modifier (paper Fig. 2d)."""
+
+    DEEP = "deep"  # fingertips just above the table
+    SHALLOW = "shallow"  # fingertips just below the surface at the grasp point
+
+
+class Target(enum.Enum):
+    """Where ``leave`` puts what the hand holds."""
+
+    LEFT = "left"
+    RIGHT = "right"
+    BASKET = "basket"
+
+
+# A motion body yields after every physics step and returns (succeeded, reason).
+Body = Generator[None, None, tuple[bool, str]]
+
+
+class Motion:
+    """A resumable motion: call :meth:`step` until ``status.done``."""
+
+    def __init__(self, name: str, twin: Twin, body: Body, budget: int) -> None:
+        self.name = name
+        self._twin = twin
+        self._body = body
+        self.budget = budget
+        self.status = MotionStatus(Status.RUNNING, "", 0)
+
+    def step(self) -> MotionStatus:
+        """Advance one physics step (unless finished) and return the status."""
+        if self.status.done:
+            return self.status
+        steps = self.status.steps
+        try:
+            next(self._body)
+            steps += 1
+            assert self._twin.arm is not None
+            check_budget(self._twin.steps, self._twin.arm.body, self.name, steps, self.budget)
+            self.status = MotionStatus(Status.RUNNING, "", steps)
+        except StopIteration as stop:
+            ok, reason = stop.value
+            self.status = MotionStatus(Status.SUCCESS if ok else Status.FAILURE, reason, steps)
+        return self.status
+
+
+def _hand_rotation() -> NDArray[np.float64]:
+    return np.array(pb.getMatrixFromQuaternion(pb.getQuaternionFromEuler(DOWN))).reshape(3, 3)
+
+
+def flange_for_grip(
+    point: NDArray[np.float64], tip_z: float, config: HandConfiguration
+) -> NDArray[np.float64]:
+    """Flange position putting the grip centre over ``point`` with fingertips at ``tip_z``."""
+    tips = config.fingertips(config.preshape_flex_rad)
+    centre_hand = np.array([tips[:, 0].mean(), tips[:, 1].mean(), config.tip_depth_m()])
+    offset = _hand_rotation() @ centre_hand  # hand frame → world
+    return np.array([point[0], point[1], tip_z]) - offset
+
+
+def _move(twin: Twin, goal: NDArray[np.float64], speed: float) -> Generator[None, None, None]:
+    """Move the flange in a straight line to ``goal`` at ``speed``, one step per yield."""
+    assert twin.arm is not None
+    arm = twin.arm
+    start = arm.flange()
+    length = float(np.linalg.norm(goal - start))
+    n = max(1, int(np.ceil(length / (speed * twin.dt))))
+    for k in range(1, n + 1):
+        arm.track(start + (goal - start) * (k / n))
+        twin.step()
+        yield
+    while float(np.linalg.norm(arm.flange() - goal)) > ARRIVED_M:
+        arm.track(goal)
+        twin.step()
+        yield
+
+
+def _fingers(twin: Twin, config: HandConfiguration, flex: float) -> Generator[None, None, None]:
+    assert twin.arm is not None
+    twin.arm.set_fingers(config, flex)
+    while not twin.arm.fingers_settled():
+        twin.step()
+        yield
+
+
+def _unreachable(twin: Twin, goals: dict[str, NDArray[np.float64]]) -> str:
+    """'' if every goal is reachable, else the reason naming the first one that is not."""
+    assert twin.arm is not None
+    for label, goal in goals.items():
+        residual = twin.arm.reach_residual(goal)
+        if residual > REACH_TOLERANCE_M:
+            where = ", ".join(f"{v:.3f}" for v in goal)
+            return f"unreachable: {label} flange ({where}) m, IK leaves {residual:.3f} m"
+    return ""
+
+
+def _configuration(name: str) -> HandConfiguration:
+    if name not in CONFIGURATIONS:
+        raise TwinInputError(
+            f"options: hand_configuration: expected one of {sorted(CONFIGURATIONS)}, found {name!r}"
+        )
+    return CONFIGURATIONS[name]
+
+
+def _grasp_body(
+    twin: Twin, point: NDArray[np.float64], depth: GraspDepth, config: HandConfiguration
+) -> Body:
+    table = layout.TABLE_TOP_Z
+    if depth is GraspDepth.DEEP:
+        tip_z = table + DEEP_CLEARANCE_M
+    else:
+        tip_z = max(float(point[2]) - SHALLOW_BELOW_M, table + DEEP_CLEARANCE_M)
+    above = flange_for_grip(point, float(point[2]) + APPROACH_ABOVE_M, config)
+    down = flange_for_grip(point, tip_z, config)
+    reason = _unreachable(twin, {"above the grasp point": above, "at grasp depth": down})
+    if reason:
+        return False, reason
+    assert twin.arm is not None
+    twin.release()
+    twin.arm.set_fingers(config, config.preshape_flex_rad)
+    yield from _move(twin, above, TRANSIT_SPEED_M_S)
+    yield from _fingers(twin, config, config.preshape_flex_rad)
+    yield from _move(twin, down, APPROACH_SPEED_M_S)
+    held = twin.grip(config)  # the grip rule: nodes inside the closing fingers' volume
+    twin.held_configuration = config
+    yield from _fingers(twin, config, CLOSED_FLEX_RAD)
+    return True, f"hand closed ({'holding cloth' if held else 'empty'})"
+
+
+def grasp(twin: Twin, point: NDArray[np.float64], depth: GraspDepth, configuration: str) -> Motion:
+    """Approach ``point`` from above, descend to ``depth``, close the hand."""
+    if point.shape != (3,) or not np.all(np.isfinite(point)):
+        raise TwinInputError(f"options: point: expected 3 finite numbers, found {point}")
+    config = _configuration(configuration)
+    return Motion("grasp", twin, _grasp_body(twin, point, depth, config), GRASP_BUDGET)
+
+
+def remove_grasp(twin: Twin, point: NDArray[np.float64]) -> Motion:
+    """The remove actions' specialised grasp: a deep, narrow opposed pinch at ``point``."""
+    motion = grasp(twin, point, GraspDepth.DEEP, REMOVE_CONFIGURATION)
+    motion.name = "remove grasp"
+    return motion
+
+
+def _lift_body(twin: Twin) -> Body:
+    assert twin.arm is not None
+    goal = twin.arm.flange().copy()
+    config = twin.held_configuration
+    goal[2] = layout.TABLE_TOP_Z + layout.CARRY_HEIGHT_M + config.tip_depth_m()
+    yield from _move(twin, goal, APPROACH_SPEED_M_S)
+    twin.record_carried()
+    return True, "lifted"
+
+
+def lift(twin: Twin) -> Motion:
+    """Raise the hand straight up to the carrying height; record what it carries."""
+    return Motion("lift", twin, _lift_body(twin), LIFT_BUDGET)
+
+
+def _leave_body(twin: Twin, target: Target) -> Body:
+    assert twin.arm is not None
+    config = twin.held_configuration
+    if target is Target.BASKET:
+        spot = layout.BASKET.centre
+        drop_tip_z = layout.BASKET.floor_z + layout.BASKET_DROP_HEIGHT_M
+    else:
+        spot = layout.area_centre(layout.LEFT_AREA if target is Target.LEFT else layout.RIGHT_AREA)
+        drop_tip_z = layout.TABLE_TOP_Z + layout.DROP_HEIGHT_M
+    carry_tip_z = layout.TABLE_TOP_Z + layout.CARRY_HEIGHT_M
+    over = flange_for_grip(spot, carry_tip_z, config)
+    drop = flange_for_grip(spot, drop_tip_z, config)
+    reason = _unreachable(twin, {f"over the {target.value}": over, "at drop height": drop})
+    if reason:
+        return False, reason
+    start = twin.arm.flange().copy()
+    start[2] = max(start[2], over[2])
+    yield from _move(twin, start, APPROACH_SPEED_M_S)
+    yield from _move(twin, over, TRANSIT_SPEED_M_S)
+    yield from _move(twin, drop, APPROACH_SPEED_M_S)
+    twin.release()
+    yield from _fingers(twin, config, config.preshape_flex_rad)
+    yield from _move(twin, over, TRANSIT_SPEED_M_S)
+    yield from _move(twin, layout.HOME_FLANGE, TRANSIT_SPEED_M_S)
+    return True, f"left at the {target.value}"
+
+
+def leave(twin: Twin, target: Target) -> Motion:
+    """Carry to the other area or the basket, let go above it, return home."""
+    return Motion("leave", twin, _leave_body(twin, target), LEAVE_BUDGET)
+
+
+def _settle_body(twin: Twin) -> Body:
+    calm = 0
+    for _ in range(pile.SETTLE_BUDGET_STEPS):
+        twin.step()
+        yield
+        calm = calm + 1 if twin.watchdog.p95_speed_m_s < pile.REST_SPEED_M_S else 0
+        if calm >= pile.REST_STEPS:
+            return True, "at rest"
+    return False, (
+        f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps "
+        f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s)"
+    )
+
+
+def settle(twin: Twin) -> Motion:
+    """Step until the 95th-percentile node speed stays below REST_SPEED_M_S for REST_STEPS."""
+    return Motion("settle", twin, _settle_body(twin), pile.SETTLE_BUDGET_STEPS + 1)

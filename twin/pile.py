@@ -1,0 +1,100 @@
+"""The seeded pile generator: where each garment is dropped on the right area.
+
+A plan gives every garment a drop pose; the twin drops them all at once and
+steps until the pile is at rest: the 95th percentile of all nodes' speeds
+stays below ``REST_SPEED_M_S`` for ``REST_STEPS`` consecutive steps, within
+``SETTLE_BUDGET_STEPS``.  (Not the maximum: in the deformable world a few
+nodes in contact keep jittering at 0.05-0.2 m/s in about a third of the
+steps of a pile that is otherwise still.)
+
+- *partial* occlusion: the garments' centres are pushed out from the pile
+  centre in evenly spread directions (radius 0.035-0.07 m, jittered), each
+  tilted up to 0.45 rad so it crumples; every garment keeps a visible part.
+- *total* occlusion: the smallest garment is dropped first, nearly flat, at
+  the pile centre, and the others are dropped over it with their centres
+  within 0.02 m, so it ends up fully hidden.
+
+After settling, the twin checks the mode in the camera's segmentation (every
+garment seen / the hidden one unseen); if it does not hold it rebuilds with
+the generator's next draw, up to ``MAX_ATTEMPTS`` times.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+from numpy.typing import NDArray
+
+from twin import layout
+from twin.config import GarmentSpec, Occlusion
+
+REST_SPEED_M_S = 0.03
+REST_STEPS = 20
+SETTLE_BUDGET_STEPS = 2400
+MAX_ATTEMPTS = 4
+#: Fewest camera pixels a garment needs to count as visible in a partial pile.
+MIN_VISIBLE_PIXELS = 150
+
+
+@dataclass(frozen=True)
+class DropPose:
+    """Where one garment starts falling: (3,) position (m) and xyzw orientation."""
+
+    position: NDArray[np.float64]
+    orientation: tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class PilePlan:
+    """Drop poses in garment order, and which garment must end hidden (-1: none)."""
+
+    poses: tuple[DropPose, ...]
+    hidden: int
+
+
+def plan_pile(
+    garments: tuple[GarmentSpec, ...], occlusion: Occlusion, rng: np.random.Generator
+) -> PilePlan:
+    """Draw drop poses for the garments on the right area."""
+    centre = layout.area_centre(layout.RIGHT_AREA)
+    n = len(garments)
+    hidden = -1
+    order = list(range(n))
+    if occlusion is Occlusion.TOTAL:
+        hidden = min(order, key=lambda i: garments[i].width_m * garments[i].length_m)
+        order.remove(hidden)
+        order.insert(0, hidden)
+    base_angle = rng.uniform(0, 2 * np.pi)
+    poses: dict[int, DropPose] = {}
+    z = layout.TABLE_TOP_Z + 0.015
+    for rank, i in enumerate(order):
+        g = garments[i]
+        half = 0.5 * max(g.width_m, g.length_m)
+        yaw = rng.uniform(0, np.pi)
+        if occlusion is Occlusion.TOTAL:
+            tilt = rng.uniform(-0.08, 0.08, size=2)
+            offset = rng.uniform(-0.02, 0.02, size=2) if rank > 0 else np.zeros(2)
+        else:
+            tilt = rng.uniform(-0.45, 0.45, size=2)
+            angle = base_angle + 2 * np.pi * rank / n + rng.uniform(-0.4, 0.4)
+            radius = rng.uniform(0.035, 0.07) if n > 1 else 0.0
+            offset = radius * np.array([np.cos(angle), np.sin(angle)])
+        rise = half * float(np.max(np.abs(np.sin(tilt))))
+        position = np.array([centre[0] + offset[0], centre[1] + offset[1], z + rise])
+        z += 2 * rise + 0.025
+        q = pb.getQuaternionFromEuler([float(tilt[0]), float(tilt[1]), float(yaw)])
+        poses[i] = DropPose(position, (float(q[0]), float(q[1]), float(q[2]), float(q[3])))
+    return PilePlan(poses=tuple(poses[i] for i in range(n)), hidden=hidden)
+
+
+def occlusion_holds(
+    plan: PilePlan, garment_bodies: list[int], segmentation: NDArray[np.int32]
+) -> bool:
+    """Does the settled pile's camera segmentation meet the plan's occlusion mode?"""
+    ids, counts = np.unique(segmentation, return_counts=True)
+    seen = dict(zip(ids.tolist(), counts.tolist(), strict=True))
+    if plan.hidden >= 0:
+        return seen.get(garment_bodies[plan.hidden], 0) == 0
+    return all(seen.get(body, 0) >= MIN_VISIBLE_PIXELS for body in garment_bodies)

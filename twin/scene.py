@@ -1,0 +1,278 @@
+"""The twin: one PyBullet world with table, basket, arm and hand, garments and camera.
+
+Public API (what the behaviour tree and calibration call)::
+
+    twin = Twin(config)              # connects its own physics client (DIRECT, or GUI)
+    report = twin.make_pile()        # drop the garments, step until at rest
+    frame = twin.capture()           # perception.frame.Frame from the Kinect-like camera
+    motion = twin.grasp(point, GraspDepth.DEEP, "tripod-wide")
+    while (status := motion.step()).state is Status.RUNNING:   # one physics step per call
+        ...                          # (tick the tree)
+    twin.lift(), twin.leave(Target.LEFT), twin.remove_grasp(point), twin.settle()
+    truth = twin.ground_truth()      # scoring / calibration only
+    twin.close()
+
+Every physics call passes ``twin.client`` explicitly; several twins can live
+in one process.  :meth:`Twin.step` is the only place the world advances: it
+steps the physics, puts the hand on the arm, and runs the watchdog, which
+raises a :class:`twin.errors.TwinFault` (the caller ends the episode as
+aborted).  Same config and seed → the same node positions, bit for bit.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+from numpy.typing import NDArray
+
+from perception.frame import Frame
+from twin import layout, pile
+from twin.arm import EE_LINK, Arm
+from twin.camera import KINECT, RgbdCapture, render
+from twin.config import SoftWorld, TwinConfig
+from twin.errors import PileFault
+from twin.garments import Garment, load_garment
+from twin.hand import CONFIGURATIONS, REMOVE_CONFIGURATION, HandConfiguration, grip_mask
+from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
+from twin.truth import GroundTruth, ground_truth
+from twin.watchdog import Watchdog
+
+
+@dataclass(frozen=True)
+class PileReport:
+    """How building the pile went.
+
+    Attributes:
+        attempts: pile draws tried until the occlusion mode held.
+        settle_steps: steps the accepted pile needed to come to rest.
+        max_speed_m_s: fastest node speed at the last step, m/s.
+        hidden: garment index that must be hidden (-1: none).
+    """
+
+    attempts: int
+    settle_steps: int
+    max_speed_m_s: float
+    hidden: int
+
+
+class Twin:
+    """The simulated workcell; see the module docstring for the API."""
+
+    def __init__(self, config: TwinConfig) -> None:
+        self.config = config
+        seeds = np.random.SeedSequence(config.seed).spawn(3)
+        self._pile_rng = np.random.default_rng(seeds[0])
+        self._noise_rng = np.random.default_rng(seeds[1])
+        self.client = pb.connect(pb.GUI if config.gui else pb.DIRECT)
+        self.dt = config.time_step_s
+        self.steps = 0
+        self.garments: list[Garment] = []
+        self.carried: tuple[int, ...] = ()
+        self.held_configuration: HandConfiguration = CONFIGURATIONS[REMOVE_CONFIGURATION]
+        self.watchdog = Watchdog(self.dt)
+        self.arm: Arm | None = None
+        self._build_static()
+
+    # -- world -----------------------------------------------------------------
+    def _build_static(self) -> None:
+        c = self.client
+        if self.arm is not None:
+            self.arm.close()
+        if self.config.world is SoftWorld.DEFORMABLE:
+            pb.resetSimulation(pb.RESET_USE_DEFORMABLE_WORLD, physicsClientId=c)
+        else:
+            pb.resetSimulation(physicsClientId=c)
+        pb.setGravity(0, 0, -9.81, physicsClientId=c)
+        pb.setTimeStep(self.dt, physicsClientId=c)
+        if self.config.gui:
+            pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
+        self._add_table()
+        self._add_basket()
+        self.arm = Arm(c, self.dt)
+        self.steps = 0
+        self.garments = []
+        self.carried = ()
+        self.watchdog.reset()
+
+    def _box(self, half: Sequence[float], pos: Sequence[float], rgba: Sequence[float]) -> int:
+        c = self.client
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=list(half), physicsClientId=c)
+        vis = pb.createVisualShape(
+            pb.GEOM_BOX, halfExtents=list(half), rgbaColor=list(rgba), physicsClientId=c
+        )
+        return int(pb.createMultiBody(0, col, vis, basePosition=list(pos), physicsClientId=c))
+
+    def _add_table(self) -> None:
+        x0, x1, y0, y1 = layout.TABLE_EXTENT
+        t = layout.TABLE_THICKNESS
+        self.table = self._box(
+            [(x1 - x0) / 2, (y1 - y0) / 2, t / 2],
+            [(x0 + x1) / 2, (y0 + y1) / 2, layout.TABLE_TOP_Z - t / 2],
+            [0.82, 0.80, 0.76, 1],
+        )
+        for area in (layout.LEFT_AREA, layout.RIGHT_AREA):  # flat visual marks, no collision
+            vis = pb.createVisualShape(
+                pb.GEOM_BOX,
+                halfExtents=[(area.x_max - area.x_min) / 2, (area.y_max - area.y_min) / 2, 0.0005],
+                rgbaColor=[0.70, 0.68, 0.64, 1],
+                physicsClientId=self.client,
+            )
+            centre = layout.area_centre(area)
+            pb.createMultiBody(
+                0,
+                -1,
+                vis,
+                basePosition=[centre[0], centre[1], layout.TABLE_TOP_Z - 0.0004],
+                physicsClientId=self.client,
+            )
+
+    def _add_basket(self) -> None:
+        b = layout.BASKET
+        w, d, h, t = b.x_max - b.x_min, b.y_max - b.y_min, b.wall_height, 0.01
+        cx, cy = (b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2
+        brown = [0.45, 0.30, 0.15, 1]
+        self._box([w / 2 + t, d / 2 + t, t / 2], [cx, cy, b.floor_z - t / 2], brown)
+        self._box([t / 2, d / 2 + t, h / 2], [b.x_min - t / 2, cy, b.floor_z + h / 2], brown)
+        self._box([t / 2, d / 2 + t, h / 2], [b.x_max + t / 2, cy, b.floor_z + h / 2], brown)
+        self._box([w / 2, t / 2, h / 2], [cx, b.y_min - t / 2, b.floor_z + h / 2], brown)
+        self._box([w / 2, t / 2, h / 2], [cx, b.y_max + t / 2, b.floor_z + h / 2], brown)
+        # stand holding the basket up at the table's side
+        self._box([w / 2, d / 2, 0.2], [cx, cy, b.floor_z - t - 0.2], [0.3, 0.3, 0.3, 1])
+
+    def make_pile(self) -> PileReport:
+        """Drop the config's garments on the right area and step until the pile is at rest.
+
+        Raises:
+            PileFault: no draw met the occlusion mode / came to rest (after MAX_ATTEMPTS).
+            TwinFault: the watchdog saw the physics fail.
+        """
+        last = ""
+        for attempt in range(1, pile.MAX_ATTEMPTS + 1):
+            if attempt > 1 or self.garments:
+                self._build_static()
+            plan = pile.plan_pile(self.config.garments, self.config.occlusion, self._pile_rng)
+            for i, (spec, pose) in enumerate(zip(self.config.garments, plan.poses, strict=True)):
+                self.garments.append(
+                    load_garment(
+                        self.client,
+                        i,
+                        spec,
+                        self.config.nodes_per_side,
+                        self.config.spring_stiffness,
+                        pose.position,
+                        pose.orientation,
+                    )
+                )
+            self.watchdog.reset()
+            settled = self.run(settle(self))
+            if not settled:
+                last = f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps"
+                continue
+            seg = self.capture_rgbd().segmentation
+            if pile.occlusion_holds(plan, [g.body for g in self.garments], seg):
+                return PileReport(attempt, self.steps, self.watchdog.max_speed_m_s, plan.hidden)
+            last = f"occlusion mode '{self.config.occlusion.value}' not met"
+        raise PileFault(self.steps, -1, f"{last} after {pile.MAX_ATTEMPTS} draws")
+
+    def run(self, motion: Motion) -> bool:
+        """Step ``motion`` to its end; True on success (a helper for scripts and tests)."""
+        while True:
+            status = motion.step()
+            if status.done:
+                return status.succeeded
+
+    # -- stepping ----------------------------------------------------------------
+    def step(self) -> None:
+        """Advance the world one physics step and run the watchdog (may raise TwinFault)."""
+        pb.stepSimulation(physicsClientId=self.client)
+        self.steps += 1
+        assert self.arm is not None
+        self.arm.place_hand()
+        self.watchdog.check(self.steps, [g.body for g in self.garments], self.node_positions())
+
+    def node_positions(self) -> list[NDArray[np.float64]]:
+        """Every garment's (N, 3) node positions, world metres, in config order."""
+        return [g.nodes() for g in self.garments]
+
+    # -- camera --------------------------------------------------------------------
+    def capture_rgbd(self) -> RgbdCapture:
+        """Render the camera (with the config's seeded depth noise); segmentation included."""
+        return render(
+            self.client, layout.camera_pose(), KINECT, self.config.depth_noise_m, self._noise_rng
+        )
+
+    def capture(self) -> Frame:
+        """The camera frame for perception (no ground truth in it)."""
+        return self.capture_rgbd().to_frame(layout.table_geometry())
+
+    # -- gripping (used by the motions) ------------------------------------------
+    def grip(self, configuration: HandConfiguration) -> tuple[int, ...]:
+        """Apply the grip rule (twin/hand.py): anchor nodes inside the grip volume.
+
+        Returns the indices of the garments with at least one held node.
+        """
+        assert self.arm is not None
+        origin, rot = self.arm.hand_frame()
+        held: list[int] = []
+        for g in self.garments:
+            nodes_hand = (g.nodes() - origin) @ rot  # world → hand frame
+            ids = np.flatnonzero(grip_mask(nodes_hand, configuration))
+            if ids.size:
+                g.anchor(ids, self.arm.body, EE_LINK)
+                held.append(g.index)
+        return tuple(held)
+
+    def release(self) -> None:
+        """Let go of every held node."""
+        for g in self.garments:
+            g.release()
+
+    def record_carried(self) -> None:
+        """Note which garments are off the table now (called at the end of a lift)."""
+        self.carried = tuple(
+            g.index
+            for g in self.garments
+            if float(g.nodes()[:, 2].min()) > layout.TABLE_TOP_Z + 0.02
+        )
+
+    # -- motions -------------------------------------------------------------------
+    def grasp(self, point: Sequence[float], depth: GraspDepth, configuration: str) -> Motion:
+        """Approach ``point`` (world, m) from above, descend to ``depth``, close the hand."""
+        return grasp(self, np.asarray(point, dtype=np.float64), depth, configuration)
+
+    def remove_grasp(self, point: Sequence[float]) -> Motion:
+        """The specialised single-garment grasp of the *remove* actions."""
+        return remove_grasp(self, np.asarray(point, dtype=np.float64))
+
+    def lift(self) -> Motion:
+        """Raise the hand to the carrying height and record what it carries."""
+        return lift(self)
+
+    def leave(self, target: Target) -> Motion:
+        """Carry to ``target`` (an area or the basket), let go, go back home."""
+        return leave(self, target)
+
+    def settle(self) -> Motion:
+        """Step until every garment is at rest (SUCCESS) or the budget runs out (FAILURE)."""
+        return settle(self)
+
+    # -- truth -------------------------------------------------------------------------
+    def ground_truth(self) -> GroundTruth:
+        """Garments per area, in the basket, carried by the last grasp (scoring only)."""
+        return ground_truth(self.node_positions(), self.carried)
+
+    def close(self) -> None:
+        """Disconnect the physics clients."""
+        if self.arm is not None:
+            self.arm.close()
+        if pb.isConnected(self.client):
+            pb.disconnect(self.client)
+
+    def __enter__(self) -> Twin:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
