@@ -28,8 +28,13 @@ def area_labels(world: NDArray[np.float32], table: TableGeometry) -> NDArray[np.
 
     A point in both rectangles (they should not overlap) counts as LEFT.
     """
-    x = world[..., 0]
-    y = world[..., 1]
+    return xy_labels(world[..., 0], world[..., 1], table)
+
+
+def xy_labels(
+    x: NDArray[np.floating], y: NDArray[np.floating], table: TableGeometry
+) -> NDArray[np.int8]:
+    """:class:`Area` of world points given by their x and y arrays (any equal shapes)."""
     with np.errstate(invalid="ignore"):
         left = table.left.contains(x, y)  # type: ignore[arg-type]
         right = table.right.contains(x, y)  # type: ignore[arg-type]

@@ -15,12 +15,12 @@ from typing import Any
 import numpy as np
 
 from perception.areas import Area, area_labels, garment_mask
-from perception.cloud import organised_points, table_point_cloud
+from perception.cloud import organised_points, sample_world_points
 from perception.garments import colour_classes, count_components, min_component_pixels
 from perception.highest import highest_point, robust_heights
 from perception.normals import depth_normals
 from perception.params import PerceptionParams
-from perception.perceive import perceive
+from perception.perceive import perceive, table_cloud
 from perception.plane import fit_table_plane
 from perception.synthetic import demo_frame
 from perception.wrinkles import most_wrinkled, wrinkle_map
@@ -41,18 +41,15 @@ def run(repeats: int) -> dict[str, Any]:
     params = PerceptionParams()
     frame = demo_frame(np.random.default_rng(0), garments_left=2, garments_right=4)
     pts = organised_points(frame)
-    plane = fit_table_plane(pts, frame.table, params.plane, np.random.default_rng(0))
+    sample = sample_world_points(frame, params.plane.sample_stride_px)
+    plane = fit_table_plane(sample, frame.table, params.plane, np.random.default_rng(0))
     heights = plane.heights(pts.world)
     labels = area_labels(pts.world, frame.table)
     garments = garment_mask(heights, labels, params.foreground)
     masks = [garments & (labels == a) for a in (Area.LEFT, Area.RIGHT)]
 
     def cloud() -> object:
-        p = organised_points(frame)
-        pl = fit_table_plane(p, frame.table, params.plane, np.random.default_rng(0))
-        labels = area_labels(p.world, frame.table).reshape(-1)
-        cloud, flat = table_point_cloud(frame, pl.normal, pl.offset)
-        return cloud, labels[flat]
+        return table_cloud(frame, params)
 
     def wrinkles() -> object:
         wmap = wrinkle_map(

@@ -54,7 +54,21 @@ def to_world(points: NDArray[np.float32], pose: NDArray[np.float64]) -> NDArray[
     """Apply the 4×4 ``world_from_camera`` pose to ``(..., 3)`` points."""
     rot = pose[:3, :3].astype(np.float32)
     trans = pose[:3, 3].astype(np.float32)
-    out: NDArray[np.float32] = points @ rot.T + trans
+    out = np.empty(points.shape, dtype=np.float32)
+    x, y, z = points[..., 0], points[..., 1], points[..., 2]
+    for i in range(3):  # component-wise: no BLAS threads for a 3×3 product
+        out[..., i] = rot[i, 0] * x + rot[i, 1] * y + rot[i, 2] * z + trans[i]
+    return out
+
+
+def sample_world_points(frame: Frame, stride: int) -> NDArray[np.float64]:
+    """World points ``(N, 3)`` float64 of every ``stride``-th pixel with a return."""
+    k = frame.intrinsics
+    sub = frame.depth[::stride, ::stride]
+    ks = Intrinsics(k.fx / stride, k.fy / stride, k.cx / stride, k.cy / stride)
+    cam = camera_points(np.ascontiguousarray(sub), ks).reshape(-1, 3)
+    cam = cam[np.isfinite(cam[:, 2])].astype(np.float64)
+    out: NDArray[np.float64] = cam @ frame.camera_pose[:3, :3].T + frame.camera_pose[:3, 3]
     return out
 
 
@@ -84,7 +98,7 @@ def table_point_cloud(
         RGB in [0, 1]), and ``(N,)`` the flat pixel index of each point (row-major).
     """
     valid = valid_depth(frame.depth)
-    depth = np.where(valid, frame.depth, 0.0).astype(np.float32)
+    depth = frame.depth if valid.all() else np.where(valid, frame.depth, 0.0).astype(np.float32)
     h, w = depth.shape
     k = frame.intrinsics
     rgbd = o3d.geometry.RGBDImage.create_from_color_and_depth(

@@ -23,6 +23,7 @@ class PlaneParams:
             take part (keeps the floor and tall piles out).
         inlier_m: a point is on a candidate plane within this distance.
         iterations: RANSAC hypotheses (drawn from the run's Generator).
+        score_points: hypotheses are scored on at most this many of the points.
         max_tilt_deg: a fit tilted more than this from the known table normal
             is rejected and the known geometry used instead.
         max_offset_m: likewise for a fit whose height at the image centre
@@ -35,6 +36,7 @@ class PlaneParams:
     search_band_m: float = 0.03
     inlier_m: float = 0.003
     iterations: int = 64
+    score_points: int = 1500
     max_tilt_deg: float = 3.0
     max_offset_m: float = 0.01
     min_inliers: int = 200

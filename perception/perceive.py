@@ -14,8 +14,13 @@ import numpy as np
 import open3d as o3d
 from numpy.typing import NDArray
 
-from perception.areas import Area, area_labels, garment_mask
-from perception.cloud import OrganisedPoints, organised_points, table_point_cloud
+from perception.areas import Area, area_labels, garment_mask, xy_labels
+from perception.cloud import (
+    OrganisedPoints,
+    organised_points,
+    sample_world_points,
+    table_point_cloud,
+)
 from perception.frame import Frame
 from perception.garments import (
     cap_count,
@@ -43,6 +48,7 @@ class AreaView:
         highest: the highest garment point, None if no garment pixel.
         wrinkled: the most wrinkled garment point, None if no garment pixel.
         mask: ``(H, W)`` bool, this area's garment pixels.
+        cap: the cap of ``seen`` (``seen == cap + 1`` means more than ``cap``).
     """
 
     area: Area
@@ -51,11 +57,12 @@ class AreaView:
     highest: GraspPoint | None
     wrinkled: WrinkledPoint | None
     mask: NDArray[np.bool_]
+    cap: int = 3
 
     @property
     def seen_label(self) -> str:
-        """``"0"`` … ``"3"`` or ``">3"``."""
-        return count_label(self.seen, 3)
+        """``"0"`` … ``"3"`` or ``">3"`` (with the default cap)."""
+        return count_label(self.seen, self.cap)
 
 
 @dataclass(frozen=True, eq=False)
@@ -119,10 +126,11 @@ def table_cloud(
 ) -> TableCloud:
     """Depth + intrinsics + pose → open3d cloud in the table frame, split into areas."""
     p = params or PerceptionParams()
-    pts = organised_points(frame)
-    plane = fit_table_plane(pts, frame.table, p.plane, _rng(p, rng))
+    sample = sample_world_points(frame, p.plane.sample_stride_px)
+    plane = fit_table_plane(sample, frame.table, p.plane, _rng(p, rng))
     cloud, flat = table_point_cloud(frame, plane.normal, plane.offset)
-    areas = area_labels(pts.world, frame.table).reshape(-1)[flat]
+    xyz = np.asarray(cloud.points)  # table-frame x, y are world x, y
+    areas = xy_labels(xyz[:, 0], xyz[:, 1], frame.table)
     return TableCloud(cloud, flat, areas, plane)
 
 
@@ -139,7 +147,8 @@ def perceive(
     """
     p = params or PerceptionParams()
     pts = organised_points(frame)
-    plane = fit_table_plane(pts, frame.table, p.plane, _rng(p, rng))
+    sample = sample_world_points(frame, p.plane.sample_stride_px)
+    plane = fit_table_plane(sample, frame.table, p.plane, _rng(p, rng))
     heights = plane.heights(pts.world)
     labels = area_labels(pts.world, frame.table)
     garments = garment_mask(heights, labels, p.foreground)
@@ -161,6 +170,7 @@ def perceive(
                 highest=highest_point(robust, mask, heights, pts),
                 wrinkled=most_wrinkled(wmap, mask, heights, pts, p.wrinkle),
                 mask=mask,
+                cap=p.count.cap,
             )
         )
     return Perception(views[0], views[1], plane, heights, labels, garments, wmap, pts)

@@ -15,7 +15,6 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from perception.cloud import OrganisedPoints
 from perception.frame import TableGeometry
 from perception.params import PlaneParams
 
@@ -64,24 +63,37 @@ def _plane_through(p: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray
 
 
 def fit_table_plane(
-    points: OrganisedPoints,
+    world: NDArray[np.float64],
     table: TableGeometry,
     params: PlaneParams,
     rng: np.random.Generator,
 ) -> TablePlane:
-    """RANSAC-fit the table plane and check it against ``table``; see the module doc."""
-    s = params.sample_stride_px
-    world = points.world[::s, ::s].reshape(-1, 3).astype(np.float64)
+    """RANSAC-fit the table plane and check it against ``table``; see the module doc.
+
+    Args:
+        world: ``(N, 3)`` world points to fit on, metres (e.g. every
+            ``params.sample_stride_px``-th pixel, :func:`perception.cloud.sample_world_points`).
+        table: the known geometry.
+        params: RANSAC and acceptance parameters.
+        rng: draws the hypotheses.
+    """
     keep = np.isfinite(world[:, 2]) & (np.abs(world[:, 2] - table.top_z) < params.search_band_m)
     cand = world[keep]
     if cand.shape[0] < max(params.min_inliers, 3):
         return known_plane(table)
     triples = cand[rng.integers(0, cand.shape[0], size=(params.iterations, 3))]
     normals, offsets = _plane_through(triples)
-    dist = np.abs(cand @ normals.T - offsets[None, :])
-    counts = (dist < params.inlier_m).sum(axis=0)
-    best = int(np.argmax(counts))
-    inl = cand[dist[:, best] < params.inlier_m]
+    # Score the hypotheses on a subset; (N, K) distances by broadcasting (tiny BLAS
+    # products stall on a busy machine).
+    score_on = cand[rng.permutation(cand.shape[0])[: params.score_points]]
+    dist = np.abs(
+        score_on[:, 0:1] * normals[:, 0]
+        + score_on[:, 1:2] * normals[:, 1]
+        + score_on[:, 2:3] * normals[:, 2]
+        - offsets
+    )
+    best = int(np.argmax((dist < params.inlier_m).sum(axis=0)))
+    inl = cand[np.abs(cand @ normals[best] - offsets[best]) < params.inlier_m]
     if inl.shape[0] < params.min_inliers:
         return known_plane(table)
     # Least-squares refinement on the inliers: z = a x + b y + c.
