@@ -27,6 +27,8 @@ COMMAND_MODULES = ("planning.cli", "perception.cli", "twin.cli", "behaviors.comm
 BENCH_MODULES = {
     "planning": "planning.bench",
     "perception": "perception.bench",
+    "episode": "behaviors.bench",
+    "twin": "twin.bench",
 }
 
 INPUT_ERRORS: tuple[type[Exception], ...] = (

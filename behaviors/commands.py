@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import importlib
 import json
 import sys
 from pathlib import Path
@@ -26,14 +25,10 @@ def _unicode(args: argparse.Namespace) -> bool:
 
 
 def _real_builder() -> Builder:
-    try:
-        wiring = importlib.import_module("behaviors.wiring")
-    except ModuleNotFoundError as error:
-        raise ExecutiveInputError(
-            f"run/replay: the real twin, perception and planner are not wired yet ({error})"
-        ) from None
-    build: Builder = wiring.build_real
-    return build
+    """The real parts (imported only here: ``clothsep tree`` needs no simulator)."""
+    from behaviors.wiring import build_real
+
+    return build_real
 
 
 def _tree(args: argparse.Namespace) -> int:

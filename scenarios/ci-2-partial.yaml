@@ -9,7 +9,7 @@ occlusion: partial             # partial: garments overlap; total: some lie full
 model: ../models/paper.yaml    # the clothes model (statistics file), relative to this file
 policy: ../models/paper.policy # alpha-vector policy solved for that model
 planner: pomdp                 # pomdp (belief + policy) or mdp (perceptions taken as truth)
-step_budget: 40                # actions before the episode is truncated
+step_budget: 12                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
 camera_noise: {depth_std_m: 0.002}
 motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
