@@ -54,7 +54,7 @@ class ForegroundParams:
         open_px: morphological opening of the mask (removes specks this small).
     """
 
-    min_height_m: float = 0.005
+    min_height_m: float = 0.003
     median_px: int = 5
     open_px: int = 3
 
@@ -143,7 +143,7 @@ class CountParams:
     hue_smooth_bins: int = 5
     valley_ratio: float = 0.5
     min_class_fraction: float = 0.01
-    min_area_m2: float = 0.0015
+    min_area_m2: float = 0.003
     open_px: int = 5
     cap: int = 3
 
