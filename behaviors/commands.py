@@ -44,11 +44,12 @@ def default_log_path(name: str, seed: int) -> Path:
 
 
 def _run(args: argparse.Namespace) -> int:
-    scenario = load_scenario(args.scenario)
+    overrides: dict[str, Any] = {}
     if args.planner:
-        scenario = dataclasses.replace(scenario, planner=args.planner)
+        overrides["planner"] = args.planner
     if args.seed is not None:
-        scenario = dataclasses.replace(scenario, seed=args.seed)
+        overrides["seed"] = args.seed
+    scenario = load_scenario(args.scenario, overrides)
     log_path = Path(args.log) if args.log else default_log_path(scenario.name, scenario.seed)
     records: list[StepRecord] = []
     unicode = _unicode(args)

@@ -34,8 +34,10 @@ from behaviors.ports import GroundTruth
 FORMAT = "clothsep-episode/1"
 
 
-def file_sha256(path: Path) -> str:
-    """SHA-256 of a file's bytes, hex."""
+def file_sha256(path: Path) -> str | None:
+    """SHA-256 of a file's bytes, hex; ``None`` if there is no such file."""
+    if not path.is_file():
+        return None
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 

@@ -39,8 +39,8 @@ def scenario_of_log(path: Path, header: dict[str, Any]) -> Scenario:
     for field, file in (("model_sha256", scenario.model), ("policy_sha256", scenario.policy)):
         if file_sha256(file) != header[field]:
             raise ExecutiveInputError(
-                f"{path}: header.{field}: expected the hash of {file}, "
-                f"found a different one (the file changed since the run)"
+                f"{path}: header.{field}: expected {header[field]}, found {file_sha256(file)} "
+                f"for {file} (the file changed since the run)"
             )
     return scenario
 

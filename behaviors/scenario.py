@@ -92,7 +92,7 @@ class Scenario:
         garments: the garments, all starting in the right area.
         occlusion: ``partial`` (garments overlap) or ``total`` (some hidden under others).
         model: statistics file (planning's clothes model), absolute path.
-        policy: policy file, absolute path.
+        policy: policy file, absolute path (need not exist for the ``mdp`` planner).
         planner: ``pomdp`` (alpha-vector policy) or ``mdp`` (baseline, perceptions as truth).
         step_budget: actions before truncation.
         goal_threshold: P(table empty) ending the episode as *goal*, in (0, 1].
@@ -195,12 +195,12 @@ class _Checker:
             raise self.fail(f"{field}.colour", "[r, g, b] integers 0-255", colour)
         return Garment(width, length, (colour[0], colour[1], colour[2]))
 
-    def path(self, data: Mapping[str, Any], field: str, base: Path) -> Path:
+    def path(self, data: Mapping[str, Any], field: str, base: Path, must_exist: bool) -> Path:
         value = data[field]
         if not isinstance(value, str) or not value:
             raise self.fail(field, "a file path", value)
         path = Path(value) if os.path.isabs(value) else base / value
-        if not path.is_file():
+        if must_exist and not path.is_file():
             raise self.fail(field, "an existing file", value)
         return path.resolve()
 
@@ -222,6 +222,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
     noise = data.get("camera_noise", {"depth_std_m": 0.0})
     if not isinstance(noise, Mapping) or set(noise) - {"depth_std_m"}:
         raise check.fail("camera_noise", "a mapping with depth_std_m", noise)
+    planner = check.choice(data, "planner", PLANNERS)
     name = data.get("name", Path(source).stem)
     description = data.get("description", "")
     if not isinstance(name, str) or not name:
@@ -234,9 +235,9 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         seed=check.integer(data, "seed", 0, 2**63 - 1),
         garments=tuple(check.garment(i, g) for i, g in enumerate(garments)),
         occlusion=check.choice(data, "occlusion", OCCLUSIONS),
-        model=check.path(data, "model", base),
-        policy=check.path(data, "policy", base),
-        planner=check.choice(data, "planner", PLANNERS),
+        model=check.path(data, "model", base, must_exist=True),
+        policy=check.path(data, "policy", base, must_exist=planner == "pomdp"),
+        planner=planner,
         step_budget=check.integer(data, "step_budget", 1, 10_000),
         goal_threshold=check.number(
             data.get("goal_threshold", 0.95), "goal_threshold", 0.0, 1.0, low_open=True
@@ -251,8 +252,10 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
     )
 
 
-def load_scenario(path: str | os.PathLike[str]) -> Scenario:
-    """Read and validate a scenario file."""
+def load_scenario(
+    path: str | os.PathLike[str], overrides: Mapping[str, Any] | None = None
+) -> Scenario:
+    """Read and validate a scenario file, with ``overrides`` (field → value) applied first."""
     source = Path(path)
     try:
         text = source.read_text(encoding="utf-8")
@@ -266,4 +269,6 @@ def load_scenario(path: str | os.PathLike[str]) -> Scenario:
         where = getattr(error, "problem_mark", None)
         line = f"line {where.line + 1}" if where is not None else "(parse)"
         raise ExecutiveInputError(f"{source}: {line}: not valid YAML") from None
+    if overrides and isinstance(data, dict):
+        data = {**data, **overrides}
     return scenario_from_dict(data, source=str(source), base=source.resolve().parent)

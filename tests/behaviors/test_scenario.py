@@ -66,3 +66,16 @@ def test_not_yaml_is_reported(tmp_path: Path) -> None:
     path.write_text("seed: [1,\n")
     with pytest.raises(ExecutiveInputError, match="not valid YAML"):
         load_scenario(path)
+
+
+def test_mdp_planner_needs_no_policy_file(tmp_path: Path) -> None:
+    path = write_scenario(tmp_path, policy="not-solved-yet.policy")
+    with pytest.raises(ExecutiveInputError, match="policy: expected an existing file"):
+        load_scenario(path)
+    scenario = load_scenario(path, {"planner": "mdp"})
+    assert scenario.planner == "mdp" and not scenario.policy.exists()
+
+
+def test_overrides_are_validated_too(tmp_path: Path) -> None:
+    with pytest.raises(ExecutiveInputError, match="seed: expected an integer"):
+        load_scenario(write_scenario(tmp_path), {"seed": -3})
