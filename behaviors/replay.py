@@ -67,7 +67,8 @@ def replay_check(path: Path, build: Builder) -> ReplayResult:
     rerun = buffer.getvalue().splitlines(keepends=True)
     for number, (old, new) in enumerate(zip(recorded, rerun, strict=False)):
         if old != new:
-            return ReplayResult(False, _where(old, number), old.rstrip("\n"), new.rstrip("\n"))
+            where = _where(new, number) if '"type":"step"' in new else _where(old, number)
+            return ReplayResult(False, where, old.rstrip("\n"), new.rstrip("\n"))
     if len(recorded) != len(rerun):
         return ReplayResult(
             False,
