@@ -49,14 +49,14 @@ class RgbdCapture:
         color: (H, W, 3) uint8 RGB.
         depth: (H, W) float32, metres along the optical axis; 0 = no return.
         segmentation: (H, W) int32 PyBullet body id per pixel (-1 = background);
-            ground truth only.
+            ground truth only; None when not rendered.
         intrinsics: pinhole intrinsics, pixels.
         camera_pose: (4, 4) float64 world_from_camera, OpenCV axes.
     """
 
     color: NDArray[np.uint8]
     depth: NDArray[np.float32]
-    segmentation: NDArray[np.int32]
+    segmentation: NDArray[np.int32] | None
     intrinsics: Intrinsics
     camera_pose: NDArray[np.float64]
 
@@ -99,11 +99,13 @@ def render(
     spec: CameraSpec = KINECT,
     noise_m: float = 0.0,
     rng: np.random.Generator | None = None,
+    segmentation: bool = True,
 ) -> RgbdCapture:
     """Render the scene of physics client ``client`` from ``camera_pose``.
 
     Args:
         noise_m: depth noise standard deviation at 1 m (metres); needs ``rng`` if > 0.
+        segmentation: also render the ground-truth segmentation (slower).
     """
     _, _, rgba, zbuf, seg = pb.getCameraImage(
         spec.width,
@@ -112,6 +114,7 @@ def render(
         projectionMatrix=_projection_matrix(spec),
         renderer=pb.ER_TINY_RENDERER,
         shadow=0,
+        flags=0 if segmentation else pb.ER_NO_SEGMENTATION_MASK,
         physicsClientId=client,
     )
     rgba_arr = np.reshape(np.asarray(rgba, dtype=np.uint8), (spec.height, spec.width, 4))
@@ -124,9 +127,11 @@ def render(
             raise ValueError("render: depth noise needs a numpy Generator (rng)")
         hit = depth > 0
         depth[hit] += rng.normal(0.0, 1.0, size=int(hit.sum())) * noise_m * depth[hit] ** 2
-    segmentation = np.reshape(np.asarray(seg, dtype=np.int64), (spec.height, spec.width))
-    # PyBullet packs link indices into the high bits for multibody links; keep the body id.
-    body = np.where(segmentation >= 0, segmentation & ((1 << 24) - 1), -1).astype(np.int32)
+    body: NDArray[np.int32] | None = None
+    if segmentation:
+        ids = np.reshape(np.asarray(seg, dtype=np.int64), (spec.height, spec.width))
+        # PyBullet packs link indices into the high bits for multibody links; keep the body id.
+        body = np.where(ids >= 0, ids & ((1 << 24) - 1), -1).astype(np.int32)
     return RgbdCapture(
         color=np.ascontiguousarray(rgba_arr[:, :, :3]),
         depth=depth.astype(np.float32),

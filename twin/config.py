@@ -151,10 +151,18 @@ def make_config(
     occlusion: Occlusion = Occlusion.PARTIAL,
     **options: object,
 ) -> TwinConfig:
-    """A config with default garments drawn from ``seed`` (the garment draw's own stream)."""
+    """A config with default garments drawn from ``seed`` (the garment draw's own stream).
+
+    For a totally occluded pile the first garment is drawn small (0.10-0.13 m)
+    so that the others, dropped over it, can hide it completely.
+    """
     rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(3)[2])
+    garments = default_garments(n_garments, rng)
+    if occlusion is Occlusion.TOTAL and n_garments >= 2:
+        w, h = (float(v) for v in rng.uniform(0.10, 0.13, size=2))
+        garments = (GarmentSpec(w, h, garments[0].mass_kg, garments[0].color), *garments[1:])
     return TwinConfig(
-        garments=default_garments(n_garments, rng),
+        garments=garments,
         occlusion=occlusion,
         seed=seed,
         **options,  # type: ignore[arg-type]

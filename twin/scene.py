@@ -172,6 +172,7 @@ class Twin:
                 last = f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps"
                 continue
             seg = self.capture_rgbd().segmentation
+            assert seg is not None
             if pile.occlusion_holds(plan, [g.body for g in self.garments], seg):
                 return PileReport(attempt, self.steps, self.watchdog.max_speed_m_s, plan.hidden)
             last = f"occlusion mode '{self.config.occlusion.value}' not met"
@@ -198,15 +199,20 @@ class Twin:
         return [g.nodes() for g in self.garments]
 
     # -- camera --------------------------------------------------------------------
-    def capture_rgbd(self) -> RgbdCapture:
-        """Render the camera (with the config's seeded depth noise); segmentation included."""
+    def capture_rgbd(self, segmentation: bool = True) -> RgbdCapture:
+        """Render the camera (with the config's seeded depth noise) and its segmentation."""
         return render(
-            self.client, layout.camera_pose(), KINECT, self.config.depth_noise_m, self._noise_rng
+            self.client,
+            layout.camera_pose(),
+            KINECT,
+            self.config.depth_noise_m,
+            self._noise_rng,
+            segmentation=segmentation,
         )
 
     def capture(self) -> Frame:
-        """The camera frame for perception (no ground truth in it)."""
-        return self.capture_rgbd().to_frame(layout.table_geometry())
+        """The camera frame for perception (no ground truth, no segmentation rendered)."""
+        return self.capture_rgbd(segmentation=False).to_frame(layout.table_geometry())
 
     # -- gripping (used by the motions) ------------------------------------------
     def grip(self, configuration: HandConfiguration) -> tuple[int, ...]:
