@@ -2,7 +2,10 @@
 
 The frame is :func:`perception.synthetic.demo_frame` (2 garments left, 4 right,
 1 mm depth noise), rendered once; each figure is the median over ``repeats``
-runs of one step, with its inputs computed beforehand.
+runs of one step, with its inputs computed beforehand.  The wrinkledness is
+computed only around the garments (their bounding box plus the window
+margin), so it is also timed with the whole table taken as garment (the
+worst case).
 """
 
 from __future__ import annotations
@@ -18,12 +21,11 @@ from perception.areas import Area, area_labels, garment_mask
 from perception.cloud import organised_points, sample_world_points
 from perception.garments import colour_classes, count_components, min_component_pixels
 from perception.highest import highest_point, robust_heights
-from perception.normals import depth_normals
 from perception.params import PerceptionParams
 from perception.perceive import perceive, table_cloud
 from perception.plane import fit_table_plane
 from perception.synthetic import demo_frame
-from perception.wrinkles import most_wrinkled, wrinkle_map
+from perception.wrinkles import frame_wrinkles, most_wrinkled
 
 
 def _median_ms(fn: Callable[[], object], repeats: int) -> float:
@@ -52,10 +54,14 @@ def run(repeats: int) -> dict[str, Any]:
         return table_cloud(frame, params)
 
     def wrinkles() -> object:
-        wmap = wrinkle_map(
-            depth_normals(frame, params.wrinkle), garments, plane.normal, params.wrinkle
-        )
+        wmap = frame_wrinkles(frame, garments, plane.normal, params.wrinkle)
         return [most_wrinkled(wmap, m, heights, pts, params.wrinkle) for m in masks]
+
+    everything = labels != Area.OFF  # worst case: the whole table is garment
+
+    def wrinkles_whole_table() -> object:
+        wmap = frame_wrinkles(frame, everything, plane.normal, params.wrinkle)
+        return most_wrinkled(wmap, everything, heights, pts, params.wrinkle)
 
     def highest() -> object:
         robust = robust_heights(heights, garments, params.highest)
@@ -73,6 +79,7 @@ def run(repeats: int) -> dict[str, Any]:
         "repeats": repeats,
         "depth_to_point_cloud_ms_median": _median_ms(cloud, repeats),
         "wrinkle_map_and_max_ms_median": _median_ms(wrinkles, repeats),
+        "wrinkle_map_and_max_whole_table_ms_median": _median_ms(wrinkles_whole_table, repeats),
         "highest_point_ms_median": _median_ms(highest, repeats),
         "garments_seen_ms_median": _median_ms(seen, repeats),
         "perceive_total_ms_median": _median_ms(lambda: perceive(frame, params), repeats),

@@ -88,8 +88,10 @@ class WrinkleParams:
         window_px: side of the square window (full-resolution pixels).
         inclination_edges_deg: ring edges from 0 to 90 degrees, increasing.
         azimuth_bins: sectors per inclination ring above the flat one.
-        depth_sigma_px: Gaussian smoothing of depth before the normals.
-        depth_median_px: median filter of depth before that (kills spikes).
+        depth_sigma_px: Gaussian smoothing of depth before the normals
+            (full-resolution pixels; applied on the stride grid).
+        depth_median_px: median filter of depth on the stride grid, before the
+            Gaussian (kills single-pixel spikes): 1 (off), 3 or 5.
         map_sigma_px: Gaussian smoothing of the entropy map.
         stride: normals and histograms at this subsampling (1 or 2).
         edge_px: only garment pixels at least this far inside the garment mask
@@ -104,7 +106,7 @@ class WrinkleParams:
     inclination_edges_deg: tuple[float, ...] = (0.0, 10.0, 30.0, 50.0, 90.0)
     azimuth_bins: int = 8
     depth_sigma_px: float = 2.0
-    depth_median_px: int = 5
+    depth_median_px: int = 3
     map_sigma_px: float = 3.0
     stride: int = 2
     edge_px: int = 8

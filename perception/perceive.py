@@ -31,10 +31,9 @@ from perception.garments import (
 )
 from perception.grasp import GraspPoint, WrinkledPoint
 from perception.highest import highest_point, robust_heights
-from perception.normals import depth_normals
 from perception.params import PerceptionParams
 from perception.plane import TablePlane, fit_table_plane
-from perception.wrinkles import WrinkleMap, most_wrinkled, wrinkle_map
+from perception.wrinkles import WrinkleMap, frame_wrinkles, most_wrinkled
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,8 +151,7 @@ def perceive(
     heights = plane.heights(pts.world)
     labels = area_labels(pts.world, frame.table)
     garments = garment_mask(heights, labels, p.foreground)
-    normals = depth_normals(frame, p.wrinkle)
-    wmap = wrinkle_map(normals, garments, plane.normal, p.wrinkle)
+    wmap = frame_wrinkles(frame, garments, plane.normal, p.wrinkle)
     robust = robust_heights(heights, garments, p.highest)
     classes = colour_classes(frame.color, garments, p.count)
     k = frame.intrinsics

@@ -21,8 +21,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from perception.cloud import OrganisedPoints
+from perception.frame import Frame
 from perception.grasp import WrinkledPoint, point_near
-from perception.normals import NormalImage
+from perception.normals import NormalImage, depth_normals, padded_roi
 from perception.params import WrinkleParams
 
 
@@ -57,18 +58,36 @@ def orientation_bins(
 
 
 def _clogc_sum(counts: NDArray[np.uint8] | NDArray[np.uint16]) -> NDArray[np.float32]:
-    """Σ over the last axis of c·log c for integer counts c."""
+    """Σ over the last axis of c·log c for integer counts ``(N, n_bins)``."""
     if counts.dtype == np.uint8:
         c = np.arange(256, dtype=np.float32)
         lut = c * np.log(np.maximum(c, 1.0))
-        v = cv2.LUT(counts, lut)
+        v = np.asarray(cv2.LUT(counts, lut), dtype=np.float32)
     else:
         c32 = counts.astype(np.float32)
         v = c32 * np.log(np.maximum(c32, 1.0))
-    nb = counts.shape[-1]
-    flat = np.asarray(v, dtype=np.float32).reshape(-1, nb) @ np.ones(nb, np.float32)
-    out: NDArray[np.float32] = flat.reshape(counts.shape[:-1])
+    out: NDArray[np.float32] = v @ np.ones(counts.shape[-1], np.float32)
     return out
+
+
+def roi_margin(params: WrinkleParams) -> int:
+    """Pixels around the garments that the wrinkledness of garment pixels depends on."""
+    smooth = int(np.ceil(3 * params.depth_sigma_px)) + params.depth_median_px
+    return params.window_px // 2 + params.edge_px + smooth + 3 * params.stride
+
+
+def frame_wrinkles(
+    frame: Frame,
+    garments: NDArray[np.bool_],
+    up: tuple[float, float, float],
+    params: WrinkleParams,
+) -> WrinkleMap:
+    """Normals (only around the garments) and the wrinkledness map of ``frame``."""
+    roi = padded_roi(garments, roi_margin(params), params.stride)
+    if roi is None:  # no garments: an empty normal image, an all-zero map
+        empty = NormalImage(np.zeros((0, 0, 3), np.float32), np.zeros((0, 0), bool), params.stride)
+        return wrinkle_map(empty, garments, up, params)
+    return wrinkle_map(depth_normals(frame, params, roi), garments, up, params)
 
 
 def wrinkle_map(
@@ -80,16 +99,21 @@ def wrinkle_map(
     """Wrinkledness of every pixel (full resolution) over the garment mask.
 
     Args:
-        normals: normals of the frame (see :func:`perception.normals.depth_normals`).
+        normals: normals over (a region of) the frame, see
+            :func:`perception.normals.depth_normals`.
         garments: ``(H, W)`` bool garment mask (both areas).
         up: the table normal (world frame); inclination is measured from it.
         params: window, bins and smoothing.
     """
     s = normals.stride
     h, w = normals.valid.shape
-    big_h, big_w = garments.shape
+    r0, c0 = normals.origin
+    full = np.zeros(garments.shape, np.float32)
+    if h == 0 or w == 0:
+        full.setflags(write=False)
+        return WrinkleMap(full, normals)
     inner = _interior(garments, params.edge_px)
-    g = inner[: h * s : s, : w * s : s] & normals.valid
+    g = inner[r0 : r0 + h * s : s, c0 : c0 + w * s : s] & normals.valid
     bins = orientation_bins(normals.normals, np.asarray(up, np.float32), params)
     nb = params.n_bins
     onehot = (bins[..., None] == np.arange(nb, dtype=np.uint8)) & g[..., None]
@@ -100,23 +124,17 @@ def wrinkle_map(
     n = cv2.boxFilter(g.astype(np.uint8), cv2.CV_32F, (win, win), normalize=False)
     if counts.ndim == 2:  # a single bin: OpenCV drops the channel axis
         counts = counts[..., None]
-    sum_clogc = _clogc_sum(counts)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ent = np.where(
-            n >= params.min_fill * area,
-            np.log(np.maximum(n, 1.0)) - sum_clogc / np.maximum(n, 1.0),
-            0.0,
-        )
+    # The entropy only where it is kept: garment pixels with enough normals around.
+    keep = g & (n >= params.min_fill * area)
+    n_k = n[keep]
+    ent_k = np.log(np.maximum(n_k, 1.0)) - _clogc_sum(counts[keep]) / np.maximum(n_k, 1.0)
+    ent = np.zeros((h, w), np.float32)
     # float32 rounding leaves ~1e-7 where the entropy is exactly 0
-    ent = np.clip(ent / np.log(max(nb, 2)) - 1e-6, 0.0, 1.0).astype(np.float32)
-    ent[~g] = 0.0
+    ent[keep] = np.clip(ent_k / np.log(max(nb, 2)) - 1e-6, 0.0, 1.0)
     if params.map_sigma_px > 0:
-        ent = cv2.GaussianBlur(ent, (0, 0), params.map_sigma_px / s)
-    full = cv2.resize(ent, (w * s, h * s), interpolation=cv2.INTER_LINEAR)
-    if full.shape != (big_h, big_w):
-        padded = np.zeros((big_h, big_w), np.float32)
-        padded[: full.shape[0], : full.shape[1]] = full
-        full = padded
+        ent = np.asarray(cv2.GaussianBlur(ent, (0, 0), params.map_sigma_px / s), np.float32)
+    up_map = cv2.resize(ent, (w * s, h * s), interpolation=cv2.INTER_LINEAR)
+    full[r0 : r0 + h * s, c0 : c0 + w * s] = up_map
     full[~garments] = 0.0
     full.setflags(write=False)
     return WrinkleMap(full, normals)
@@ -169,7 +187,7 @@ def _approach(
 ) -> tuple[float, float, float]:
     s = normals.stride
     half = max(1, window_px // (2 * s))
-    r, c = row // s, col // s
+    r, c = (row - normals.origin[0]) // s, (col - normals.origin[1]) // s
     win = normals.normals[max(r - half, 0) : r + half + 1, max(c - half, 0) : c + half + 1]
     ok = normals.valid[max(r - half, 0) : r + half + 1, max(c - half, 0) : c + half + 1]
     mean = win[ok].sum(axis=0) if ok.any() else np.array([0.0, 0.0, 1.0])

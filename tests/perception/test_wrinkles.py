@@ -10,7 +10,7 @@ import pytest
 
 from perception.errors import PerceptionInputError
 from perception.frame import Frame
-from perception.normals import NormalImage
+from perception.normals import NormalImage, depth_normals
 from perception.params import PerceptionParams, WrinkleParams
 from perception.perceive import perceive
 from perception.synthetic import PALETTE, HeightField, add_layer, rectangle
@@ -135,3 +135,12 @@ def test_bins_and_window_are_parameters() -> None:
 def test_bad_parameters_are_refused(wrinkle: WrinkleParams) -> None:
     with pytest.raises(PerceptionInputError, match="params: "):
         PerceptionParams(wrinkle=wrinkle)
+
+
+def test_computing_only_around_the_garments_changes_nothing() -> None:
+    frame = _sheet_frame(True, 6)
+    result = perceive(frame)
+    p = WrinkleParams()
+    whole = wrinkle_map(depth_normals(frame, p), result.garments, result.plane.normal, p)
+    assert result.wrinkles.normals.valid.size < whole.normals.valid.size / 4
+    assert np.allclose(result.wrinkles.score, whole.score, atol=1e-5)
