@@ -111,8 +111,17 @@ class Kinematics:
         self.model = _ArmModel(self.client)
 
     def residual(self, flange_target: NDArray[np.float64], seed: list[float]) -> float:
-        """Distance (metres) the best IK solution leaves between flange and target."""
-        for j, q in enumerate(seed):
+        """Distance (metres, plus 0.1 m per radian of tilt) the best IK solution leaves.
+
+        PyBullet's IK finds local solutions, so it is tried from the current
+        joints and from the rest pose turned towards the target; the best counts.
+        """
+        facing = list(self.model.rest)
+        facing[0] = float(np.arctan2(flange_target[1], flange_target[0]))
+        return min(self._residual_from(flange_target, start) for start in (seed, facing))
+
+    def _residual_from(self, flange_target: NDArray[np.float64], start: list[float]) -> float:
+        for j, q in enumerate(start):
             pb.resetJointState(self.model.body, j, q, physicsClientId=self.client)
         for _ in range(4):  # PyBullet's IK improves when re-seeded with its own answer
             q_sol = self.model.ik(flange_target, iterations=100)
