@@ -72,7 +72,10 @@ def run(repeats: int) -> dict[str, Any]:
         classes = colour_classes(frame.color, g, params.count)
         k = frame.intrinsics
         min_px = min_component_pixels(frame.depth, g, k.fx, k.fy, params.count)
-        return [count_components(classes, g & (labels == a), min_px, params.count) for a in Area]
+        return [
+            count_components(classes, g & (labels == a), min_px, params.count)
+            for a in (Area.LEFT, Area.RIGHT)
+        ]
 
     return {
         "frame": f"{frame.shape[1]}x{frame.shape[0]} synthetic, 2 + 4 garments",

@@ -144,11 +144,20 @@ def count_components(
     """
     s = classes.stride
     in_area = area_mask[::s, ::s]
+    rows = np.flatnonzero(in_area.any(axis=1))
+    if rows.size == 0:
+        return 0
+    cols = np.flatnonzero(in_area.any(axis=0))
+    # Work on the bounding box (plus a pixel, so borders stay borders).
+    r0, r1 = max(int(rows[0]) - 1, 0), int(rows[-1]) + 2
+    c0, c1 = max(int(cols[0]) - 1, 0), int(cols[-1]) + 2
+    in_area = in_area[r0:r1, c0:c1]
+    labels = classes.labels[r0:r1, c0:c1]
     open_k = max(1, round(params.open_px / s))
     kernel = np.ones((open_k, open_k), np.uint8)
     total = 0
     for cls in range(len(classes.hue_peaks) + 1):
-        mask = ((classes.labels == cls) & in_area).astype(np.uint8)
+        mask = ((labels == cls) & in_area).astype(np.uint8)
         if not mask.any():
             continue
         if open_k > 1:

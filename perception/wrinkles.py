@@ -116,11 +116,13 @@ def wrinkle_map(
     g = inner[r0 : r0 + h * s : s, c0 : c0 + w * s : s] & normals.valid
     bins = orientation_bins(normals.normals, np.asarray(up, np.float32), params)
     nb = params.n_bins
-    onehot = (bins[..., None] == np.arange(nb, dtype=np.uint8)) & g[..., None]
+    onehot = np.zeros((h, w, nb), np.uint8)
+    on = np.flatnonzero(g)
+    onehot.reshape(-1)[on * nb + bins.reshape(-1)[on]] = 1
     win = max(3, round(params.window_px / s)) | 1
     area = win * win
     depth = cv2.CV_8U if area <= 255 else cv2.CV_16U
-    counts = cv2.boxFilter(onehot.astype(np.uint8), depth, (win, win), normalize=False)
+    counts = cv2.boxFilter(onehot, depth, (win, win), normalize=False)
     n = cv2.boxFilter(g.astype(np.uint8), cv2.CV_32F, (win, win), normalize=False)
     if counts.ndim == 2:  # a single bin: OpenCV drops the channel axis
         counts = counts[..., None]
