@@ -33,14 +33,17 @@ N_JOINTS = 7
 #: Flange face beyond the last link's frame, metres (along the link's z).
 FLANGE_OFFSET_M = 0.045
 #: A target the IK cannot bring the flange closer to than this is unreachable, metres.
-REACH_TOLERANCE_M = 0.01
+#: Kept below the motions' arrival tolerance (8 mm), so a reachable goal is arrived at.
+REACH_TOLERANCE_M = 0.005
 #: Motor limits: force (N m) and position gain of the arm joints.
 MOTOR_FORCE_NM = 300.0
 MOTOR_POSITION_GAIN = 0.25
 #: Finger joint speed, rad/s.
 FINGER_SPEED_RAD_S = 6.0
-#: Hand pointing straight down: hand +z along world -z.
-DOWN = (float(np.pi), 0.0, 0.0)
+#: Hand pointing straight down (hand +z along world -z), turned so that hand x is
+#: world -x: with this yaw the iiwa's wrist joint stays mid-range over the whole
+#: table and the basket (with yaw 0 it runs into its -3.05 rad limit on the right).
+DOWN = (float(np.pi), 0.0, float(np.pi))
 
 
 def hand_urdf_path() -> Path:
@@ -77,6 +80,10 @@ class _ArmModel:
     def ik(self, flange_target: NDArray[np.float64], iterations: int = 60) -> list[float]:
         """Joint positions that bring the link-6 frame near ``flange_target`` pointing down."""
         link_target = flange_target + np.array([0.0, 0.0, FLANGE_OFFSET_M])  # hand points down
+        # null-space rest pose with the base turned towards the target, so that
+        # solutions stay in one branch
+        rest = list(self.rest)
+        rest[0] = float(np.arctan2(flange_target[1], flange_target[0]))
         q = pb.calculateInverseKinematics(
             self.body,
             EE_LINK,
@@ -85,7 +92,7 @@ class _ArmModel:
             lowerLimits=self.lower,
             upperLimits=self.upper,
             jointRanges=self.ranges,
-            restPoses=self.rest,
+            restPoses=rest,
             maxNumIterations=iterations,
             residualThreshold=1e-5,
             physicsClientId=self.client,

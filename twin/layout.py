@@ -7,9 +7,11 @@ The basket stands beyond the right area's far side.  The camera hangs above
 the table centre looking straight down (OpenCV axes: image right = world -y,
 image down = world -x), so the left area is on the left of the picture.
 
-The arm's reach bounds this layout: the KUKA iiwa (shoulder 0.36 m above its
-base) reaches a point 0.15 m above the table top out to about 0.78 m from its
-base with the hand pointing down, so the areas and the basket lie inside that.
+The arm's reach bounds this layout: with the hand pointing down, the KUKA
+iiwa (base 0.03 m behind the table's near edge line x = 0) reaches the areas'
+far corners only below the carrying height, and cannot point the hand down
+closer than about 0.35 m to its base; the areas, the basket and the home
+pose lie inside what it reaches (checked point by point while building it).
 """
 
 from __future__ import annotations
@@ -28,8 +30,8 @@ TABLE_EXTENT = (0.22, 0.86, -0.50, 0.50)
 #: Table thickness below the top (metres); thick so soft bodies cannot tunnel through it.
 TABLE_THICKNESS = 0.30
 
-LEFT_AREA = AreaBounds(x_min=0.34, x_max=0.70, y_min=0.04, y_max=0.36)
-RIGHT_AREA = AreaBounds(x_min=0.34, x_max=0.70, y_min=-0.36, y_max=-0.04)
+LEFT_AREA = AreaBounds(x_min=0.36, x_max=0.68, y_min=0.04, y_max=0.32)
+RIGHT_AREA = AreaBounds(x_min=0.36, x_max=0.68, y_min=-0.32, y_max=-0.04)
 
 
 @dataclass(frozen=True)
@@ -61,11 +63,11 @@ class BasketGeometry:
 
 
 BASKET = BasketGeometry(
-    x_min=0.36, x_max=0.60, y_min=-0.74, y_max=-0.54, floor_z=-0.10, wall_height=0.14
+    x_min=0.30, x_max=0.50, y_min=-0.72, y_max=-0.52, floor_z=-0.10, wall_height=0.14
 )
 
 #: Robot base position (world, metres).
-ROBOT_BASE = (0.0, 0.0, 0.0)
+ROBOT_BASE = (-0.03, 0.0, 0.0)
 
 #: Camera optical centre (world, metres), looking straight down at the table centre.
 CAMERA_POSITION = (0.52, 0.0, 0.90)
@@ -94,7 +96,7 @@ def camera_pose() -> NDArray[np.float64]:
 #: outside the camera's view, so captures see the whole table.
 HOME_FLANGE = np.array([0.30, 0.40, 0.45])
 #: Fingertip height above the table top while carrying, metres.
-CARRY_HEIGHT_M = 0.32
+CARRY_HEIGHT_M = 0.28
 #: Fingertip height above the table top when letting go over an area, metres.
 DROP_HEIGHT_M = 0.10
 #: Fingertip height above the basket floor when letting go into it, metres.

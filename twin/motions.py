@@ -39,7 +39,7 @@ if TYPE_CHECKING:
 TRANSIT_SPEED_M_S = 0.9
 APPROACH_SPEED_M_S = 0.4
 #: The flange counts as arrived within this distance of its goal, metres.
-ARRIVED_M = 0.006
+ARRIVED_M = 0.008
 #: Fingertips this high above the table top for a deep grasp, metres.
 DEEP_CLEARANCE_M = 0.008
 #: Fingertips this far below the grasp point for a shallow grasp, metres.
@@ -234,6 +234,9 @@ def _lift_body(twin: Twin) -> Body:
     goal = twin.arm.flange().copy()
     config = twin.held_configuration
     goal[2] = layout.TABLE_TOP_Z + layout.CARRY_HEIGHT_M + config.tip_depth_m()
+    reason = _unreachable(twin, {"at carrying height": goal})
+    if reason:
+        return False, reason
     yield from _move(twin, goal, APPROACH_SPEED_M_S)
     twin.record_carried()
     return True, "lifted"

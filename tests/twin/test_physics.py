@@ -51,6 +51,17 @@ def test_untouched_garment_stays_where_it_was() -> None:
         assert np.linalg.norm(after.mean(axis=0) - before.mean(axis=0)) < 0.003
 
 
+def test_remove_grasp_puts_a_lone_garment_in_the_basket() -> None:
+    with Twin(make_config(1, 3)) as twin:
+        twin.make_pile()
+        centre = twin.node_positions()[0].mean(axis=0)
+        for motion in (twin.remove_grasp(centre), twin.lift(), twin.leave(Target.BASKET)):
+            assert twin.run(motion), motion.status
+        assert twin.run(twin.settle())
+        truth = twin.ground_truth()
+        assert truth.basket == (0,) and truth.right == () and truth.carried == (0,)
+
+
 def test_unreachable_target_fails_with_a_reason_without_moving() -> None:
     with Twin(make_config(1, 5)) as twin:
         motion = twin.grasp([2.0, 0.0, 0.0], GraspDepth.DEEP, "pinch")
