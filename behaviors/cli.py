@@ -21,11 +21,18 @@ from planning.errors import PlanningInputError
 from twin.errors import TwinInputError
 
 #: Modules whose ``register(subparsers)`` adds subcommands.
-COMMAND_MODULES = ("planning.cli", "perception.cli", "twin.cli", "behaviors.commands")
+COMMAND_MODULES = (
+    "planning.cli",
+    "planning.solver_cli",
+    "perception.cli",
+    "twin.cli",
+    "behaviors.commands",
+)
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
 BENCH_MODULES = {
     "planning": "planning.bench",
+    "solver": "planning.solver_bench",
     "perception": "perception.bench",
     "episode": "behaviors.bench",
     "twin": "twin.bench",

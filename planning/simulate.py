@@ -4,7 +4,9 @@ Episodes run in lockstep, vectorised over episodes: states ``(E,)``, the
 agent's beliefs ``(E, S)``.  An agent is anything with ``start``, ``act`` and
 ``observe`` (see :class:`Agent`); :class:`BeliefAgent` runs an alpha-vector
 policy on the Bayes belief, :class:`TrustingAgent` is the paper's MDP
-comparison (it takes what it sees as the state).
+comparison (it takes what it sees as the state).  :func:`simulate_clothes`
+runs the clothes model's world with exact garment counts instead (3 or 5 on
+the right) and reports the paper's Table III columns.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from planning.clothes import ClothesModel, observation_index
 from planning.model import POMDP, FloatArray
 
 IntArray = NDArray[np.int64]
@@ -205,3 +208,129 @@ def _draw(rng: np.random.Generator, probabilities: FloatArray) -> IntArray:
     u = rng.random(len(probabilities)) * cumulative[:, -1]
     draws: IntArray = (cumulative < u[:, None]).sum(axis=1).astype(np.int64)
     return np.minimum(draws, probabilities.shape[1] - 1)
+
+
+# -- the clothes world with exact garment counts (the paper's Table III) -------------
+#
+# The world holds exact counts ``(n_left, n_right)`` — e.g. 5 garments on the
+# right, which the POMDP lumps into ``>3``.  Each step the agent chooses an
+# action; the world draws how many garments the grasp takes from the action's
+# grasp table (row of the count's bucket, never more than are present), moves
+# them to the other area or the basket, and draws what is seen in each area
+# from the observation tables.  An episode ends with the goal reached when the
+# table is empty (every garment removed alone), failed as soon as a remove takes
+# two or more, or cut after ``max_steps`` actions.
+
+
+@dataclass(frozen=True, eq=False)
+class ClothesEpisodes:
+    """Per-episode outcomes of :func:`simulate_clothes`.
+
+    Attributes:
+        goal: ``(E,)`` bool, every garment removed alone.
+        failed: ``(E,)`` bool, a remove took two or more.
+        actions: ``(E,)`` int, actions taken.
+        first_removal: ``(E,)`` int, 1-based step of the first remove that
+            took a garment (0 if none).
+        returns: ``(E,)`` discounted return with the model's rewards.
+        used: ``(A,)`` bool, actions taken at least once over all episodes.
+        garments: garments on the right at the start.
+        seed: the seed.
+    """
+
+    goal: NDArray[np.bool_]
+    failed: NDArray[np.bool_]
+    actions: NDArray[np.int64]
+    first_removal: NDArray[np.int64]
+    returns: NDArray[np.float64]
+    used: NDArray[np.bool_]
+    garments: int
+    seed: int
+
+    def table_iii(self) -> dict[str, float]:
+        """The paper's Table III columns plus the mean discounted return."""
+        removed = self.first_removal[self.first_removal > 0]
+        n = len(self.returns)
+        return {
+            "episodes": float(n),
+            "garments": float(self.garments),
+            "goal_reached_percent": 100.0 * float(self.goal.mean()),
+            "failed_removal_percent": 100.0 * float(self.failed.mean()),
+            "average_actions": float(self.actions.mean()),
+            "actions_used_percent": 100.0 * float(self.used.mean()),
+            "first_removal_step_mean": float(removed.mean()) if len(removed) else float("nan"),
+            "discounted_return_mean": float(self.returns.mean()),
+            "discounted_return_ci95": float(1.96 * self.returns.std(ddof=1) / np.sqrt(n))
+            if n > 1
+            else float("nan"),
+        }
+
+
+def simulate_clothes(
+    clothes: ClothesModel,
+    agent: Agent,
+    garments: int,
+    episodes: int,
+    seed: int,
+    max_steps: int = 100,
+) -> ClothesEpisodes:
+    """Run ``episodes`` episodes starting with ``garments`` garments on the right."""
+    rng = np.random.default_rng(seed)
+    rewards = clothes.rewards
+    gamma = clothes.pomdp.discount
+    n_a = len(clothes.actions)
+    goal = np.zeros(episodes, dtype=bool)
+    failed = np.zeros(episodes, dtype=bool)
+    steps = np.zeros(episodes, dtype=np.int64)
+    first = np.zeros(episodes, dtype=np.int64)
+    returns = np.zeros(episodes)
+    used = np.zeros(n_a, dtype=bool)
+    for e in range(episodes):
+        counts = {"left": 0, "right": garments}
+        internal = agent.start(1)
+        weight = 1.0
+        for step in range(1, max_steps + 1):
+            a = int(agent.act(internal)[0])
+            used[a] = True
+            spec = clothes.actions[a]
+            other = "left" if spec.source == "right" else "right"
+            taken = clothes.sample_taken(a, counts[spec.source], rng)
+            counts[spec.source] -= taken
+            reward = rewards.otherwise
+            if spec.kind == "move":
+                counts[other] += taken
+            elif taken == 1:
+                empty = counts["left"] + counts["right"] == 0
+                reward = rewards.remove_last if empty else rewards.remove_one
+                if first[e] == 0:
+                    first[e] = step
+            elif taken >= 2:
+                reward = rewards.remove_several
+                failed[e] = True
+                if first[e] == 0:
+                    first[e] = step
+            returns[e] += weight * reward
+            weight *= gamma
+            steps[e] = step
+            if failed[e]:
+                break
+            if counts["left"] + counts["right"] == 0:
+                goal[e] = True
+                break
+            seen = observation_index(
+                clothes.sample_seen("left", counts["left"], rng),
+                clothes.sample_seen("right", counts["right"], rng),
+            )
+            internal = agent.observe(
+                internal, np.array([a], dtype=np.int64), np.array([seen], dtype=np.int64)
+            )
+    return ClothesEpisodes(
+        goal=goal,
+        failed=failed,
+        actions=steps,
+        first_removal=first,
+        returns=returns,
+        used=used,
+        garments=garments,
+        seed=seed,
+    )

@@ -24,6 +24,7 @@ from planning.model import POMDP, FloatArray
 from planning.solver.bounds import blind_alphas, fib_alphas
 from planning.solver.lower import LowerBound
 from planning.solver.prepared import Prepared
+from planning.solver.threads import single_threaded_blas
 from planning.solver.upper import UpperBound
 
 #: Successors with a smaller probability than this are not evaluated.
@@ -48,7 +49,7 @@ class SolverSettings:
 
     precision: float = 1e-3
     timeout: float = 60.0
-    trial_fraction: float = 0.5
+    trial_fraction: float = 0.2
     progress_every: float = 0.0
     max_depth: int = 300
     sweep_share: float = 0.3
@@ -92,6 +93,7 @@ class _Node:
     child_lower: FloatArray  # (A, O) unnormalised
     child_upper: FloatArray  # (A, O) unnormalised
     successors: FloatArray  # (A, O, S)
+    upper_action: int  # an action of highest upper Q-value, evaluated afresh
 
 
 class Solver:
@@ -107,41 +109,78 @@ class Solver:
         self.upper = UpperBound(fib.max(axis=0), fib)
         self.beliefs: list[FloatArray] = []
         self.backups = 0
+        self._q_cache: dict[bytes, FloatArray] = {}
 
     # -- one belief ---------------------------------------------------------------
 
-    def _evaluate(self, belief: FloatArray) -> _Node:
+    def _evaluate(self, belief: FloatArray, key: bytes | None = None) -> _Node:
+        """Both bounds' Q-values at ``belief``.
+
+        Upper Q-values are computed lazily: a Q-value computed earlier at the
+        same belief stays an upper bound (the bound only decreases), so actions
+        are evaluated in order of their cached value until the best fresh one
+        beats every remaining cached one; the others keep their cached value.
+        ``child_upper`` is NaN for actions not evaluated afresh.
+        """
         prep = self.prep
         n_a, n_s, n_o = prep.shape
         succ = prep.successors(belief)
+        prob = succ.sum(axis=2)  # (A, O)
+        live = prob > _LIVE
         flat = succ.reshape(n_a * n_o, n_s)
-        prob = flat.sum(axis=1)
-        live = np.flatnonzero(prob > _LIVE)
+        live_flat = live.reshape(-1)
         child_lower = np.zeros(n_a * n_o)
-        child_upper = np.zeros(n_a * n_o)
-        live_succ = flat[live]
-        child_lower[live] = self.lower.value(live_succ)
-        child_upper[live] = self.upper.value(live_succ)
+        child_lower[live_flat] = self.lower.value(flat[live_flat])
+        cl = child_lower.reshape(n_a, n_o)
         immediate = prep.reward @ belief
         g = prep.discount
-        cl = child_lower.reshape(n_a, n_o)
-        cu = child_upper.reshape(n_a, n_o)
+        cu = np.full((n_a, n_o), np.nan)
+        cached = self._q_cache.get(key) if key is not None else None
+        if cached is None:
+            order = np.arange(n_a)
+            first = n_a
+            q_upper = np.full(n_a, np.inf)
+        else:
+            order = np.argsort(-cached, kind="stable")
+            first = 2
+            q_upper = cached.copy()
+        done = 0
+        best = -np.inf
+        best_action = int(order[0])
+        while done < n_a:
+            batch = order[done : done + first] if done == 0 else order[done : done + 1]
+            mask = live[batch]
+            rows = succ[batch][mask]
+            values = np.zeros((len(batch), n_o))
+            if len(rows):
+                values[mask] = self.upper.value(rows)
+            cu[batch] = np.where(mask, values, 0.0)
+            q_upper[batch] = immediate[batch] + g * values.sum(axis=1)
+            top = int(np.argmax(q_upper[batch]))
+            if float(q_upper[batch][top]) > best:
+                best, best_action = float(q_upper[batch][top]), int(batch[top])
+            done += len(batch)
+            if done < n_a and best >= float(q_upper[order[done]]):
+                break
+        if key is not None:
+            self._q_cache[key] = q_upper
         return _Node(
             q_lower=immediate + g * cl.sum(axis=1),
-            q_upper=immediate + g * cu.sum(axis=1),
+            q_upper=q_upper,
             child_lower=cl,
             child_upper=cu,
             successors=succ,
+            upper_action=best_action,
         )
 
-    def _alpha(self, action: int, succ: FloatArray) -> FloatArray:
+    def _alpha(self, belief: FloatArray, action: int, succ: FloatArray) -> FloatArray:
         """The backed-up alpha vector for ``action`` given successors ``succ[a]`` (O, S)."""
         prep = self.prep
         alphas = self.lower.alphas
         x = succ[action]
         prob = x.sum(axis=1)
         # Unreachable observations: use the vector best at the predicted belief.
-        predicted = prep.transition[action].sum(axis=0)
+        predicted = belief @ prep.transition[action]
         x = np.where(prob[:, None] > _LIVE, x, predicted[None, :] * prep.obs_t[action])
         best = np.argmax(x @ alphas.T, axis=1)  # (O,)
         chosen = alphas[best]  # (O, S2)
@@ -151,11 +190,11 @@ class Solver:
 
     def backup(self, belief: FloatArray) -> _Node:
         """Back up both bounds at ``belief``; return the evaluation (before the update)."""
-        node = self._evaluate(belief)
+        node = self._evaluate(belief, _key(belief))
         self.backups += 1
         a_low = int(np.argmax(node.q_lower))
         if node.q_lower[a_low] > float(self.lower.value(belief)) + 1e-12:
-            self.lower.add(self._alpha(a_low, node.successors), a_low)
+            self.lower.add(self._alpha(belief, a_low, node.successors), a_low)
         self.upper.add(belief, float(node.q_upper.max()))
         return node
 
@@ -190,7 +229,7 @@ class Solver:
         for s in range(n_s):
             unit = np.zeros(n_s)
             unit[s] = 1.0
-            corners[s] = min(corners[s], float(self._evaluate(unit).q_upper.max()))
+            corners[s] = min(corners[s], float(self._evaluate(unit, _key(unit)).q_upper.max()))
         self.upper.set_corners(corners)
 
     # -- bounds at b0 ---------------------------------------------------------------
@@ -213,7 +252,7 @@ class Solver:
             path.append(belief)
             if self.clock() > deadline:
                 break
-            action = int(np.argmax(node.q_upper))
+            action = node.upper_action
             threshold /= g
             prob = node.successors[action].sum(axis=1)
             excess = node.child_upper[action] - node.child_lower[action] - prob * threshold
@@ -242,15 +281,21 @@ def solve(
 
     Anytime: the returned bounds are valid whenever it stops.
     """
-    return run(Solver(model, clock), settings or SolverSettings())
+    with single_threaded_blas():
+        return run(Solver(model, clock), settings or SolverSettings())
 
 
 def run(solver: Solver, settings: SolverSettings) -> SolveResult:
     """Run trials on ``solver`` until the precision or the timeout; return the result.
 
     ``solver`` keeps both bounds afterwards (``solver.lower``, ``solver.upper``)
-    and may be run again to continue.
+    and may be run again to continue.  numpy's BLAS runs on one thread meanwhile.
     """
+    with single_threaded_blas():
+        return _run(solver, settings)
+
+
+def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
     clock = solver.clock
     start = clock()
     deadline = start + settings.timeout
@@ -306,6 +351,11 @@ def run(solver: Solver, settings: SolverSettings) -> SolveResult:
         converged=upper - lower <= settings.precision,
         upper_points=len(solver.upper),
     )
+
+
+def _key(belief: FloatArray) -> bytes:
+    """Dictionary key of a belief (rounded so that recomputed copies match)."""
+    return np.round(belief, 13).tobytes()
 
 
 def _sample(beliefs: list[FloatArray], size: int, rng: np.random.Generator) -> FloatArray:

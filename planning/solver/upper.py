@@ -51,14 +51,24 @@ class UpperBound:
         bound = np.minimum(corner, (beliefs @ self._alphas.T).max(axis=1))
         if self._n == 0:
             return bound
+        # Only points whose support lies inside the rows' joint support can
+        # lower the bound (elsewhere the ratio is 0), and only those columns matter.
+        columns = np.flatnonzero((beliefs > 0.0).any(axis=0))
         inverse_t = self._inverse_t[:, : self._n]  # (S, K)
-        deltas = self._deltas[: self._n]
-        ratio = np.full((beliefs.shape[0], self._n), np.inf)
+        outside = np.ones(len(self.corners), dtype=bool)
+        outside[columns] = False
+        useful = ~np.isfinite(inverse_t[outside]).any(axis=0)
+        if not useful.any():
+            return bound
+        chosen = np.flatnonzero(useful)
+        inverse_t = inverse_t[np.ix_(columns, chosen)]
+        deltas = self._deltas[: self._n][chosen]
+        ratio = np.full((beliefs.shape[0], len(chosen)), np.inf)
         term = np.empty_like(ratio)
         with np.errstate(invalid="ignore"):
             # ratio[m, k] = min over supp(b_k) of x(s) / b_k(s); 0·inf → NaN is skipped by fmin.
-            for s in np.flatnonzero(np.isfinite(inverse_t).any(axis=1)):
-                np.multiply(beliefs[:, s, None], inverse_t[s][None, :], out=term)
+            for j, s in enumerate(columns):
+                np.multiply(beliefs[:, s, None], inverse_t[j][None, :], out=term)
                 np.fmin(ratio, term, out=ratio)
         ratio *= deltas
         saw = corner + ratio.min(axis=1)

@@ -1,0 +1,118 @@
+"""``clothsep solve``, ``simulate-model`` and ``analyze`` end to end (short time limits)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from behaviors.cli import main
+from planning.policy import load_policy
+from planning.sarsop_policy import read_sarsop_policy
+from tests.planning.test_solver import TIGER, tiger
+
+PAPER = str(Path(__file__).resolve().parents[2] / "models" / "paper.yaml")
+
+
+@pytest.fixture()
+def tiger_file(tmp_path: Path) -> Path:
+    path = tmp_path / "tiger.pomdp"
+    path.write_text(TIGER)
+    return path
+
+
+def test_solve_writes_a_policy_and_prints_json(
+    tiger_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "tiger.json"
+    assert main(["solve", str(tiger_file), "--timeout", "10", "-o", str(out), "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert abs(figures["lower"] - 19.37) <= 0.01 and abs(figures["upper"] - 19.37) <= 0.01
+    assert figures["vectors"] == len(load_policy(out, tiger()).alphas)
+    assert set(figures) >= {"lower", "upper", "seconds", "vectors"}
+
+
+def test_solve_sarsop_format_round_trips(tiger_file: Path, tmp_path: Path) -> None:
+    out = tmp_path / "tiger.policy"
+    assert (
+        main(
+            [
+                "solve",
+                str(tiger_file),
+                "--timeout",
+                "5",
+                "-o",
+                str(out),
+                "--format",
+                "sarsop",
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    assert len(read_sarsop_policy(out, tiger()).alphas) >= 1
+
+
+def test_simulate_model_on_the_paper_model_prints_table_iii(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "paper.json"
+    assert main(["solve", PAPER, "--timeout", "3", "-o", str(out), "--quiet"]) == 0
+    capsys.readouterr()
+    args = ["simulate-model", PAPER, str(out), "--episodes", "50", "--seed", "2", "--json"]
+    assert main([*args, "--garments", "5"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    for key in (
+        "goal_reached_percent",
+        "average_actions",
+        "actions_used_percent",
+        "first_removal_step_mean",
+        "discounted_return_mean",
+    ):
+        assert key in figures
+    assert figures["garments"] == 5
+    assert main(["simulate-model", PAPER, "mdp", "--episodes", "20", "--seed", "2"]) == 0
+    assert "goal_reached_percent" in capsys.readouterr().out
+
+
+def test_analyze_prints_a_report_and_writes_a_png(
+    tiger_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    policy = tmp_path / "tiger.json"
+    assert main(["solve", str(tiger_file), "--timeout", "5", "-o", str(policy), "--quiet"]) == 0
+    capsys.readouterr()
+    png = tmp_path / "values.png"
+    code = main(["analyze", str(policy), "--model", str(tiger_file), "-o", str(png), "--json"])
+    assert code == 0
+    report = json.loads(capsys.readouterr().out)
+    assert [r["name"] for r in report["actions"]] == ["listen", "open-left", "open-right"]
+    assert all(r["ever_optimal"] for r in report["actions"])
+    assert png.stat().st_size > 1000
+
+
+def test_bad_input_is_one_line_and_exit_2(
+    tiger_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    policy = tmp_path / "tiger.json"
+    assert main(["solve", str(tiger_file), "--timeout", "2", "-o", str(policy), "--quiet"]) == 0
+    capsys.readouterr()
+    # A policy solved for Tiger refused for the paper model.
+    assert main(["simulate-model", PAPER, str(policy), "--episodes", "5"]) == 2
+    err = capsys.readouterr().err
+    assert "model_digest" in err and err.count("\n") == 1
+    assert main(["solve", str(tiger_file), "--timeout", "-1", "-o", str(policy)]) == 2
+    assert "--timeout" in capsys.readouterr().err
+    assert (
+        main(
+            [
+                "analyze",
+                str(tmp_path / "missing.json"),
+                "--model",
+                str(tiger_file),
+                "-o",
+                str(tmp_path / "x.png"),
+            ]
+        )
+        == 2
+    )
