@@ -19,7 +19,7 @@ import numpy as np
 
 from perception.areas import Area, area_labels, garment_mask
 from perception.cloud import organised_points, sample_world_points
-from perception.garments import colour_classes, count_components, min_component_pixels
+from perception.garments import colour_classes, count_garments, min_component_pixels
 from perception.highest import highest_point, robust_heights
 from perception.params import PerceptionParams
 from perception.perceive import perceive, table_cloud
@@ -73,7 +73,7 @@ def run(repeats: int) -> dict[str, Any]:
         k = frame.intrinsics
         min_px = min_component_pixels(frame.depth, g, k.fx, k.fy, params.count)
         return [
-            count_components(classes, g & (labels == a), min_px, params.count)
+            count_garments(classes, g & (labels == a), min_px, params.count)
             for a in (Area.LEFT, Area.RIGHT)
         ]
 

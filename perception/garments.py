@@ -1,25 +1,30 @@
-"""Garments seen per area: colour classes over the garment pixels, then connected components.
+"""Garments seen per area: piles (connected components), then colour classes in each pile.
 
 The paper counts garments with "a simple colour histogram algorithm"; this is
 one.  Garment pixels (above the table, :mod:`perception.areas`) are split
 into colour classes: one *achromatic* class (low saturation or dark: white,
 grey, black garments) and one class per peak of the circular hue histogram
-(each hue bin joins the peak it climbs to).  Each class mask, cleaned by a
-morphological opening, is split into connected components; the components
-at least ``min_area_m2`` large are the garments seen.
+(each hue bin joins the peak it climbs to; peaks with a shallow valley
+between them merge).  The garment pixels of an area fall into piles
+(connected components); the garments seen in a pile are the colour classes
+with at least ``min_area_m2`` of visible pixels in it (each class mask is
+opened first to drop boundary specks); the area's count is the sum over its
+piles.  So a garment seen in several pieces (cut by another lying across it,
+or a corner poking through another) counts once, and separate garments of
+the same colour count separately when they lie apart.
 
 What this gets wrong (the POMDP's observation table absorbs it once
 calibrated in the twin):
 
-- two garments of the same colour class that touch or overlap count as one;
-- a garment fully hidden under others is not seen at all;
-- a garment whose visible part is cut in two by another lying across it
-  counts twice;
+- two garments of the same colour class in one pile (touching, overlapping,
+  or both touching a third) count as one;
+- a garment fully hidden under others is not seen at all; one whose visible
+  part is smaller than ``min_area_m2`` is not counted;
 - a garment lying across the border between the areas counts in both
   areas (each visible part large enough); the parts on no area are ignored;
 - a multi-coloured (striped, printed) garment counts once per colour;
 - strong shading can push a dark, weakly saturated garment into the
-  achromatic class, and a garment smaller than ``min_area_m2`` (seen) is missed.
+  achromatic class.
 """
 
 from __future__ import annotations
@@ -135,11 +140,14 @@ def colour_classes(
     return ColourClasses(labels, tuple(kept), s)
 
 
-def count_components(
+def count_garments(
     classes: ColourClasses, area_mask: NDArray[np.bool_], min_pixels: float, params: CountParams
 ) -> int:
-    """Connected components, per colour class, inside ``area_mask`` with ≥ ``min_pixels`` pixels.
+    """Garments seen in ``area_mask``: Σ over its piles of the colour classes present in each.
 
+    A *pile* is a connected component of the area's garment pixels; a colour
+    class is present in a pile if its pixels there (each class mask opened
+    first, to drop boundary specks) number at least ``min_pixels``.
     ``area_mask`` is full resolution; ``min_pixels`` is on the ``stride`` grid.
     """
     s = classes.stride
@@ -153,18 +161,22 @@ def count_components(
     c0, c1 = max(int(cols[0]) - 1, 0), int(cols[-1]) + 2
     in_area = in_area[r0:r1, c0:c1]
     labels = classes.labels[r0:r1, c0:c1]
+    n_cls = len(classes.hue_peaks) + 1
     open_k = max(1, round(params.open_px / s))
     kernel = np.ones((open_k, open_k), np.uint8)
-    total = 0
-    for cls in range(len(classes.hue_peaks) + 1):
+    cleaned = np.full(labels.shape, -1, dtype=np.int32)
+    for cls in range(n_cls):
         mask = ((labels == cls) & in_area).astype(np.uint8)
         if not mask.any():
             continue
         if open_k > 1:
             mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
-        n, _, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-        total += int((stats[1:n, cv2.CC_STAT_AREA] >= min_pixels).sum())
-    return total
+        cleaned[mask.astype(bool)] = cls
+    n_piles, pile = cv2.connectedComponents(in_area.astype(np.uint8), connectivity=8)
+    kept = cleaned >= 0
+    key = pile[kept].astype(np.int64) * n_cls + cleaned[kept]
+    hist = np.bincount(key, minlength=n_piles * n_cls).reshape(n_piles, n_cls)
+    return int((hist[1:] >= min_pixels).sum())
 
 
 def min_component_pixels(

@@ -25,7 +25,7 @@ from perception.frame import Frame
 from perception.garments import (
     cap_count,
     colour_classes,
-    count_components,
+    count_garments,
     count_label,
     min_component_pixels,
 )
@@ -159,7 +159,7 @@ def perceive(
     views = []
     for area in (Area.LEFT, Area.RIGHT):
         mask = garments & (labels == area)
-        raw = count_components(classes, mask, min_px, p.count)
+        raw = count_garments(classes, mask, min_px, p.count)
         views.append(
             AreaView(
                 area=area,

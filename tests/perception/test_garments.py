@@ -60,6 +60,25 @@ def test_documented_failure_same_colour_garments_touching_count_as_one() -> None
     assert perceive(shoot(field)).right.raw_count == 1
 
 
+def test_a_garment_cut_in_two_by_another_lying_across_it_counts_once() -> None:
+    field = table()
+    field = add_layer(field, rectangle(field, (0.3, 0.0), (0.20, 0.16), 0.0, 0.006), PALETTE[0])
+    strip = rectangle(field, (0.3, 0.0), (0.05, 0.30), 0.0, 0.01)
+    field = add_layer(field, strip, PALETTE[2])
+    result = perceive(shoot(field))
+    assert result.right.raw_count == 2
+
+
+def test_documented_failure_same_colour_garments_in_one_pile_count_as_one() -> None:
+    field = table()
+    for x in (0.2, 0.4):
+        sheet = rectangle(field, (x, 0.0), (0.12, 0.12), 0.0, 0.006)
+        field = add_layer(field, sheet, PALETTE[0])
+    bridge = rectangle(field, (0.3, 0.0), (0.16, 0.06), 0.0, 0.012)
+    field = add_layer(field, bridge, PALETTE[2])
+    assert perceive(shoot(field)).right.raw_count == 2  # 3 garments
+
+
 def test_documented_failure_a_hidden_garment_is_not_seen() -> None:
     field = table()
     small = rectangle(field, (0.3, 0.0), (0.10, 0.08), 0.0, 0.005)

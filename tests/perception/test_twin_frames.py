@@ -1,14 +1,16 @@
 """Perception on frames rendered by the twin (PyBullet), not by the synthetic renderer.
 
-The two fixtures were produced by the twin at commit 3f95405 with
+The fixtures were produced by the twin at commit 3f95405 with
 
-    with Twin(make_config(N, SEED)) as twin:   # partial occlusion, exact depth
+    with Twin(make_config(N, SEED, OCCLUSION)) as twin:   # exact depth
         twin.make_pile()
         frame = twin.capture()
 
-for (N, SEED) = (3, 1) and (4, 4), then saved with depth rounded to 0.1 mm (so
-the files are ~30 kB).  The twin's ground truth: all N garments in the right
-area; the highest cloth node at 23.3 mm and 36.1 mm above the table.
+for (N, SEED, OCCLUSION) = (3, 1, partial), (4, 4, partial) and (3, 2, total),
+then saved with depth rounded to 0.1 mm (so the files are ~30 kB).  The twin's
+ground truth: all N garments in the right area; the highest cloth node at
+23.3, 36.1 and 24.5 mm above the table.  In the total-occlusion pile one
+garment is fully hidden, so 2 are seen (a documented failure).
 One more test runs the twin live (a small physics test).
 """
 
@@ -24,9 +26,11 @@ from perception.frame import Frame, load_frame
 from perception.perceive import perceive
 
 DATA = Path(__file__).parent / "data"
+#: (file, garments seen, highest cloth node above the table in metres)
 CASES = [
     ("twin_3garments_seed1.npz", 3, 0.0233),
     ("twin_4garments_seed4.npz", 4, 0.0361),
+    ("twin_3garments_seed2_total.npz", 2, 0.0245),
 ]
 
 
