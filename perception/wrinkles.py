@@ -57,7 +57,7 @@ def orientation_bins(
     return bins.astype(np.uint8)
 
 
-def _clogc_sum(counts: NDArray[np.uint8] | NDArray[np.uint16]) -> NDArray[np.float32]:
+def _clogc_sum(counts: NDArray[np.generic]) -> NDArray[np.float32]:
     """Σ over the last axis of c·log c for integer counts ``(N, n_bins)``."""
     if counts.dtype == np.uint8:
         c = np.arange(256, dtype=np.float32)
