@@ -15,6 +15,7 @@ and ``c log c`` by a 256-entry look-up table.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
@@ -57,7 +58,7 @@ def orientation_bins(
     return bins.astype(np.uint8)
 
 
-def _clogc_sum(counts: NDArray[np.generic]) -> NDArray[np.float32]:
+def _clogc_sum(counts: NDArray[Any]) -> NDArray[np.float32]:
     """Σ over the last axis of c·log c for integer counts ``(N, n_bins)``."""
     if counts.dtype == np.uint8:
         c = np.arange(256, dtype=np.float32)
