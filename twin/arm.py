@@ -37,9 +37,9 @@ FLANGE_OFFSET_M = 0.045
 REACH_TOLERANCE_M = 0.005
 #: Motor limits: force (N m) and position gain of the arm joints.
 MOTOR_FORCE_NM = 300.0
-MOTOR_POSITION_GAIN = 0.25
+MOTOR_POSITION_GAIN = 0.4
 #: Finger joint speed, rad/s.
-FINGER_SPEED_RAD_S = 6.0
+FINGER_SPEED_RAD_S = 10.0
 #: Hand pointing straight down (hand +z along world -z), turned so that hand x is
 #: world -x: with this yaw the iiwa's wrist joint stays mid-range over the whole
 #: table and the basket (with yaw 0 it runs into its -3.05 rad limit on the right).

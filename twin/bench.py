@@ -4,11 +4,13 @@ Figures (wall-clock, on whatever else the machine is running):
 
 - ``pile{3,5}_build_settle_s_median`` — build the world and settle a pile;
 - ``gll{3,5}_s_median`` — one deep grasp–lift–leave (to the left area) of the
-  pile's highest point, wall seconds; ``gll{3,5}_real_time_factor_median`` —
+  pile's highest point, wall seconds (``_cpu_s``: this process's CPU seconds,
+  less disturbed by other load); ``gll{3,5}_real_time_factor_median`` —
   simulated / wall time during it;
 - ``frame_640x480_ms_median`` — one camera capture (render + depth + Frame);
-- ``classic_pile_outcome`` / ``classic_settle_real_time_factor`` — the same
-  3-garment pile in the classic soft-body world (README compares the worlds);
+- ``{deformable,classic}_*`` — the two soft-body worlds measured on this
+  scene by :func:`twin.worlds.measure_world` (speed, penetration, rest,
+  whether anchors release, whether stiffness is honoured), seed 0;
 - ``peak_memory_mb`` — the process's peak resident memory.
 """
 
@@ -22,36 +24,22 @@ from typing import Any
 import numpy as np
 
 from twin.config import SoftWorld, make_config
-from twin.errors import TwinFault
 from twin.motions import GraspDepth, Target
 from twin.scene import Twin
+from twin.worlds import measure_world
 
 
-def _gll(twin: Twin) -> tuple[float, float]:
+def _gll(twin: Twin) -> tuple[float, float, float]:
+    """(wall s, CPU s, real-time factor) of one deep grasp–lift–leave."""
     nodes = np.concatenate(twin.node_positions())
     point = nodes[int(np.argmax(nodes[:, 2]))]
     steps0 = twin.steps
-    start = time.perf_counter()
-    for motion in (twin.grasp(point, GraspDepth.DEEP, "tripod-wide"),):
-        twin.run(motion)
+    start, cpu = time.perf_counter(), time.process_time()
+    twin.run(twin.grasp(point, GraspDepth.DEEP, "tripod-wide"))
     twin.run(twin.lift())
     twin.run(twin.leave(Target.LEFT))
-    wall = time.perf_counter() - start
-    return wall, (twin.steps - steps0) * twin.dt / wall
-
-
-def _classic(seed: int) -> tuple[str, float]:
-    twin = Twin(make_config(3, seed, world=SoftWorld.CLASSIC))
-    start = time.perf_counter()
-    try:
-        twin.make_pile()
-        outcome = "settled"
-    except TwinFault as fault:
-        outcome = f"{fault.kind} at step {fault.step}"
-    wall = time.perf_counter() - start
-    rtf = twin.steps * twin.dt / wall
-    twin.close()
-    return outcome, rtf
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+    return wall, cpu, (twin.steps - steps0) * twin.dt / wall
 
 
 def run(repeats: int) -> dict[str, Any]:
@@ -59,7 +47,7 @@ def run(repeats: int) -> dict[str, Any]:
     figures: dict[str, Any] = {}
     frame_ms: list[float] = []
     for n in (3, 5):
-        build, gll, rtf = [], [], []
+        build, gll, gll_cpu, rtf = [], [], [], []
         for seed in range(repeats):
             start = time.perf_counter()
             twin = Twin(make_config(n, seed))
@@ -68,16 +56,26 @@ def run(repeats: int) -> dict[str, Any]:
             t0 = time.perf_counter()
             twin.capture()
             frame_ms.append(1000 * (time.perf_counter() - t0))
-            wall, factor = _gll(twin)
+            wall, cpu, factor = _gll(twin)
             gll.append(wall)
+            gll_cpu.append(cpu)
             rtf.append(factor)
             twin.close()
         figures[f"pile{n}_build_settle_s_median"] = statistics.median(build)
         figures[f"gll{n}_s_median"] = statistics.median(gll)
+        figures[f"gll{n}_cpu_s_median"] = statistics.median(gll_cpu)
         figures[f"gll{n}_real_time_factor_median"] = statistics.median(rtf)
     figures["frame_640x480_ms_median"] = statistics.median(frame_ms)
-    outcome, classic_rtf = _classic(0)
-    figures["classic_pile_outcome"] = outcome
-    figures["classic_settle_real_time_factor"] = classic_rtf
+    for world in SoftWorld:
+        report = measure_world(world)
+        name = world.value
+        figures[f"{name}_pile_real_time_factor"] = report.pile_real_time_factor
+        figures[f"{name}_pile_max_penetration_m"] = report.pile_max_penetration_m
+        figures[f"{name}_pile_final_p95_speed_m_s"] = report.pile_final_p95_speed_m_s
+        figures[f"{name}_pile_fell_through"] = report.pile_fell_through
+        figures[f"{name}_release_works"] = report.release_works
+        figures[f"{name}_sag_at_5_N_per_m_m"] = report.stiffness_sag_m[0]
+        figures[f"{name}_sag_at_200_N_per_m_m"] = report.stiffness_sag_m[1]
+        figures[f"{name}_stiffness_honoured"] = report.stiffness_honoured
     figures["peak_memory_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     return figures

@@ -79,9 +79,10 @@ def load_garment(
     stiffness: float,
     position: NDArray[np.float64],
     orientation: tuple[float, float, float, float],
+    heights: NDArray[np.float64] | None = None,
 ) -> Garment:
-    """Create the soft body for ``spec`` at a pose; colour it."""
-    mesh = grid_obj_file(nodes_per_side, spec.width_m, spec.length_m)
+    """Create the soft body for ``spec`` at a pose (``heights``: rest-shape wrinkles); colour it."""
+    mesh = grid_obj_file(nodes_per_side, spec.width_m, spec.length_m, heights)
     body = pb.loadSoftBody(
         str(mesh),
         basePosition=[float(v) for v in position],

@@ -26,7 +26,7 @@ from perception.frame import AreaBounds, TableGeometry
 #: Table top height (world z, metres).
 TABLE_TOP_Z = 0.0
 #: Table top rectangle: x_min, x_max, y_min, y_max (metres).
-TABLE_EXTENT = (0.22, 0.86, -0.50, 0.50)
+TABLE_EXTENT = (0.10, 0.86, -0.50, 0.50)
 #: Table thickness below the top (metres); thick so soft bodies cannot tunnel through it.
 TABLE_THICKNESS = 0.30
 

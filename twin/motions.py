@@ -36,8 +36,8 @@ from twin.watchdog import check_budget
 if TYPE_CHECKING:
     from twin.scene import Twin
 
-TRANSIT_SPEED_M_S = 0.9
-APPROACH_SPEED_M_S = 0.4
+TRANSIT_SPEED_M_S = 1.2
+APPROACH_SPEED_M_S = 0.5
 #: The flange counts as arrived within this distance of its goal, metres.
 ARRIVED_M = 0.008
 #: Fingertips this high above the table top for a deep grasp, metres.
@@ -269,7 +269,7 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     yield from _move(twin, drop, APPROACH_SPEED_M_S)
     twin.release()
     yield from _fingers(twin, config, config.preshape_flex_rad)
-    yield from _move(twin, over, TRANSIT_SPEED_M_S)
+    # the hand has no collision shapes, so it can leave the released cloth sideways
     yield from _move(twin, layout.HOME_FLANGE, TRANSIT_SPEED_M_S)
     return True, f"left at the {target.value}"
 

@@ -28,6 +28,7 @@ import pybullet as pb
 from numpy.typing import NDArray
 
 from twin import layout
+from twin.cloth_mesh import wrinkle_heights
 from twin.config import GarmentSpec, Occlusion
 
 REST_SPEED_M_S = 0.03
@@ -38,12 +39,18 @@ MAX_ATTEMPTS = 4
 MIN_VISIBLE_PIXELS = 150
 
 
+#: Wrinkle amplitude of the garments' rest shapes, metres (twin/cloth_mesh.py).
+WRINKLE_AMPLITUDE_M = 0.016
+
+
 @dataclass(frozen=True)
 class DropPose:
-    """Where one garment starts falling: (3,) position (m) and xyzw orientation."""
+    """Where one garment starts falling: (3,) position (m) and xyzw orientation,
+    and its rest shape's (n*n,) wrinkle heights (m)."""
 
     position: NDArray[np.float64]
     orientation: tuple[float, float, float, float]
+    heights: NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -55,7 +62,10 @@ class PilePlan:
 
 
 def plan_pile(
-    garments: tuple[GarmentSpec, ...], occlusion: Occlusion, rng: np.random.Generator
+    garments: tuple[GarmentSpec, ...],
+    occlusion: Occlusion,
+    rng: np.random.Generator,
+    nodes_per_side: int,
 ) -> PilePlan:
     """Draw drop poses for the garments on the right area."""
     centre = layout.area_centre(layout.RIGHT_AREA)
@@ -81,11 +91,12 @@ def plan_pile(
             angle = base_angle + 2 * np.pi * rank / n + rng.uniform(-0.4, 0.4)
             radius = rng.uniform(0.035, 0.07) if n > 1 else 0.0
             offset = radius * np.array([np.cos(angle), np.sin(angle)])
-        rise = half * float(np.max(np.abs(np.sin(tilt))))
+        rise = half * float(np.max(np.abs(np.sin(tilt)))) + WRINKLE_AMPLITUDE_M
         position = np.array([centre[0] + offset[0], centre[1] + offset[1], z + rise])
         z += 2 * rise + 0.025
         q = pb.getQuaternionFromEuler([float(tilt[0]), float(tilt[1]), float(yaw)])
-        poses[i] = DropPose(position, (float(q[0]), float(q[1]), float(q[2]), float(q[3])))
+        heights = wrinkle_heights(nodes_per_side, g.width_m, g.length_m, WRINKLE_AMPLITUDE_M, rng)
+        poses[i] = DropPose(position, (float(q[0]), float(q[1]), float(q[2]), float(q[3])), heights)
     return PilePlan(poses=tuple(poses[i] for i in range(n)), hidden=hidden)
 
 

@@ -153,7 +153,12 @@ class Twin:
         for attempt in range(1, pile.MAX_ATTEMPTS + 1):
             if attempt > 1 or self.garments:
                 self._build_static()
-            plan = pile.plan_pile(self.config.garments, self.config.occlusion, self._pile_rng)
+            plan = pile.plan_pile(
+                self.config.garments,
+                self.config.occlusion,
+                self._pile_rng,
+                self.config.nodes_per_side,
+            )
             for i, (spec, pose) in enumerate(zip(self.config.garments, plan.poses, strict=True)):
                 self.garments.append(
                     load_garment(
@@ -164,6 +169,7 @@ class Twin:
                         self.config.spring_stiffness,
                         pose.position,
                         pose.orientation,
+                        pose.heights,
                     )
                 )
             self.watchdog.reset()
