@@ -64,3 +64,12 @@ def test_no_return_pixels_are_tolerated() -> None:
     result = perceive(dataclasses.replace(frame, depth=depth))
     assert np.isnan(result.heights[200, 0])
     assert result.left.highest is not None and result.right.wrinkled is not None
+
+
+def test_a_frame_without_any_return_sees_nothing() -> None:
+    frame = dataclasses.replace(_demo(), depth=np.zeros_like(_demo().depth))
+    result = perceive(frame)
+    assert result.observation == (0, 0)
+    assert result.plane.source == "known"
+    assert result.left.highest is None and result.right.wrinkled is None
+    assert not result.garments.any()
