@@ -91,17 +91,12 @@ def look_down_camera(
 
 
 def empty_table(spacing: float = 0.001, table: TableGeometry = TABLE) -> HeightField:
-    """The bare table top over a floor, covering what :func:`look_down_camera` sees."""
-    x0, x1, y0, y1 = -0.75, 0.75, -0.6, 0.6
+    """The bare table top (:data:`TABLE_TOP`); :func:`render` adds the floor around it."""
+    x0, x1, y0, y1 = TABLE_TOP
     nx = round((x1 - x0) / spacing) + 1
     ny = round((y1 - y0) / spacing) + 1
-    field = HeightField(np.zeros((ny, nx)), np.zeros((ny, nx, 3), np.uint8), x0, y0, spacing)
-    x, y = field.grid()
-    tx0, tx1, ty0, ty1 = TABLE_TOP
-    on = (x >= tx0) & (x <= tx1) & (y >= ty0) & (y <= ty1)
-    heights = np.where(on, 0.0, -table.top_z)
-    colors = np.where(on[..., None], np.array(TABLE_RGB, np.uint8), np.array(FLOOR_RGB, np.uint8))
-    return replace(field, heights=heights, colors=colors.astype(np.uint8))
+    colors = np.broadcast_to(np.array(TABLE_RGB, np.uint8), (ny, nx, 3)).copy()
+    return HeightField(np.zeros((ny, nx)), colors, x0, y0, spacing)
 
 
 def add_layer(
@@ -203,6 +198,30 @@ def _fill_walls(
     return d, c
 
 
+def _add_floor(
+    depth: NDArray[np.float32],
+    color: NDArray[np.uint8],
+    k: Intrinsics,
+    pose: NDArray[np.float64],
+    floor_z: float,
+) -> None:
+    """Where nothing was hit, the ray meets the plane ``z = floor_z`` (in place)."""
+    hole = depth == 0
+    if not hole.any():
+        return
+    h, w = depth.shape
+    u = (np.arange(w) - k.cx) / k.fx
+    v = (np.arange(h) - k.cy) / k.fy
+    rot = pose[:3, :3]
+    # world z of the ray direction (u, v, 1) in camera axes; depth = distance along z_cam
+    dz = rot[2, 0] * u[None, :] + rot[2, 1] * v[:, None] + rot[2, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (floor_z - pose[2, 3]) / dz
+    fill = hole & np.isfinite(t) & (t > 0)
+    depth[fill] = t[fill].astype(np.float32)
+    color[fill] = FLOOR_RGB
+
+
 def render(
     field: HeightField,
     intrinsics: Intrinsics,
@@ -214,6 +233,7 @@ def render(
     spike_fraction: float = 0.0,
     spike_m: float = 0.1,
     color_noise: float = 0.0,
+    floor_z: float | None = 0.0,
 ) -> Frame:
     """Render ``field`` into a :class:`Frame` of ``size`` = (H, W).
 
@@ -229,6 +249,8 @@ def render(
             ``spike_m`` nearer to or farther from the camera (random sign).
         spike_m: spike size, metres.
         color_noise: σ of i.i.d. Gaussian noise on each colour channel (0-255 levels).
+        floor_z: world height of a floor plane seen wherever the field is not
+            (None: no return there).
     """
     h, w = size
     x, y = field.grid()
@@ -264,6 +286,8 @@ def render(
     color = np.zeros((h * w, 3), dtype=np.uint8)
     color[pix_sorted[first]] = np.clip(np.rint(rgb), 0, 255).astype(np.uint8)
     depth_img, color_img = _fill_walls(depth.reshape(h, w), color.reshape(h, w, 3))
+    if floor_z is not None:
+        _add_floor(depth_img, color_img, k, pose, floor_z)
     if depth_noise_m > 0 or spike_fraction > 0 or color_noise > 0:
         if rng is None:
             raise ValueError("render: noise asked for without a Generator")
