@@ -41,6 +41,12 @@ def _area_outline(frame: Frame, area: AreaBounds) -> NDArray[np.int32]:
     return _project(frame, corners)
 
 
+def _caption(img: NDArray[np.uint8], text: str) -> None:
+    org = (8, img.shape[0] - 10)
+    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 3, cv2.LINE_AA)
+    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA)
+
+
 def _marks(img: NDArray[np.uint8], view: AreaView) -> None:
     if view.highest is not None:
         r, c = view.highest.pixel
@@ -71,6 +77,7 @@ def annotated(frame: Frame, result: Perception) -> NDArray[np.uint8]:
         org = (int(anchor[0]) + 4, max(int(anchor[1]) - 6, 16))
         cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 4, cv2.LINE_AA)
         cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.6, bgr, 2, cv2.LINE_AA)
+    _caption(img, "triangle: highest point   circle: most wrinkled point")
     return img
 
 
@@ -82,6 +89,12 @@ def heat_map(result: Perception) -> NDArray[np.uint8]:
     img[~result.garments] = (40, 40, 40)
     for view in (result.left, result.right):
         _marks(img, view)
+    h = img.shape[0]
+    bar = np.linspace(0, 255, 120).astype(np.uint8)[None, :].repeat(10, axis=0)
+    img[h - 48 : h - 38, 8:128] = cv2.applyColorMap(bar, cv2.COLORMAP_INFERNO)
+    cv2.putText(img, "0", (8, h - 52), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (255, 255, 255), 1)
+    cv2.putText(img, "1", (122, h - 52), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (255, 255, 255), 1)
+    _caption(img, "wrinkledness (normal-orientation entropy / log bins)")
     return img
 
 
