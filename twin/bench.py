@@ -7,7 +7,8 @@ Figures (wall-clock, on whatever else the machine is running):
   pile's highest point, wall seconds (``_cpu_s``: this process's CPU seconds,
   less disturbed by other load); ``gll{3,5}_real_time_factor_median`` —
   simulated / wall time during it;
-- ``frame_640x480_ms_median`` — one camera capture (render + depth + Frame);
+- ``frame_640x480_ms_median`` — one camera capture (render + depth + Frame),
+  wall and (``_cpu_ms``) CPU;
 - ``{deformable,classic}_*`` — the two soft-body worlds measured on this
   scene by :func:`twin.worlds.measure_world` (speed, penetration, rest,
   whether anchors release, whether stiffness is honoured), seed 0;
@@ -46,6 +47,7 @@ def run(repeats: int) -> dict[str, Any]:
     """Measure ``repeats`` seeds; return median figures (units in the names)."""
     figures: dict[str, Any] = {}
     frame_ms: list[float] = []
+    frame_cpu_ms: list[float] = []
     for n in (3, 5):
         build, gll, gll_cpu, rtf = [], [], [], []
         for seed in range(repeats):
@@ -53,9 +55,10 @@ def run(repeats: int) -> dict[str, Any]:
             twin = Twin(make_config(n, seed))
             twin.make_pile()
             build.append(time.perf_counter() - start)
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             twin.capture()
             frame_ms.append(1000 * (time.perf_counter() - t0))
+            frame_cpu_ms.append(1000 * (time.process_time() - c0))
             wall, cpu, factor = _gll(twin)
             gll.append(wall)
             gll_cpu.append(cpu)
@@ -66,6 +69,7 @@ def run(repeats: int) -> dict[str, Any]:
         figures[f"gll{n}_cpu_s_median"] = statistics.median(gll_cpu)
         figures[f"gll{n}_real_time_factor_median"] = statistics.median(rtf)
     figures["frame_640x480_ms_median"] = statistics.median(frame_ms)
+    figures["frame_640x480_cpu_ms_median"] = statistics.median(frame_cpu_ms)
     for world in SoftWorld:
         report = measure_world(world)
         name = world.value

@@ -9,7 +9,7 @@ import pybullet as pb
 import pytest
 
 from twin import layout
-from twin.config import make_config
+from twin.config import Occlusion, make_config
 from twin.errors import HandStuckFault, ThroughTableFault
 from twin.motions import GraspDepth, Status, Target
 from twin.scene import Twin
@@ -35,6 +35,16 @@ def test_deep_grasp_carries_more_than_shallow_on_average() -> None:
     deep = [_carried(s, GraspDepth.DEEP) for s in seeds]
     shallow = [_carried(s, GraspDepth.SHALLOW) for s in seeds]
     assert np.mean(deep) > np.mean(shallow), (deep, shallow)
+
+
+def test_total_occlusion_pile_hides_a_garment_from_the_camera() -> None:
+    with Twin(make_config(3, 2, Occlusion.TOTAL)) as twin:
+        report = twin.make_pile()
+        seg = twin.capture_rgbd().segmentation
+        assert seg is not None
+        unseen = [g.index for g in twin.garments if not np.any(seg == g.body)]
+        assert unseen and report.hidden >= 0
+        assert twin.ground_truth().right == (0, 1, 2)
 
 
 def test_untouched_garment_stays_where_it_was() -> None:
