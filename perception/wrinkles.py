@@ -60,6 +60,8 @@ def orientation_bins(
 
 def _clogc_sum(counts: NDArray[Any]) -> NDArray[np.float32]:
     """Σ over the last axis of c·log c for integer counts ``(N, n_bins)``."""
+    if counts.shape[0] == 0:
+        return np.zeros(0, np.float32)
     if counts.dtype == np.uint8:
         c = np.arange(256, dtype=np.float32)
         lut = c * np.log(np.maximum(c, 1.0))
@@ -67,7 +69,8 @@ def _clogc_sum(counts: NDArray[Any]) -> NDArray[np.float32]:
     else:
         c32 = counts.astype(np.float32)
         v = c32 * np.log(np.maximum(c32, 1.0))
-    out: NDArray[np.float32] = v @ np.ones(counts.shape[-1], np.float32)
+    # Row sums by OpenCV, not a BLAS product: BLAS threads stall on a busy machine.
+    out: NDArray[np.float32] = np.asarray(cv2.reduce(v, 1, cv2.REDUCE_SUM), np.float32)[:, 0]
     return out
 
 

@@ -144,3 +144,12 @@ def test_computing_only_around_the_garments_changes_nothing() -> None:
     whole = wrinkle_map(depth_normals(frame, p), result.garments, result.plane.normal, p)
     assert result.wrinkles.normals.valid.size < whole.normals.valid.size / 4
     assert np.allclose(result.wrinkles.score, whole.score, atol=1e-5)
+
+
+def test_a_garment_too_small_for_the_window_still_gets_a_point() -> None:
+    field = table()
+    field = add_layer(field, rectangle(field, (0.3, 0.0), (0.02, 0.02), 0.0, 0.01), PALETTE[0])
+    result = perceive(shoot(field))
+    w = result.right.wrinkled
+    assert w is not None and result.right.mask[w.pixel]
+    assert w.score == 0.0
