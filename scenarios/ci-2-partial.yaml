@@ -1,7 +1,7 @@
 # Small real episode for the tests: 2 garments, partial occlusion, POMDP
 name: ci-2-partial
 description: "Small real episode for the tests: 2 garments, partial occlusion, POMDP"
-seed: 5
+seed: 3
 garments:                      # all start in the right area; size_m = [width, length]
   - {size_m: [0.34, 0.28], colour: [200, 40, 40]}
   - {size_m: [0.3, 0.26], colour: [40, 170, 60]}
