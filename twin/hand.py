@@ -38,7 +38,7 @@ FINGER_LENGTH_M = 0.09
 PALM_FACE_Z_M = 0.05
 FINGER_HALF_WIDTH_M = 0.012
 #: Height above the fingertips over which closing fingers wrap and hold cloth, metres.
-GRIP_HEIGHT_M = 0.035
+GRIP_HEIGHT_M = 0.025
 #: Slack below the fingertips counted as inside the grip, metres.
 GRIP_BELOW_M = 0.008
 #: Flexion of closed fingers, radians.

@@ -43,7 +43,7 @@ ARRIVED_M = 0.008
 #: Fingertips this high above the table top for a deep grasp, metres.
 DEEP_CLEARANCE_M = 0.008
 #: Fingertips this far below the grasp point for a shallow grasp, metres.
-SHALLOW_BELOW_M = 0.006
+SHALLOW_BELOW_M = 0.015
 #: Fingertips this high above the grasp point before descending, metres.
 APPROACH_ABOVE_M = 0.12
 
