@@ -21,6 +21,7 @@ aborted).  Same config and seed → the same node positions, bit for bit.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -33,7 +34,7 @@ from twin import layout, pile
 from twin.arm import EE_LINK, Arm
 from twin.camera import KINECT, RgbdCapture, render
 from twin.config import SoftWorld, TwinConfig
-from twin.errors import PileFault
+from twin.errors import PileFault, TwinInputError
 from twin.garments import Garment, load_garment
 from twin.hand import CONFIGURATIONS, REMOVE_CONFIGURATION, HandConfiguration, grip_mask
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
@@ -66,6 +67,9 @@ class Twin:
         seeds = np.random.SeedSequence(config.seed).spawn(3)
         self._pile_rng = np.random.default_rng(seeds[0])
         self._noise_rng = np.random.default_rng(seeds[1])
+        if config.gui and not os.environ.get("DISPLAY"):
+            # PyBullet's GUI ends the whole process when it finds no X display
+            raise TwinInputError(f"{config.source}: gui: needs a display, but DISPLAY is not set")
         self.client = pb.connect(pb.GUI if config.gui else pb.DIRECT)
         self.dt = config.time_step_s
         self.steps = 0
