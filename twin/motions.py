@@ -204,6 +204,7 @@ def _grasp_body(
         return False, reason
     assert twin.arm is not None
     twin.release()
+    twin.carried = ()  # the last grasp is this one now
     twin.arm.set_fingers(config, config.preshape_flex_rad)
     yield from _move(twin, above, TRANSIT_SPEED_M_S)
     yield from _fingers(twin, config, config.preshape_flex_rad)

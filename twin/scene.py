@@ -9,14 +9,21 @@ Public API (what the behaviour tree and calibration call)::
     while (status := motion.step()).state is Status.RUNNING:   # one physics step per call
         ...                          # (tick the tree)
     twin.lift(), twin.leave(Target.LEFT), twin.remove_grasp(point), twin.settle()
+    twin.step()                      # idle one physics step (arm holds its targets)
+    twin.steps, twin.dt              # the simulation clock: steps taken, seconds per step
     truth = twin.ground_truth()      # scoring / calibration only
     twin.close()
 
-Every physics call passes ``twin.client`` explicitly; several twins can live
-in one process.  :meth:`Twin.step` is the only place the world advances: it
-steps the physics, puts the hand on the arm, and runs the watchdog, which
-raises a :class:`twin.errors.TwinFault` (the caller ends the episode as
-aborted).  Same config and seed → the same node positions, bit for bit.
+A motion that cannot reach its target returns FAILURE from its first
+``step()`` without stepping the world; a motion past its step budget raises
+:class:`twin.errors.HandStuckFault`.  Every physics call passes
+``twin.client`` explicitly; several twins can live in one process.
+:meth:`Twin.step` is the only place the world advances: it steps the
+physics, puts the hand on the arm, and runs the watchdog, which raises a
+:class:`twin.errors.TwinFault` (the caller ends the episode as aborted).
+Same config and seed → the same node positions, bit for bit, for a twin
+built in a fresh process (PyBullet's soft-body solver keeps process-wide
+state: a second identical world in the same process drifts by millimetres).
 """
 
 from __future__ import annotations
