@@ -43,7 +43,9 @@ class SolverSettings:
         max_depth: deepest belief a trial may reach.
         sweep_share: share of the time spent on batched lower-bound sweeps
             over the visited beliefs (between trials).
-        sweep_size: beliefs per sweep (the newest half, the rest drawn at random).
+        sweep_size: beliefs per sweep: half from the trials (the newest, and
+            some drawn at random), half met by simulating the current policy.
+        explore: share of random actions in those simulations.
         seed: seeds the draw of the beliefs swept.
     """
 
@@ -54,6 +56,7 @@ class SolverSettings:
     max_depth: int = 300
     sweep_share: float = 0.3
     sweep_size: int = 256
+    explore: float = 0.3
     seed: int = 0
 
 
@@ -101,6 +104,7 @@ class Solver:
 
     def __init__(self, model: POMDP, clock: Callable[[], float] = time.perf_counter) -> None:
         self.prep = Prepared.of(model)
+        self.terminal = np.array(model.terminal)
         self.clock = clock
         n_a = self.prep.shape[0]
         blind = blind_alphas(self.prep)
@@ -110,6 +114,7 @@ class Solver:
         self.beliefs: list[FloatArray] = []
         self.backups = 0
         self._q_cache: dict[bytes, FloatArray] = {}
+        self.explored: list[FloatArray] = []
 
     # -- one belief ---------------------------------------------------------------
 
@@ -195,7 +200,13 @@ class Solver:
         a_low = int(np.argmax(node.q_lower))
         if node.q_lower[a_low] > float(self.lower.value(belief)) + 1e-12:
             self.lower.add(self._alpha(belief, a_low, node.successors), a_low)
-        self.upper.add(belief, float(node.q_upper.max()))
+        support = np.flatnonzero(belief)
+        if len(support) == 1:
+            corners = self.upper.corners.copy()
+            corners[support[0]] = min(corners[support[0]], float(node.q_upper.max()))
+            self.upper.set_corners(corners)
+        else:
+            self.upper.add(belief, float(node.q_upper.max()))
         return node
 
     def sweep_lower(self, beliefs: FloatArray, chunk: int = 32) -> int:
@@ -241,10 +252,12 @@ class Solver:
 
     # -- trials ---------------------------------------------------------------------
 
-    def trial(self, epsilon: float, max_depth: int, deadline: float) -> None:
-        """One depth-first trial from b0 with target gap ``epsilon`` at b0."""
+    def trial(
+        self, epsilon: float, max_depth: int, deadline: float, root: FloatArray | None = None
+    ) -> None:
+        """One depth-first trial from ``root`` (default b0) with target gap ``epsilon`` there."""
         g = self.prep.discount
-        belief = self.prep.initial_belief
+        belief = self.prep.initial_belief if root is None else root
         path: list[FloatArray] = []
         threshold = epsilon
         for _ in range(max_depth):
@@ -264,12 +277,50 @@ class Solver:
         for belief in reversed(path[:-1]):
             self.backup(belief)
 
+    def explore(
+        self, rng: np.random.Generator, episodes: int, steps: int, randomness: float
+    ) -> FloatArray:
+        """Beliefs met by simulating the lower bound's policy from b0, ``(m, S)``.
+
+        Each step takes a uniformly random action with probability
+        ``randomness``; the states, actions and observations are drawn from the
+        model.  These beliefs widen the lower-bound sweeps beyond the trials' paths.
+        """
+        prep = self.prep
+        n_a, n_s, _ = prep.shape
+        beliefs = np.tile(prep.initial_belief, (episodes, 1))
+        states = _draw(rng, beliefs)
+        found: list[FloatArray] = []
+        for _ in range(steps):
+            live = np.flatnonzero(~self.terminal[states])
+            if not len(live):
+                break
+            b = beliefs[live]
+            actions = self.lower.actions[np.argmax(b @ self.lower.alphas.T, axis=1)]
+            random = rng.random(len(live)) < randomness
+            actions = np.where(random, rng.integers(0, n_a, len(live)), actions)
+            nxt = _draw(rng, prep.transition[actions, states[live]])
+            obs = _draw(rng, prep.obs_t[actions, :, nxt])
+            joint = (np.einsum("es,est->et", b, prep.transition[actions])) * prep.obs_t[
+                actions, obs
+            ]
+            joint /= joint.sum(axis=1, keepdims=True)
+            beliefs[live] = joint
+            states[live] = nxt
+            keep = ~self.terminal[nxt] & (joint[:, ~self.terminal].sum(axis=1) > 1e-9)
+            found.append(joint[keep])
+        if not found:
+            return np.empty((0, n_s))
+        return np.vstack(found)
+
     def prune(self) -> None:
         """Prune alpha vectors by the visited beliefs and redundant upper points."""
         if self.beliefs:
-            stacked = np.unique(np.round(np.array(self.beliefs), 12), axis=0)
+            stacked: FloatArray = np.unique(np.round(np.array(self.beliefs), 12), axis=0)
             self.beliefs = list(stacked)
-            self.lower.prune(np.vstack([stacked, self.prep.initial_belief[None, :]]))
+            keep: list[FloatArray] = [stacked, self.prep.initial_belief[None, :]]
+            keep += self.explored[-8:]
+            self.lower.prune(np.vstack(keep))
 
 
 def solve(
@@ -317,7 +368,12 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
         trials += 1
         now = clock()
         if sweep_time < settings.sweep_share * (now - start) and solver.beliefs:
-            solver.sweep_lower(_sample(solver.beliefs, settings.sweep_size, rng))
+            half = settings.sweep_size // 2
+            pool = solver.explore(rng, max(4, half // 16), max_depth, settings.explore)
+            solver.explored = [*solver.explored[-7:], pool]
+            drawn = pool[rng.choice(len(pool), min(half, len(pool)), replace=False)]
+            batch = _sample(solver.beliefs, settings.sweep_size - len(drawn), rng)
+            solver.sweep_lower(np.vstack([batch, drawn]))
             sweep_time += clock() - now
             now = clock()
         if now >= next_prune:
@@ -356,6 +412,15 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
 def _key(belief: FloatArray) -> bytes:
     """Dictionary key of a belief (rounded so that recomputed copies match)."""
     return np.round(belief, 13).tobytes()
+
+
+def _draw(rng: np.random.Generator, probabilities: FloatArray) -> NDArray[np.int64]:
+    """One draw per row of ``probabilities`` (E, K)."""
+    cumulative = probabilities.cumsum(axis=1)
+    u = rng.random(len(probabilities)) * cumulative[:, -1]
+    draws = (cumulative < u[:, None]).sum(axis=1)
+    result: NDArray[np.int64] = np.minimum(draws, probabilities.shape[1] - 1).astype(np.int64)
+    return result
 
 
 def _sample(beliefs: list[FloatArray], size: int, rng: np.random.Generator) -> FloatArray:
