@@ -47,6 +47,9 @@ SHALLOW_BELOW_M = 0.015
 #: Fingertips this high above the grasp point before descending, metres.
 APPROACH_ABOVE_M = 0.12
 
+#: Lowest fingertip height above the table a lift settles for, metres.
+MIN_LIFT_HEIGHT_M = 0.16
+
 GRASP_BUDGET = 1500
 LIFT_BUDGET = 600
 LEAVE_BUDGET = 2400
@@ -234,8 +237,14 @@ def _lift_body(twin: Twin) -> Body:
     assert twin.arm is not None
     goal = twin.arm.flange().copy()
     config = twin.held_configuration
-    goal[2] = layout.TABLE_TOP_Z + layout.CARRY_HEIGHT_M + config.tip_depth_m()
-    reason = _unreachable(twin, {"at carrying height": goal})
+    reason = ""
+    # the carrying height, or the highest reachable one below it (the areas' far
+    # corners are out of reach at the full height)
+    for height in np.arange(layout.CARRY_HEIGHT_M, MIN_LIFT_HEIGHT_M - 1e-9, -0.02):
+        goal[2] = layout.TABLE_TOP_Z + float(height) + config.tip_depth_m()
+        reason = _unreachable(twin, {"at carrying height": goal})
+        if not reason:
+            break
     if reason:
         return False, reason
     yield from _move(twin, goal, APPROACH_SPEED_M_S)
@@ -244,7 +253,8 @@ def _lift_body(twin: Twin) -> Body:
 
 
 def lift(twin: Twin) -> Motion:
-    """Raise the hand straight up to the carrying height; record what it carries."""
+    """Raise the hand straight up to the carrying height (or the highest reachable
+    one down to MIN_LIFT_HEIGHT_M); record what it carries."""
     return Motion("lift", twin, _lift_body(twin), LIFT_BUDGET)
 
 
@@ -263,9 +273,6 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     reason = _unreachable(twin, {f"over the {target.value}": over, "at drop height": drop})
     if reason:
         return False, reason
-    start = twin.arm.flange().copy()
-    start[2] = max(start[2], over[2])
-    yield from _move(twin, start, APPROACH_SPEED_M_S)
     yield from _move(twin, over, TRANSIT_SPEED_M_S)
     yield from _move(twin, drop, APPROACH_SPEED_M_S)
     twin.release()
