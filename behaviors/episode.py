@@ -223,15 +223,21 @@ class _Runner:
         return None
 
     def _tick(self) -> None:
+        """One tick and at most one physics step (an idle one if no motion stepped).
+
+        A tick that ends with the tree RUNNING has stepped (motion leaves only
+        return RUNNING after stepping, or after waiting because this tick
+        stepped already), so the blackboard is read only on the rare ticks
+        that did not step.
+        """
         self.clock.begin_tick()
-        try:
-            self.root.tick_once()
-            stepped = self.clock.end_tick()
-            if self.board.get(keys.OUTCOME) is None and not stepped:
+        self.root.tick_once()
+        if not self.clock.end_tick() and self.board.get(keys.OUTCOME) is None:
+            try:
                 self.twin.step_idle()
-        except PhysicsFault as fault:
-            self.board.set(keys.OUTCOME, "aborted")
-            self.board.set(keys.REASON, f"physics fault while idling: {fault}")
+            except PhysicsFault as fault:
+                self.board.set(keys.OUTCOME, "aborted")
+                self.board.set(keys.REASON, f"physics fault while idling: {fault}")
         if self.on_tick is not None:
             self.on_tick()
 
@@ -241,7 +247,7 @@ class _Runner:
             plans_before = int(self.board.get(keys.PLAN_STEPS))
             self.board.set(keys.REMOVED, 0)
             self._tick()
-            while self.root.status == Status.RUNNING and self.board.get(keys.OUTCOME) is None:
+            while self.root.status == Status.RUNNING:
                 self._tick()
             planned = int(self.board.get(keys.PLAN_STEPS)) > plans_before
             record = self._record(tally, planned=planned)
