@@ -90,6 +90,15 @@ class UpperBound:
             self._values = np.concatenate([self._values, np.empty(grow)])
         with np.errstate(divide="ignore"):
             inverse = np.where(belief > 0.0, 1.0 / np.where(belief > 0.0, belief, 1.0), np.inf)
+        if self._n:
+            # Drop points whose value the new point alone already implies at their belief.
+            points = self._points[: self._n]
+            support = np.flatnonzero(belief > 0.0)
+            ratio = (points[:, support] * inverse[support]).min(axis=1)
+            implied = points @ self.corners + delta * ratio
+            stale = implied <= self._values[: self._n] + 1e-12
+            if stale.any():
+                self._compact(~stale)
         self._points[self._n] = belief
         self._inverse_t[:, self._n] = inverse
         self._deltas[self._n] = delta
