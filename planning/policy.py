@@ -65,6 +65,7 @@ class AlphaVectorPolicy:
     solve_seconds: float = math.nan
     provenance: str = ""
     _alphas_c: FloatArray = field(init=False, repr=False)
+    _alphas_32: NDArray[np.float32] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         n, n_s = self.alphas.shape
@@ -73,6 +74,7 @@ class AlphaVectorPolicy:
         if n_s != len(self.state_names) or self.vector_actions.shape != (n,):
             raise ValueError("AlphaVectorPolicy: alphas, vector_actions and names disagree")
         object.__setattr__(self, "_alphas_c", np.ascontiguousarray(self.alphas, dtype=np.float64))
+        object.__setattr__(self, "_alphas_32", self._alphas_c.astype(np.float32))
         self.alphas.setflags(write=False)
         self.vector_actions.setflags(write=False)
 
@@ -95,8 +97,14 @@ class AlphaVectorPolicy:
         )
 
     def action(self, belief: FloatArray) -> int:
-        """Index of the action to take at ``belief`` (S,)."""
-        return int(self.vector_actions[int(np.argmax(self._alphas_c @ belief))])
+        """Index of the action to take at ``belief`` (S,): that of the best vector.
+
+        The vectors are compared in float32 (half the memory traffic of a
+        lookup); vectors within float32 rounding of each other (~1e-6 of the
+        value) are ties either way.
+        """
+        best = (self._alphas_32 @ belief.astype(np.float32)).argmax()
+        return int(self.vector_actions[best])
 
     def actions(self, beliefs: FloatArray) -> NDArray[np.int64]:
         """``(E,)`` action indices for beliefs ``(E, S)``."""
