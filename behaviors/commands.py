@@ -87,12 +87,18 @@ def _replay(args: argparse.Namespace) -> int:
         header = lines[0]
         name = header["scenario"].get("name")
         print(f"episode log {path}: scenario {name}, seed {header['seed']}")
+        records = []
         for obj in lines[1:]:
             if obj["type"] == "step":
-                print(render_step(step_from_line(obj), unicode=unicode))
+                records.append(step_from_line(obj))
+                print(render_step(records[-1], unicode=unicode))
                 print()
             elif obj["type"] == "summary":
                 print(render_summary(summary_from_line(obj)))
+        if args.belief_png:
+            from behaviors.belief_png import write_belief_png
+
+            write_belief_png(records, Path(args.belief_png))
         return 0
     from behaviors.replay import replay_check
 
@@ -131,6 +137,9 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     replay = subparsers.add_parser("replay", help="re-run an episode log and check it")
     replay.add_argument("log", help="episode log (JSON lines)")
     replay.add_argument("--show", action="store_true", help="play back without physics")
+    replay.add_argument(
+        "--belief-png", metavar="PATH", help="with --show: write the belief evolution as PNG"
+    )
     replay.add_argument("--ascii", action="store_true", help="ASCII symbols only")
     replay.set_defaults(func=_replay)
 

@@ -85,8 +85,10 @@ def test_replay_show_plays_back_without_physics(
 ) -> None:
     path = tmp_path / "ep.jsonl"
     _log(scenario_file, path)
-    assert main(["replay", str(path), "--show", "--ascii"]) == 0
+    png = tmp_path / "fig6.png"
+    assert main(["replay", str(path), "--show", "--ascii", "--belief-png", str(png)]) == 0
     out = capsys.readouterr().out
+    assert png.read_bytes()[:4] == b"\x89PNG"
     assert "=== planning step 0" in out and "--> Perceive [o]" in out
     assert "L\\R" in out and "outcome" in out
 
