@@ -14,7 +14,7 @@ from planning.loading import load_clothes_or_none, load_model
 from planning.model import POMDP
 from planning.policy import AlphaVectorPolicy, load_policy, save_policy
 from planning.sarsop_policy import write_sarsop_policy
-from planning.simulate import Agent, BeliefAgent, simulate, simulate_clothes
+from planning.simulate import Agent, BeliefAgent, compact_vectors, simulate, simulate_clothes
 from planning.solver import SolverSettings, solve
 from planning.solver.baselines import mdp_baseline
 
@@ -39,6 +39,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         choices=("clothsep", "sarsop"),
         default="clothsep",
         help="clothsep-policy/1 JSON (default, carries the model digest) or SARSOP .policy XML",
+    )
+    p.add_argument(
+        "--compact-episodes",
+        type=int,
+        default=2000,
+        help="keep only the vectors the policy uses in this many simulated episodes "
+        "per round (faster lookups; 0 keeps every vector; default 2000)",
     )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
@@ -94,15 +101,18 @@ def _solve(args: argparse.Namespace) -> int:
         progress_every=0.0 if args.quiet else 5.0,
     )
     result = solve(model, settings)
+    keep = np.arange(len(result.alphas))
+    if args.compact_episodes > 0:
+        keep = compact_vectors(model, result.alphas, result.actions, args.compact_episodes)
     policy = AlphaVectorPolicy.for_model(
         model,
-        result.alphas,
-        result.actions,
+        result.alphas[keep],
+        result.actions[keep],
         lower=result.lower,
         upper=result.upper,
         solve_seconds=result.seconds,
         provenance=f"clothsep solve {Path(args.model).name} --precision {args.precision:g} "
-        f"--timeout {args.timeout:g}",
+        f"--timeout {args.timeout:g} --compact-episodes {args.compact_episodes}",
     )
     if args.format == "sarsop":
         write_sarsop_policy(policy, args.output, model_name=Path(args.model).name)
@@ -115,7 +125,8 @@ def _solve(args: argparse.Namespace) -> int:
         "upper": result.upper,
         "gap": result.upper - result.lower,
         "seconds": result.seconds,
-        "vectors": len(result.alphas),
+        "vectors": len(keep),
+        "vectors_solved": len(result.alphas),
         "converged": result.converged,
         "trials": result.trials,
         "backups": result.backups,
@@ -127,7 +138,7 @@ def _solve(args: argparse.Namespace) -> int:
             f"{args.model}: lower {result.lower:.6f}  upper {result.upper:.6f}  "
             f"gap {result.upper - result.lower:.6f} after {result.seconds:.1f} s "
             f"({'precision reached' if result.converged else 'timeout'}); "
-            f"{len(result.alphas)} vectors -> {args.output}"
+            f"{len(keep)} of {len(result.alphas)} vectors -> {args.output}"
         )
     return 0
 

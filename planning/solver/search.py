@@ -209,11 +209,16 @@ class Solver:
             self.upper.add(belief, float(node.q_upper.max()))
         return node
 
-    def sweep_lower(self, beliefs: FloatArray, chunk: int = 32) -> int:
-        """Back up the lower bound at each row of ``beliefs`` (K, S); return vectors added."""
+    def sweep_lower(self, beliefs: FloatArray, chunk: int = 32, deadline: float = math.inf) -> int:
+        """Back up the lower bound at each row of ``beliefs`` (K, S); return vectors added.
+
+        Stops between chunks of ``chunk`` beliefs once the clock passes ``deadline``.
+        """
         prep = self.prep
         added = 0
         for start in range(0, len(beliefs), chunk):
+            if self.clock() > deadline:
+                break
             batch = beliefs[start : start + chunk]  # (B, S)
             alphas = self.lower.alphas.copy()
             predicted = np.einsum("bs,ast->bat", batch, prep.transition)
@@ -373,7 +378,8 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
             solver.explored = [*solver.explored[-7:], pool]
             drawn = pool[rng.choice(len(pool), min(half, len(pool)), replace=False)]
             batch = _sample(solver.beliefs, settings.sweep_size - len(drawn), rng)
-            solver.sweep_lower(np.vstack([batch, drawn]))
+            budget = max(0.25, 0.02 * (now - start))
+            solver.sweep_lower(np.vstack([batch, drawn]), deadline=min(deadline, now + budget))
             sweep_time += clock() - now
             now = clock()
         if now >= next_prune:

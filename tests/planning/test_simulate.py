@@ -6,7 +6,14 @@ import numpy as np
 
 from planning.model import POMDP
 from planning.policy import AlphaVectorPolicy
-from planning.simulate import BeliefAgent, TrustingAgent, bayes_update, observed_states, simulate
+from planning.simulate import (
+    BeliefAgent,
+    TrustingAgent,
+    bayes_update,
+    compact_vectors,
+    observed_states,
+    simulate,
+)
 from planning.solver import SolverSettings, solve
 from planning.solver.baselines import mdp_baseline, qmdp_policy
 from tests.planning.test_solver import random_model, tiger
@@ -75,3 +82,16 @@ def test_trusting_agent_is_mdp_optimal_when_it_sees_the_state() -> None:
     sim = simulate(model, agent, 4000, seed=0)
     v_mdp = agent.q.max(axis=0)[0]
     assert abs(sim.mean - v_mdp) <= sim.ci95 + 1e-9
+
+
+def test_compacted_vectors_act_like_all_of_them_on_the_beliefs_met() -> None:
+    model = random_model(np.random.default_rng(9), 4, 3, 3, 0.9)
+    result = solve(model, SolverSettings(precision=1e-4, timeout=2.0))
+    keep = compact_vectors(model, result.alphas, result.actions, episodes=300, seed=4)
+    assert len(keep) <= len(result.alphas) and len(set(keep.tolist())) == len(keep)
+    full = AlphaVectorPolicy.for_model(model, result.alphas, result.actions)
+    small = AlphaVectorPolicy.for_model(model, result.alphas[keep], result.actions[keep])
+    assert small.value(model.initial_belief) == full.value(model.initial_belief)
+    a = simulate(model, BeliefAgent(model, full), 300, seed=4)
+    b = simulate(model, BeliefAgent(model, small), 300, seed=4)
+    assert np.array_equal(a.returns, b.returns)
