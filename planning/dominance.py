@@ -53,11 +53,17 @@ class ActionReport:
 
 
 def q_values(model: POMDP, policy: AlphaVectorPolicy, beliefs: FloatArray) -> FloatArray:
-    """``Q(b, a)`` for beliefs ``(m, S)``; shape ``(m, A)``."""
+    """``Q(b, a)`` for beliefs ``(m, S)``; shape ``(m, A)`` (computed in chunks of beliefs)."""
     alphas = policy.alphas
-    predicted = np.einsum("ms,ast->mat", beliefs, model.transition)  # (m, A, S)
-    successors = predicted[:, :, None, :] * model.observation.transpose(0, 2, 1)[None]  # (m,A,O,S)
-    future = (successors @ alphas.T).max(axis=3).sum(axis=2)  # (m, A)
+    obs_t = model.observation.transpose(0, 2, 1)[None]  # (1, A, O, S)
+    n_a, n_o = model.n_actions, model.n_observations
+    step = max(1, (1 << 22) // (n_a * n_o * len(alphas)))
+    future = np.empty((len(beliefs), n_a))
+    for start in range(0, len(beliefs), step):
+        chunk = beliefs[start : start + step]
+        predicted = np.einsum("ms,ast->mat", chunk, model.transition)  # (m, A, S)
+        successors = predicted[:, :, None, :] * obs_t  # (m, A, O, S)
+        future[start : start + step] = (successors @ alphas.T).max(axis=3).sum(axis=2)
     result: FloatArray = beliefs @ model.reward.T + model.discount * future
     return result
 

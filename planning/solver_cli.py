@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +18,7 @@ from planning.sarsop_policy import write_sarsop_policy
 from planning.simulate import Agent, BeliefAgent, compact_vectors, simulate, simulate_clothes
 from planning.solver import SolverSettings, solve
 from planning.solver.baselines import mdp_baseline
+from planning.solver.threads import single_threaded_blas
 
 #: The model ``analyze`` uses when none is given.
 DEFAULT_MODEL = "models/paper.yaml"
@@ -72,7 +74,7 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     )
     p.add_argument("--max-steps", type=int, default=100, help="actions per episode at most")
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
-    p.set_defaults(func=_simulate)
+    p.set_defaults(func=_single_threaded(_simulate))
 
     p = subparsers.add_parser(
         "analyze",
@@ -83,7 +85,19 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("-o", "--output", required=True, help="PNG to write")
     p.add_argument("--seed", type=int, default=0, help="seeds the sampling of reachable beliefs")
     p.add_argument("--json", action="store_true", help="print the report as JSON")
-    p.set_defaults(func=_analyze)
+    p.set_defaults(func=_single_threaded(_analyze))
+
+
+def _single_threaded(
+    command: Callable[[argparse.Namespace], int],
+) -> Callable[[argparse.Namespace], int]:
+    """``command`` run with numpy's BLAS on one thread (small products: much faster)."""
+
+    def run(args: argparse.Namespace) -> int:
+        with single_threaded_blas():
+            return command(args)
+
+    return run
 
 
 def _positive(value: float, name: str) -> None:
