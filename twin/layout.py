@@ -27,11 +27,14 @@ from perception.frame import AreaBounds, TableGeometry
 TABLE_TOP_Z = 0.0
 #: Table top rectangle: x_min, x_max, y_min, y_max (metres).
 TABLE_EXTENT = (0.10, 0.86, -0.50, 0.50)
-#: Table thickness below the top (metres); thick so soft bodies cannot tunnel through it.
-TABLE_THICKNESS = 0.30
+#: Floor height (world z, metres): garments dropped off the table land here.
+FLOOR_Z = -0.75
+#: Table thickness below the top (metres): a solid block down to the floor, so
+#: soft bodies cannot tunnel through it.
+TABLE_THICKNESS = TABLE_TOP_Z - FLOOR_Z
 
-LEFT_AREA = AreaBounds(x_min=0.36, x_max=0.68, y_min=0.04, y_max=0.32)
-RIGHT_AREA = AreaBounds(x_min=0.36, x_max=0.68, y_min=-0.32, y_max=-0.04)
+LEFT_AREA = AreaBounds(x_min=0.34, x_max=0.66, y_min=0.04, y_max=0.30)
+RIGHT_AREA = AreaBounds(x_min=0.34, x_max=0.66, y_min=-0.30, y_max=-0.04)
 
 
 @dataclass(frozen=True)
@@ -63,11 +66,11 @@ class BasketGeometry:
 
 
 BASKET = BasketGeometry(
-    x_min=0.30, x_max=0.50, y_min=-0.72, y_max=-0.52, floor_z=-0.10, wall_height=0.14
+    x_min=0.12, x_max=0.44, y_min=-0.82, y_max=-0.54, floor_z=-0.25, wall_height=0.30
 )
 
 #: Robot base position (world, metres).
-ROBOT_BASE = (-0.03, 0.0, 0.0)
+ROBOT_BASE = (-0.06, 0.0, 0.0)
 
 #: Camera optical centre (world, metres), looking straight down at the table centre.
 CAMERA_POSITION = (0.52, 0.0, 0.90)
@@ -99,5 +102,6 @@ HOME_FLANGE = np.array([0.30, 0.40, 0.45])
 CARRY_HEIGHT_M = 0.28
 #: Fingertip height above the table top when letting go over an area, metres.
 DROP_HEIGHT_M = 0.10
-#: Fingertip height above the basket floor when letting go into it, metres.
-BASKET_DROP_HEIGHT_M = 0.30
+#: Fingertip height above the basket floor when letting go into it, metres (below
+#: the rim: the garment hanging from the hand comes to lie in the basket first).
+BASKET_DROP_HEIGHT_M = 0.14

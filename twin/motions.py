@@ -43,12 +43,17 @@ ARRIVED_M = 0.008
 #: Fingertips this high above the table top for a deep grasp, metres.
 DEEP_CLEARANCE_M = 0.008
 #: Fingertips this far below the grasp point for a shallow grasp, metres.
-SHALLOW_BELOW_M = 0.015
+SHALLOW_BELOW_M = 0.012
+#: Fingertips this far below the grasp point for the remove grasp, metres.
+REMOVE_BELOW_M = 0.03
 #: Fingertips this high above the grasp point before descending, metres.
 APPROACH_ABOVE_M = 0.12
 
 #: Lowest fingertip height above the table a lift settles for, metres.
 MIN_LIFT_HEIGHT_M = 0.16
+
+#: Steps the hand holds still at the drop pose before letting go.
+HOLD_BEFORE_RELEASE_STEPS = 60
 
 GRASP_BUDGET = 1500
 LIFT_BUDGET = 600
@@ -193,16 +198,24 @@ def _configuration(name: str) -> HandConfiguration:
 
 
 def _grasp_body(
-    twin: Twin, point: NDArray[np.float64], depth: GraspDepth, config: HandConfiguration
+    twin: Twin, point: NDArray[np.float64], below_m: float | None, config: HandConfiguration
 ) -> Body:
+    """Grasp with fingertips ``below_m`` under the point (None: deep, near the table)."""
     table = layout.TABLE_TOP_Z
-    if depth is GraspDepth.DEEP:
+    if below_m is None:
         tip_z = table + DEEP_CLEARANCE_M
     else:
-        tip_z = max(float(point[2]) - SHALLOW_BELOW_M, table + DEEP_CLEARANCE_M)
-    above = flange_for_grip(point, float(point[2]) + APPROACH_ABOVE_M, config)
+        tip_z = max(float(point[2]) - below_m, table + DEEP_CLEARANCE_M)
     down = flange_for_grip(point, tip_z, config)
-    reason = _unreachable(twin, {"above the grasp point": above, "at grasp depth": down})
+    reason = _unreachable(twin, {"at grasp depth": down})
+    if reason:
+        return False, reason
+    # approach from APPROACH_ABOVE_M over the point, or lower where that is out of reach
+    for rise in (APPROACH_ABOVE_M, 0.08, 0.05):
+        above = flange_for_grip(point, float(point[2]) + rise, config)
+        reason = _unreachable(twin, {"above the grasp point": above})
+        if not reason:
+            break
     if reason:
         return False, reason
     assert twin.arm is not None
@@ -223,14 +236,19 @@ def grasp(twin: Twin, point: NDArray[np.float64], depth: GraspDepth, configurati
     if point.shape != (3,) or not np.all(np.isfinite(point)):
         raise TwinInputError(f"options: point: expected 3 finite numbers, found {point}")
     config = _configuration(configuration)
-    return Motion("grasp", twin, _grasp_body(twin, point, depth, config), GRASP_BUDGET)
+    below = None if depth is GraspDepth.DEEP else SHALLOW_BELOW_M
+    return Motion("grasp", twin, _grasp_body(twin, point, below, config), GRASP_BUDGET)
 
 
 def remove_grasp(twin: Twin, point: NDArray[np.float64]) -> Motion:
-    """The remove actions' specialised grasp: a deep, narrow opposed pinch at ``point``."""
-    motion = grasp(twin, point, GraspDepth.DEEP, REMOVE_CONFIGURATION)
-    motion.name = "remove grasp"
-    return motion
+    """The remove actions' specialised grasp: a narrow opposed pinch with the fingertips
+    ``REMOVE_BELOW_M`` under ``point`` (between shallow and deep: into a lone
+    garment's folds, without reaching under a pile's lower layers)."""
+    if point.shape != (3,) or not np.all(np.isfinite(point)):
+        raise TwinInputError(f"options: point: expected 3 finite numbers, found {point}")
+    config = CONFIGURATIONS[REMOVE_CONFIGURATION]
+    body = _grasp_body(twin, point, REMOVE_BELOW_M, config)
+    return Motion("remove grasp", twin, body, GRASP_BUDGET)
 
 
 def _lift_body(twin: Twin) -> Body:
@@ -275,8 +293,19 @@ def _leave_body(twin: Twin, target: Target) -> Body:
         return False, reason
     yield from _move(twin, over, TRANSIT_SPEED_M_S)
     yield from _move(twin, drop, APPROACH_SPEED_M_S)
+    for _ in range(HOLD_BEFORE_RELEASE_STEPS):  # let the hanging cloth stop swinging
+        assert twin.arm is not None
+        twin.arm.track(drop)
+        twin.step()
+        yield
     twin.release()
     yield from _fingers(twin, config, config.preshape_flex_rad)
+    if target is Target.BASKET:
+        # home by way of the table centre: the straight line from the basket passes
+        # too close to the arm's base, where the hand cannot point down
+        yield from _move(twin, over, TRANSIT_SPEED_M_S)
+        via = flange_for_grip(np.array([0.52, 0.0, 0.0]), carry_tip_z, config)
+        yield from _move(twin, via, TRANSIT_SPEED_M_S)
     # the hand has no collision shapes, so it can leave the released cloth sideways
     yield from _move(twin, layout.HOME_FLANGE, TRANSIT_SPEED_M_S)
     return True, f"left at the {target.value}"
@@ -292,15 +321,20 @@ def _settle_body(twin: Twin) -> Body:
     for _ in range(pile.SETTLE_BUDGET_STEPS):
         twin.step()
         yield
-        calm = calm + 1 if twin.watchdog.p95_speed_m_s < pile.REST_SPEED_M_S else 0
+        dog = twin.watchdog
+        still = dog.p95_speed_m_s < pile.REST_SPEED_M_S
+        calm = calm + 1 if still and dog.centroid_speed_m_s < pile.REST_CENTROID_SPEED_M_S else 0
         if calm >= pile.REST_STEPS:
             return True, "at rest"
     return False, (
         f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps "
-        f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s)"
+        f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s, "
+        f"fastest garment centre {twin.watchdog.centroid_speed_m_s:.4f} m/s)"
     )
 
 
 def settle(twin: Twin) -> Motion:
-    """Step until the 95th-percentile node speed stays below REST_SPEED_M_S for REST_STEPS."""
+    """Step until the pile is at rest (twin/pile.py): nodes' 95th-percentile speed below
+    REST_SPEED_M_S and every garment's centre slower than REST_CENTROID_SPEED_M_S, for
+    REST_STEPS steps in a row."""
     return Motion("settle", twin, _settle_body(twin), pile.SETTLE_BUDGET_STEPS + 1)

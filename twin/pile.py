@@ -2,7 +2,8 @@
 
 A plan gives every garment a drop pose; the twin drops them all at once and
 steps until the pile is at rest: the 95th percentile of all nodes' speeds
-stays below ``REST_SPEED_M_S`` for ``REST_STEPS`` consecutive steps, within
+stays below ``REST_SPEED_M_S`` and no garment's centre moves faster than
+``REST_CENTROID_SPEED_M_S``, for ``REST_STEPS`` consecutive steps, within
 ``SETTLE_BUDGET_STEPS``.  (Not the maximum: in the deformable world a few
 nodes in contact keep jittering at 0.05-0.2 m/s in about a third of the
 steps of a pile that is otherwise still.)
@@ -33,6 +34,8 @@ from twin.cloth_mesh import wrinkle_heights
 from twin.config import GarmentSpec, Occlusion
 
 REST_SPEED_M_S = 0.03
+#: No garment's centre may creep faster than this at rest, m/s.
+REST_CENTROID_SPEED_M_S = 0.004
 REST_STEPS = 20
 SETTLE_BUDGET_STEPS = 2400
 MAX_ATTEMPTS = 6

@@ -48,6 +48,9 @@ from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_
 from twin.truth import GroundTruth, ground_truth
 from twin.watchdog import Watchdog
 
+#: Internal physics substeps per ``Twin.step`` (each of ``time_step_s / PHYSICS_SUBSTEPS``).
+PHYSICS_SUBSTEPS = 2
+
 
 @dataclass(frozen=True)
 class PileReport:
@@ -98,8 +101,12 @@ class Twin:
             pb.resetSimulation(physicsClientId=c)
         pb.setGravity(0, 0, -9.81, physicsClientId=c)
         pb.setTimeStep(self.dt, physicsClientId=c)
+        # two internal substeps per step: with one, heaps of garments push nodes up to
+        # 4 cm into the table; with two, about 1.5 cm (twin/worlds.py, README)
+        pb.setPhysicsEngineParameter(numSubSteps=PHYSICS_SUBSTEPS, physicsClientId=c)
         if self.config.gui:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
+        self._add_floor()
         self._add_table()
         self._add_basket()
         self.arm = Arm(c, self.dt)
@@ -150,8 +157,14 @@ class Twin:
         self._box([t / 2, d / 2 + t, h / 2], [b.x_max + t / 2, cy, b.floor_z + h / 2], brown)
         self._box([w / 2, t / 2, h / 2], [cx, b.y_min - t / 2, b.floor_z + h / 2], brown)
         self._box([w / 2, t / 2, h / 2], [cx, b.y_max + t / 2, b.floor_z + h / 2], brown)
-        # stand holding the basket up at the table's side
-        self._box([w / 2, d / 2, 0.2], [cx, cy, b.floor_z - t - 0.2], [0.3, 0.3, 0.3, 1])
+        # stand holding the basket up at the table's side, down to the floor
+        half = (b.floor_z - t - layout.FLOOR_Z) / 2
+        self._box([w / 2, d / 2, half], [cx, cy, layout.FLOOR_Z + half], [0.3, 0.3, 0.3, 1])
+
+    def _add_floor(self) -> None:
+        # a thick box, not a GEOM_PLANE: cloth touching an infinite plane in the
+        # deformable world flew off (nodes 5 m away within a second)
+        self._box([3.0, 3.0, 0.1], [0.0, 0.0, layout.FLOOR_Z - 0.1], [0.5, 0.5, 0.52, 1])
 
     def make_pile(self) -> PileReport:
         """Drop the config's garments on the right area and step until the pile is at rest.
@@ -254,11 +267,12 @@ class Twin:
             g.release()
 
     def record_carried(self) -> None:
-        """Note which garments are off the table now (called at the end of a lift)."""
+        """Note what the hand carries now (called at the end of a lift): the garments it
+        holds (anchored nodes) and any others lifted clear of the table with them."""
         self.carried = tuple(
             g.index
             for g in self.garments
-            if float(g.nodes()[:, 2].min()) > layout.TABLE_TOP_Z + 0.02
+            if g.anchors or float(g.nodes()[:, 2].min()) > layout.TABLE_TOP_Z + 0.02
         )
 
     # -- motions -------------------------------------------------------------------

@@ -1,8 +1,9 @@
 """Ground truth: where the garments are.  For scoring and calibration only.
 
 The planner never reads this; the behaviour tree may hand it to a scorer.
-A garment's place is decided by its nodes' centroid: in the basket volume →
-basket; over the table top (within ``TABLE_EXTENT``, not fallen below it) →
+A garment is in the basket when at least half its nodes are inside the
+basket volume; otherwise its nodes' centroid decides: over the table top
+(within ``TABLE_EXTENT``, not fallen below it) →
 left if y > 0, right otherwise (the table is split at y = 0); anywhere else →
 elsewhere (dropped off the table).
 """
@@ -17,6 +18,10 @@ from numpy.typing import NDArray
 
 from twin import layout
 
+#: A garment with at least this fraction of its nodes inside the basket is in it
+#: (a garment larger than the basket folds in and may drape over a wall).
+BASKET_FRACTION = 0.5
+
 
 @dataclass(frozen=True)
 class GroundTruth:
@@ -26,7 +31,8 @@ class GroundTruth:
         left, right: on the table's left / right half.
         basket: in the basket.
         elsewhere: off the table (on the floor).
-        carried: carried by the last grasp (off the table at the end of its lift).
+        carried: carried by the last grasp: held by the hand, or lifted clear of the
+            table with what it holds, at the end of the lift.
     """
 
     left: tuple[int, ...]
@@ -44,7 +50,8 @@ class GroundTruth:
 def place_of(nodes: NDArray[np.float64]) -> str:
     """'left', 'right', 'basket' or 'elsewhere' for one garment's (N, 3) nodes."""
     centre = nodes.mean(axis=0)
-    if layout.BASKET.contains(centre):
+    in_basket = np.mean([layout.BASKET.contains(p) for p in nodes])
+    if in_basket >= BASKET_FRACTION:
         return "basket"
     x0, x1, y0, y1 = layout.TABLE_EXTENT
     on_table = x0 <= centre[0] <= x1 and y0 <= centre[1] <= y1

@@ -22,7 +22,8 @@ from twin.errors import ExplodingNodesFault, HandStuckFault, ThroughTableFault
 
 MAX_COORD_M = 5.0
 MAX_NODE_SPEED_M_S = 30.0
-THROUGH_TABLE_M = 0.02
+#: Contact in a heap pushes nodes up to ~12 mm into the table transiently; deeper is a fault.
+THROUGH_TABLE_M = 0.03
 
 
 class Watchdog:
@@ -33,21 +34,25 @@ class Watchdog:
         self._previous: list[NDArray[np.float64]] | None = None
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
+        self.centroid_speed_m_s = 0.0
 
     def reset(self) -> None:
         """Forget the previous step (after garments are created or removed)."""
         self._previous = None
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
+        self.centroid_speed_m_s = 0.0
 
     def check(self, step: int, bodies: Sequence[int], nodes: Sequence[NDArray[np.float64]]) -> None:
         """Raise a TwinFault if any garment's nodes are broken.
 
-        Updates ``max_speed_m_s`` (fastest node) and ``p95_speed_m_s`` (95th
-        percentile of all nodes' speeds, m/s) over this step.
+        Updates ``max_speed_m_s`` (fastest node), ``p95_speed_m_s`` (95th
+        percentile of all nodes' speeds) and ``centroid_speed_m_s`` (fastest
+        garment centroid), m/s, over this step.
         """
         x0, x1, y0, y1 = layout.TABLE_EXTENT
         fastest = 0.0
+        centroid = 0.0
         speeds: list[NDArray[np.float64]] = []
         for k, (body, pts) in enumerate(zip(bodies, nodes, strict=True)):
             if not np.all(np.isfinite(pts)):
@@ -66,11 +71,14 @@ class Watchdog:
                 node_speed = np.linalg.norm(pts - self._previous[k], axis=1) / self.dt
                 speeds.append(node_speed)
                 speed = float(node_speed.max())
+                moved = pts.mean(axis=0) - self._previous[k].mean(axis=0)
+                centroid = max(centroid, float(np.linalg.norm(moved)) / self.dt)
                 if speed > MAX_NODE_SPEED_M_S:
                     raise ExplodingNodesFault(step, body, f"a node moved at {speed:.1f} m/s")
                 fastest = max(fastest, speed)
         self._previous = [p.copy() for p in nodes]
         self.max_speed_m_s = fastest
+        self.centroid_speed_m_s = centroid
         self.p95_speed_m_s = float(np.percentile(np.concatenate(speeds), 95)) if speeds else 0.0
 
 

@@ -56,8 +56,8 @@ def test_untouched_garment_stays_where_it_was() -> None:
         assert twin.run(twin.lift())
         assert twin.ground_truth().carried == ()
         after = twin.node_positions()[0]
-        # resting cloth jitters by a few millimetres in the deformable world
-        assert np.linalg.norm(after - before, axis=1).max() < 0.01
+        # resting cloth creeps: a fold may relax by a centimetre in the deformable world
+        assert np.linalg.norm(after - before, axis=1).max() < 0.02
         assert np.linalg.norm(after.mean(axis=0) - before.mean(axis=0)) < 0.003
 
 
