@@ -109,7 +109,7 @@ class Solver:
         n_a = self.prep.shape[0]
         blind = blind_alphas(self.prep)
         self.lower = LowerBound(blind, np.arange(n_a, dtype=np.int64))
-        fib = fib_alphas(self.prep)
+        fib = fib_alphas(self.prep, tolerance=1e-6)
         self.upper = UpperBound(fib.max(axis=0), fib)
         self.beliefs: list[FloatArray] = []
         self.backups = 0
