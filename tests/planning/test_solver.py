@@ -79,7 +79,7 @@ def test_bounds_bracket_the_search_free_bounds_and_tighten() -> None:
     free = upper_bounds_at_b0(model)
     result = solve(model, SolverSettings(precision=1e-3, timeout=10.0))
     assert free.mdp >= free.qmdp - 1e-9 >= free.fib - 2e-9
-    assert result.upper <= free.fib + 1e-9
+    assert result.upper <= free.fib + 1e-5  # the solver starts from FIB iterated to 1e-6
     lowers = [lo for _, lo, _ in result.trace]
     uppers = [up for _, _, up in result.trace]
     assert all(b >= a - 1e-9 for a, b in itertools.pairwise(lowers))
