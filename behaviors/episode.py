@@ -69,7 +69,9 @@ class StepRecord:
         action_name: its name ("" if none).
         grasp_point: ``[x, y, z]`` metres the grasp went to, or ``None``.
         reward: the paper's reward for the step from ground truth, ``None`` without an action.
-        removed: garments the step put in the basket (ground truth).
+        removed: garments the step put in the basket (ground truth: the basket's
+            count at the end of the step minus at its start, whether or not the
+            step's motions all succeeded).
         truth: ground truth at the end of the step.
         tree: every behaviour's status at the end of the step.
         outcome: the episode's outcome if it ended in this step, else ``None``.
@@ -202,8 +204,6 @@ class _Runner:
             keys.PLAN_STEPS: 0,
             keys.OUTCOME: None,
             keys.REASON: "",
-            keys.BASKET_BEFORE: 0,
-            keys.REMOVED: 0,
         }
         for key, value in initial.items():
             self.board.set(key, value)
@@ -243,26 +243,31 @@ class _Runner:
 
     def run(self, on_step: Callable[[StepRecord], None]) -> Summary:
         tally = _Tally()
+        basket = self.twin.ground_truth().basket
         while True:
             plans_before = int(self.board.get(keys.PLAN_STEPS))
-            self.board.set(keys.REMOVED, 0)
             self._tick()
             while self.root.status == Status.RUNNING:
                 self._tick()
             planned = int(self.board.get(keys.PLAN_STEPS)) > plans_before
-            record = self._record(tally, planned=planned)
+            record = self._record(tally, planned=planned, basket_before=basket)
+            basket = record.truth.basket
             on_step(record)
             if record.outcome is not None:
                 return self._summary(tally, record)
 
-    def _record(self, tally: _Tally, planned: bool) -> StepRecord:
+    def _record(self, tally: _Tally, planned: bool, basket_before: int) -> StepRecord:
+        """Score the planning step that just ended (the referee: ground truth) and record it."""
         truth = self.twin.ground_truth()
         action: int | None = int(self.board.get(keys.ACTION)) if planned else None
-        removed = int(self.board.get(keys.REMOVED))
+        removed = truth.basket - basket_before
         reward: float | None = None
         if action is not None:
             spec = self.model.actions[action]
             reward = step_reward(spec.kind == "remove", removed, truth)
+            if spec.kind == "remove" and removed >= 2 and self.board.get(keys.OUTCOME) is None:
+                self.board.set(keys.OUTCOME, "failed")
+                self.board.set(keys.REASON, f"a remove put {removed} garments in the basket")
             tally.actions.append(action)
             tally.reward += reward
             if removed >= 1 and tally.first_removal is None:

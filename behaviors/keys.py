@@ -11,15 +11,14 @@ key                        written by                   read by
 ``/plan/action``           Plan (runner init: None)     Update belief, dispatch guards,
                                                         motion leaves
 ``/plan/steps``            Plan (runner init: 0)        Budget guard
-``/episode/outcome``       guards, motion leaves,       (runner)
-                           Score removal
+``/episode/outcome``       guards, motion leaves;       (runner)
+                           the runner (scoring)
 ``/episode/reason``        same                         (runner)
-``/truth/basket_before``   Count basket                 Score removal
-``/truth/removed``         Score removal                (log)
 =========================  ===========================  ==============================
 
-``/truth/*`` is ground truth: no planner-side behaviour (Perceive, Update
-belief, guards, Plan) registers it, so py_trees refuses them access.
+Ground truth is not on the blackboard at all: only the episode runner (the
+referee, ``behaviors.episode``) reads the twin's truth, after each planning
+step, to score it; no behaviour of the tree calls ``ground_truth``.
 """
 
 OBSERVATION = "/percept/observation"
@@ -31,8 +30,6 @@ ACTION = "/plan/action"
 PLAN_STEPS = "/plan/steps"
 OUTCOME = "/episode/outcome"
 REASON = "/episode/reason"
-BASKET_BEFORE = "/truth/basket_before"
-REMOVED = "/truth/removed"
 
 ALL = (
     OBSERVATION,
@@ -44,6 +41,4 @@ ALL = (
     PLAN_STEPS,
     OUTCOME,
     REASON,
-    BASKET_BEFORE,
-    REMOVED,
 )

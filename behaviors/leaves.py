@@ -1,4 +1,4 @@
-"""The tree's leaves: perceive, update belief, guards, plan, score.
+"""The tree's leaves: perceive, update belief, guards, plan, dispatch guards.
 
 Lifecycle (py_trees): ``__init__`` stores configuration and declares
 blackboard keys; ``setup(**kwargs)`` takes the ports (``twin``,
@@ -174,35 +174,3 @@ class IsKind(_Leaf):
             return Status.SUCCESS
         self.feedback_message = f"not a {self.kind}"
         return Status.FAILURE
-
-
-class CountBasket(_Leaf):
-    """Scoring: note how many garments are in the basket before a remove (ground truth)."""
-
-    writes = (keys.BASKET_BEFORE,)
-    needs = ("twin",)
-
-    def update(self) -> Status:
-        twin: TwinPort = self.ports["twin"]
-        basket = twin.ground_truth().basket
-        self.board.set(keys.BASKET_BEFORE, basket)
-        self.feedback_message = f"{basket} in basket"
-        return Status.SUCCESS
-
-
-class ScoreRemoval(_Leaf):
-    """Scoring: a remove that put two or more garments in the basket ends the episode *failed*."""
-
-    reads = (keys.BASKET_BEFORE,)
-    writes = (keys.REMOVED, keys.OUTCOME, keys.REASON)
-    needs = ("twin",)
-
-    def update(self) -> Status:
-        twin: TwinPort = self.ports["twin"]
-        removed = twin.ground_truth().basket - int(self.board.get(keys.BASKET_BEFORE))
-        self.board.set(keys.REMOVED, removed)
-        self.feedback_message = f"removed {removed}"
-        if removed >= 2:
-            self._end("failed", f"a remove put {removed} garments in the basket")
-            return Status.FAILURE
-        return Status.SUCCESS

@@ -16,11 +16,12 @@
             [-] Remove branch (sequence, no memory)
                 --> Is remove?
                 [-] Remove (sequence, memory)
-                    Count basket -> Remove grasp -> Lift -> Leave in basket -> Settle
-                    -> Score removal
+                    Remove grasp -> Lift -> Leave in basket -> Settle
 
 The runner ticks the root until ``/episode/outcome`` is set; a pass that
 fails (a motion failed) simply starts again at Perceive on the next tick.
+The runner, not the tree, scores each pass from ground truth (a remove that
+put two or more garments in the basket ends the episode *failed*).
 """
 
 from __future__ import annotations
@@ -84,12 +85,10 @@ def build_tree(config: TreeConfig) -> py_trees.behaviour.Behaviour:
         "remove",
         "Remove",
         [
-            leaves.CountBasket(name="Count basket"),
             _motion("Remove grasp", "remove_grasp", config),
             _motion("Lift", "lift", config),
             _motion("Leave in basket", "leave", config),
             _motion("Settle", "settle", config),
-            leaves.ScoreRemoval(name="Score removal"),
         ],
     )
     dispatch = py_trees.composites.Selector(name="Dispatch", memory=False, children=[move, remove])

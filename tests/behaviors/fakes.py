@@ -87,6 +87,8 @@ class FakeTwin:
         steps: physics steps taken.
         calls: ``(kind, place)`` of every motion started.
         steps_per_call: physics steps per ``Motion.step`` call (2 breaks lockstep).
+        fail_settle: every settle motion fails ("not at rest").
+        truth_reads: calls of ``ground_truth`` so far.
         rng: when the script is exhausted, grasps catch 0, 1 or 2 garments
             (p = 0.2, 0.6, 0.2) drawn from it (else always 1).
     """
@@ -104,6 +106,8 @@ class FakeTwin:
     rng: np.random.Generator | None = None
     closed: bool = False
     steps_per_call: int = 1
+    fail_settle: bool = False
+    truth_reads: int = 0
 
     time_step_s: float = 0.01
 
@@ -150,12 +154,15 @@ class FakeTwin:
                 MotionStatus("success"),
                 lambda: self._move("held", target, self.held),
             )
+        if request.kind == "settle" and self.fail_settle:
+            return FakeMotion(self, self.motion_steps, MotionStatus("failure", "not at rest"))
         return FakeMotion(self, self.motion_steps, MotionStatus("success"))
 
     def step_idle(self) -> None:
         self.tick_physics()
 
     def ground_truth(self) -> GroundTruth:
+        self.truth_reads += 1
         return GroundTruth(self.left, self.right, self.basket, elsewhere=self.held)
 
     def close(self) -> None:

@@ -8,11 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from behaviors import commands, keys
+from behaviors import commands
 from behaviors.cli import main
-from behaviors.leaves import BudgetGuard, GoalGuard, Perceive, Plan, UpdateBelief
 from behaviors.render import render_belief
-from behaviors.tree import TreeConfig, build_tree
 from tests.behaviors.fakes import fake_builder
 
 
@@ -77,17 +75,3 @@ def test_replay_command_exit_status(
     log.write_text("".join(lines[:-2] + lines[-1:]))  # drop the last step
     assert main(["replay", str(log)]) == 1
     assert "differs at step" in capsys.readouterr().err
-
-
-def test_planner_side_behaviours_cannot_read_ground_truth() -> None:
-    root = build_tree(TreeConfig())
-    planner_side = (Perceive, UpdateBelief, GoalGuard, BudgetGuard, Plan)
-    checked = 0
-    for node in root.iterate():
-        if isinstance(node, planner_side):
-            checked += 1
-            for key in (keys.BASKET_BEFORE, keys.REMOVED):
-                assert not node.board.is_registered(key)
-                with pytest.raises(AttributeError, match="does not have read/write access"):
-                    node.board.get(key)
-    assert checked == 5

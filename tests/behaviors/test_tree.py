@@ -139,6 +139,38 @@ def test_remove_of_two_garments_fails_the_episode() -> None:
     assert summary.reason == "a remove put 2 garments in the basket"
 
 
+def test_remove_of_two_fails_even_when_a_later_motion_fails() -> None:
+    twin = FakeTwin(right=3, grasps=[2], fail_settle=True)
+    summary, records, traces = _run(twin, ScriptedPlanner([REMOVE_RIGHT]), TreeConfig())
+    assert traces["Cycle"] == "RRRRRRRF"  # the settle failed; the referee still scores
+    assert summary.outcome == "failed" and records[-1].removed == 2
+
+
+def test_the_tree_never_reads_ground_truth() -> None:
+    twin = FakeTwin(right=2)
+    root = build_tree(TreeConfig())
+    runner_reads: list[int] = []
+
+    def on_tick() -> None:
+        runner_reads.append(twin.truth_reads)
+
+    run_episode(
+        root,
+        twin=twin,
+        perception=FakePerception(),
+        planner=ScriptedPlanner([MOVE_RIGHT_TO_LEFT, REMOVE_LEFT, REMOVE_RIGHT]),
+        model=FAKE_MODEL,
+        on_step=lambda record: None,
+        on_tick=on_tick,
+    )
+    # reads happen between ticks (runner: once at the start, once per planning step), never in one
+    assert runner_reads[0] == 1 and runner_reads[7] == 1 and runner_reads[8] == 2
+    assert twin.truth_reads == 1 + 4
+    for node in root.iterate():
+        for board in node.blackboards:
+            assert not any(key.startswith("/truth") for key in board.read | board.write)
+
+
 def test_physics_fault_aborts() -> None:
     twin = FakeTwin(right=2, fault_at_step=4)
     planner = ScriptedPlanner([MOVE_RIGHT_TO_LEFT])
@@ -165,7 +197,7 @@ def test_sim_time_timeout_fails_a_stuck_motion() -> None:
 def test_tree_is_built_without_ports() -> None:
     root = build_tree(TreeConfig())
     names = [n.name for n in root.iterate()]
-    assert "Dispatch" in names and "Perceive" in names and "Score removal" in names
+    assert "Dispatch" in names and "Perceive" in names and "Settle" in names
     dispatch = next(n for n in root.iterate() if n.name == "Dispatch")
     assert isinstance(dispatch, py_trees.composites.Selector) and not dispatch.memory
 
