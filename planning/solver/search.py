@@ -111,7 +111,8 @@ class Solver:
         self.lower = LowerBound(blind, np.arange(n_a, dtype=np.int64))
         fib = fib_alphas(self.prep, tolerance=1e-6)
         self.upper = UpperBound(fib.max(axis=0), fib)
-        self.beliefs: list[FloatArray] = []
+        #: Beliefs visited by trials, by :func:`_key` (no duplicates), oldest first.
+        self.beliefs: dict[bytes, FloatArray] = {}
         self.backups = 0
         self._q_cache: dict[bytes, FloatArray] = {}
         self.explored: list[FloatArray] = []
@@ -278,7 +279,8 @@ class Solver:
             if excess[o] <= 0.0:
                 break
             belief = node.successors[action, o] / prob[o]
-        self.beliefs.extend(path)
+        for b in path:
+            self.beliefs.setdefault(_key(b), b)
         for belief in reversed(path[:-1]):
             self.backup(belief)
 
@@ -321,10 +323,9 @@ class Solver:
     def prune(self) -> None:
         """Prune alpha vectors by the visited beliefs and redundant upper points."""
         if self.beliefs:
-            stacked: FloatArray = np.unique(np.round(np.array(self.beliefs), 12), axis=0)
-            self.beliefs = list(stacked)
+            stacked: FloatArray = np.array(list(self.beliefs.values()))
             keep: list[FloatArray] = [stacked, self.prep.initial_belief[None, :]]
-            keep += self.explored[-8:]
+            keep += self.explored[-4:]
             self.lower.prune(np.vstack(keep))
 
 
@@ -374,12 +375,14 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
         now = clock()
         if sweep_time < settings.sweep_share * (now - start) and solver.beliefs:
             half = settings.sweep_size // 2
-            pool = solver.explore(rng, max(4, half // 16), max_depth, settings.explore)
-            solver.explored = [*solver.explored[-7:], pool]
+            pool = solver.explore(rng, max(4, half // 16), min(max_depth, 60), settings.explore)
+            solver.explored = [*solver.explored[-3:], pool]
             drawn = pool[rng.choice(len(pool), min(half, len(pool)), replace=False)]
-            batch = _sample(solver.beliefs, settings.sweep_size - len(drawn), rng)
-            budget = max(0.25, 0.02 * (now - start))
-            solver.sweep_lower(np.vstack([batch, drawn]), deadline=min(deadline, now + budget))
+            visited = list(solver.beliefs.values())
+            batch = _sample(visited, settings.sweep_size - len(drawn), rng)
+            budget = max(0.5, 0.05 * (now - start))
+            mixed = np.vstack([batch, drawn])[rng.permutation(len(batch) + len(drawn))]
+            solver.sweep_lower(mixed, deadline=min(deadline, now + budget))
             sweep_time += clock() - now
             now = clock()
         if now >= next_prune:
