@@ -277,8 +277,8 @@ def test_round_trip_property(seed: int, names: list[str], scale: float) -> None:
     o = rng.dirichlet(np.full(3, 0.3), size=(2, n))
     model = POMDP(
         states=tuple(names),
-        actions=(names[0], "b"),
-        observations=("o1", "o2", names[-1]),
+        actions=tuple(dict.fromkeys([names[0], "b", "c"]))[:2],  # distinct names
+        observations=tuple(dict.fromkeys([names[-1], "o1", "o2", "o3"]))[:3],
         transition=t,
         observation=o,
         reward=rng.normal(size=(2, n)) * scale,
