@@ -6,7 +6,9 @@ uncertainty ``P(o) · (gap(b') − ε γ^-(t+1))``, and stops where the gap is s
 enough for its depth; the beliefs on the path are then backed up (both
 bounds) from the deepest one back to b0.  ``ε`` is a fraction of the current
 gap at b0, so trials go deeper as the bounds close.  Every backup is batched
-over all actions and observations at once.
+over all actions and observations at once.  Between trials, a share of the
+time goes to batched lower-bound backups ("sweeps") over visited beliefs and
+over beliefs met by simulating the current policy with random actions mixed in.
 """
 
 from __future__ import annotations
@@ -321,7 +323,7 @@ class Solver:
         return np.vstack(found)
 
     def prune(self) -> None:
-        """Prune alpha vectors by the visited beliefs and redundant upper points."""
+        """Keep only alpha vectors best at some visited or explored belief (or b0)."""
         if self.beliefs:
             stacked: FloatArray = np.array(list(self.beliefs.values()))
             keep: list[FloatArray] = [stacked, self.prep.initial_belief[None, :]]

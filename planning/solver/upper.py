@@ -115,29 +115,6 @@ class UpperBound:
             if not keep.all():
                 self._compact(keep)
 
-    def prune(self) -> int:
-        """Drop points the other points (and corners) already bound as tightly; return K."""
-        order = np.argsort(self._values[: self._n] - self.points @ self.corners)
-        keep = np.ones(self._n, dtype=bool)
-        for k in order[::-1]:
-            keep[k] = False
-            others = self._bound_without(keep, self._points[k])
-            if others > self._values[k] + 1e-12:
-                keep[k] = True
-        self._compact(keep)
-        return self._n
-
-    def _bound_without(self, keep: NDArray[np.bool_], belief: FloatArray) -> float:
-        inverse = self._inverse_t[:, : self._n][:, keep].T
-        deltas = self._deltas[: self._n][keep]
-        corner = float(belief @ self.corners)
-        bound = min(corner, float((self._alphas @ belief).max()))
-        if len(deltas):
-            with np.errstate(invalid="ignore"):
-                ratio = np.fmin.reduce(belief[None, :] * inverse, axis=1)
-            bound = min(bound, corner + float((ratio * deltas).min()))
-        return bound
-
     def _compact(self, keep: NDArray[np.bool_]) -> None:
         n = int(keep.sum())
         self._points[:n] = self._points[: self._n][keep]
