@@ -109,6 +109,11 @@ class Summary:
             garment in the basket, ``None`` if none did.
         garments_removed: garments in the basket at the end (ground truth).
         garments_total: garments in the scene (ground truth).
+        separated: the paper's "goal reached", scored from ground truth: the
+            episode ended as ``goal`` and every garment is in the basket (each
+            removed alone, or it would have ended as ``failed``).  ``goal``
+            alone is the planner's belief; a garment hidden from the camera or
+            dropped off the table makes the two differ.
         total_reward: sum of the step rewards.
         planning_steps: planning steps recorded.
         sim_steps: physics steps (= ticks).
@@ -122,6 +127,7 @@ class Summary:
     first_removal_action: int | None
     garments_removed: int
     garments_total: int
+    separated: bool
     total_reward: float
     planning_steps: int
     sim_steps: int
@@ -297,6 +303,7 @@ class _Runner:
     def _summary(self, tally: _Tally, last: StepRecord) -> Summary:
         truth = last.truth
         assert last.outcome is not None
+        total = truth.left + truth.right + truth.basket + truth.elsewhere
         return Summary(
             outcome=last.outcome,
             reason=last.reason,
@@ -304,7 +311,8 @@ class _Runner:
             distinct_actions=len(set(tally.actions)),
             first_removal_action=tally.first_removal,
             garments_removed=truth.basket,
-            garments_total=truth.left + truth.right + truth.basket + truth.elsewhere,
+            garments_total=total,
+            separated=last.outcome == "goal" and truth.basket == total,
             total_reward=tally.reward,
             planning_steps=tally.steps,
             sim_steps=self.clock.steps,

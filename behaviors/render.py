@@ -128,6 +128,7 @@ def render_summary(summary: Summary) -> str:
         ("distinct actions", str(summary.distinct_actions)),
         ("first removal at action", first),
         ("garments removed", f"{summary.garments_removed} of {summary.garments_total}"),
+        ("all separated (truth)", "yes" if summary.separated else "no"),
         ("total reward", f"{summary.total_reward:g}"),
         ("planning steps", str(summary.planning_steps)),
         ("simulation", f"{summary.sim_steps} steps, {summary.sim_time_s:.3f} s"),

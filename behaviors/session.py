@@ -94,6 +94,7 @@ def aborted_before_start(scenario: Scenario, reason: str) -> Summary:
         first_removal_action=None,
         garments_removed=0,
         garments_total=len(scenario.garments),
+        separated=False,
         total_reward=0.0,
         planning_steps=0,
         sim_steps=0,

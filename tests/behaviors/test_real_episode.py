@@ -35,8 +35,8 @@ def _clothsep(*args: str) -> subprocess.CompletedProcess[str]:
 
 
 @pytest.mark.physics
-@pytest.mark.skipif(not POLICY.is_file(), reason="no models/paper.policy (solver output)")
 def test_real_episode_ends_by_a_rule_and_replays_exactly(tmp_path: Path) -> None:
+    assert POLICY.is_file(), "models/paper.policy (the solved paper model) is part of the repo"
     log = tmp_path / "episode.jsonl"
     run = _clothsep("run", str(SCENARIO_DIR / "ci-2-partial.yaml"), "--json", "--log", str(log))
     assert run.returncode == 0, run.stderr[-2000:]
@@ -44,6 +44,9 @@ def test_real_episode_ends_by_a_rule_and_replays_exactly(tmp_path: Path) -> None
     assert summary["outcome"] in RULES
     assert re.fullmatch(RULES[summary["outcome"]], summary["reason"]), summary["reason"]
     assert summary["garments_total"] == 2
+    assert summary["separated"] is (
+        summary["outcome"] == "goal" and summary["garments_removed"] == 2
+    )
     lines = [json.loads(line) for line in log.read_text().splitlines()]
     assert lines[0]["scenario"]["planner"] == "pomdp" and len(lines[0]["scenario"]["garments"]) == 2
     assert lines[-1]["type"] == "summary" and lines[-1]["outcome"] == summary["outcome"]
