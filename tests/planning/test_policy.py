@@ -84,7 +84,7 @@ def test_load_names_the_bad_field(
 
 def test_load_rejects_non_json(tmp_path: Path) -> None:
     path = tmp_path / "p.json"
-    path.write_text("<Policy/>")
+    path.write_text("vectors: [1, 2]")
     with pytest.raises(PlanningInputError, match="JSON"):
         load_policy(path)
 
@@ -128,3 +128,11 @@ def test_sarsop_reader_checks_the_vector_length(tmp_path: Path) -> None:
     path.write_text(SARSOP_TIGER.replace('action="1"', 'action="9"'))
     with pytest.raises(PlanningInputError, match="action"):
         read_sarsop_policy(path, tiger())
+
+
+def test_load_policy_reads_sarsop_xml_given_the_model(tmp_path: Path) -> None:
+    path = tmp_path / "out.policy"
+    path.write_text(SARSOP_TIGER)
+    assert load_policy(path, tiger()).vector_actions.tolist() == [0, 1, 2]
+    with pytest.raises(PlanningInputError, match="needs its model"):
+        load_policy(path)
