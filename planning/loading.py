@@ -15,7 +15,7 @@ import os
 import re
 from pathlib import Path
 
-from planning.cassandra import parse_pomdp
+from planning.cassandra import read_pomdp
 from planning.clothes import ClothesModel, build_clothes_model
 from planning.errors import PlanningInputError
 from planning.model import POMDP
@@ -55,10 +55,4 @@ def load_model(path: str | os.PathLike[str]) -> POMDP:
     clothes = load_clothes_or_none(path)
     if clothes is not None:
         return clothes.pomdp
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise PlanningInputError(
-            f"{path}: expected a readable .pomdp text file ({error})"
-        ) from None
-    return parse_pomdp(text, source=str(path))
+    return read_pomdp(path)
