@@ -31,6 +31,39 @@ def _real_builder() -> Builder:
     return build_real
 
 
+def _scene_from_scenario(args: argparse.Namespace) -> int:
+    """``clothsep scene --scenario FILE``: the pile the episode of that scenario starts from."""
+    from behaviors.session import seed_streams
+    from behaviors.wiring import twin_config
+    from twin.cli import run_scene
+
+    scenario = load_scenario(args.scenario)
+    seed = scenario.seed if args.seed is None else args.seed
+    twin_seed = int(seed_streams(seed).twin.integers(0, 2**62))
+    config = dataclasses.replace(twin_config(scenario, twin_seed), gui=args.gui)
+    return run_scene(args, config)
+
+
+def _add_scenario_to_scene(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Let the twin's ``scene`` command take a scenario file (the twin cannot read one)."""
+    scene = subparsers.choices.get("scene")
+    if scene is None:
+        return
+    scene.add_argument(
+        "--scenario",
+        metavar="FILE",
+        help="build the pile of this scenario (its garments, occlusion, camera noise and "
+        "seed; --seed overrides the seed) exactly as `clothsep run` does; "
+        "--garments/--occlusion/--depth-noise are then ignored",
+    )
+    by_options = scene.get_default("func")
+
+    def dispatch(args: argparse.Namespace) -> int:
+        return _scene_from_scenario(args) if args.scenario else int(by_options(args))
+
+    scene.set_defaults(func=dispatch)
+
+
 def _tree(args: argparse.Namespace) -> int:
     config = tree_config(load_scenario(args.scenario)) if args.scenario else TreeConfig()
     nodes = tree_statuses(build_tree(config))
@@ -142,6 +175,8 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     )
     replay.add_argument("--ascii", action="store_true", help="ASCII symbols only")
     replay.set_defaults(func=_replay)
+
+    _add_scenario_to_scene(subparsers)
 
 
 __all__ = ["ExecutiveInputError", "default_log_path", "register"]

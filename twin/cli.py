@@ -65,15 +65,24 @@ def _scene(args: argparse.Namespace) -> int:
         raise TwinInputError(
             f"options: --garments: expected 1..{MAX_GARMENTS}, found {args.garments}"
         )
-    grasp = _parse_grasp(args.grasp) if args.grasp else None
     config = make_config(
         args.garments,
-        args.seed,
+        0 if args.seed is None else args.seed,
         Occlusion(args.occlusion),
         depth_noise_m=args.depth_noise,
         world=SoftWorld(args.world),
         gui=args.gui,
     )
+    return run_scene(args, config)
+
+
+def run_scene(args: argparse.Namespace, config: TwinConfig) -> int:
+    """Build ``config``'s pile, do the ``--grasp``/``--leave`` action if asked, write pictures.
+
+    The ``scene`` command's body, for callers that make the config another way
+    (the executive builds it from a scenario file).
+    """
+    grasp = _parse_grasp(args.grasp) if args.grasp else None
     try:
         return _build_and_write(args, config, grasp)
     except TwinFault as fault:
@@ -89,7 +98,7 @@ def _build_and_write(
         report = twin.make_pile()
         _write_pictures(twin, out, "")
         summary: dict[str, Any] = {
-            "seed": args.seed,
+            "seed": config.seed,
             "pile": {
                 "attempts": report.attempts,
                 "settle_steps": report.settle_steps,
@@ -128,7 +137,7 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "scene", help="build a garment pile in the twin; write camera/side PNGs and frame.npz"
     )
     scene.add_argument("--garments", type=int, default=3, help="1..6 garments (default 3)")
-    scene.add_argument("--seed", type=int, default=0)
+    scene.add_argument("--seed", type=int, default=None, help="pile seed (default 0)")
     scene.add_argument("--occlusion", choices=[o.value for o in Occlusion], default="partial")
     scene.add_argument("--depth-noise", type=float, default=0.0, help="depth std at 1 m, metres")
     scene.add_argument("--world", choices=[w.value for w in SoftWorld], default="deformable")
