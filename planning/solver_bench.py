@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from planning.cassandra import parse_pomdp, read_pomdp
+from planning.cassandra import read_pomdp
 from planning.loading import load_model
 from planning.policy import AlphaVectorPolicy
 from planning.solver import SolveResult, SolverSettings, solve
@@ -31,30 +31,7 @@ from planning.solver import SolveResult, SolverSettings, solve
 _ROOT = Path(__file__).resolve().parent.parent
 PAPER_MODEL = _ROOT / "models" / "paper.yaml"
 
-TIGER = """discount: 0.95
-values: reward
-states: tiger-left tiger-right
-actions: listen open-left open-right
-observations: obs-left obs-right
-T: listen
-identity
-T: open-left
-uniform
-T: open-right
-uniform
-O: listen
-0.85 0.15
-0.15 0.85
-O: open-left
-uniform
-O: open-right
-uniform
-R: listen : * : * : * -1
-R: open-left : tiger-left : * : * -100
-R: open-left : tiger-right : * : * 10
-R: open-right : tiger-left : * : * 10
-R: open-right : tiger-right : * : * -100
-"""
+TIGER_FILE = _ROOT / "models" / "benchmarks" / "Tiger.pomdp"
 
 
 def _at(result: SolveResult, seconds: float) -> tuple[float, float]:
@@ -92,7 +69,7 @@ def _median(values: list[float]) -> float:
 def run(repeats: int) -> dict[str, Any]:
     """Measure the figures of the module docstring; medians over ``repeats`` runs."""
     paper = load_model(PAPER_MODEL)
-    tiger = parse_pomdp(TIGER, "tiger")
+    tiger = read_pomdp(TIGER_FILE)
     hallway_path = _hallway_path()
     hallway = read_pomdp(hallway_path) if hallway_path else None
     rows: dict[str, list[float]] = {}

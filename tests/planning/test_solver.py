@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,31 +14,8 @@ from planning.solver import SolverSettings, solve
 from planning.solver.baselines import upper_bounds_at_b0
 from planning.solver.search import Solver, run
 
-TIGER = """
-discount: 0.95
-values: reward
-states: tiger-left tiger-right
-actions: listen open-left open-right
-observations: obs-left obs-right
-T: listen
-identity
-T: open-left
-uniform
-T: open-right
-uniform
-O: listen
-0.85 0.15
-0.15 0.85
-O: open-left
-uniform
-O: open-right
-uniform
-R: listen : * : * : * -1
-R: open-left : tiger-left : * : * -100
-R: open-left : tiger-right : * : * 10
-R: open-right : tiger-left : * : * 10
-R: open-right : tiger-right : * : * -100
-"""
+#: The bundled benchmark file (models/benchmarks/Tiger.pomdp), as text.
+TIGER = (Path(__file__).resolve().parents[2] / "models" / "benchmarks" / "Tiger.pomdp").read_text()
 
 #: V(b0) of Tiger at γ = 0.95 (Cassandra; PointBasedValueIteration.jl's SARSOP comparison).
 TIGER_VALUE = 19.37
