@@ -48,7 +48,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import NamedTuple
@@ -57,6 +56,7 @@ import numpy as np
 
 from planning.checks import check_model, terminal_states
 from planning.errors import PlanningInputError
+from planning.files import write_text_atomic
 from planning.model import POMDP, FloatArray
 
 __all__ = ["format_pomdp", "parse_pomdp", "read_pomdp", "write_pomdp"]
@@ -593,18 +593,7 @@ def write_pomdp(model: POMDP, path: str | os.PathLike[str]) -> None:
         PlanningInputError: if ``path`` cannot be written (nothing is left behind).
     """
     text = format_pomdp(model)
-    target = Path(path)
     try:
-        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+        write_text_atomic(path, text)
     except OSError as error:
         raise PlanningInputError(f"{path}: expected a writable location ({error})") from None
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, target)
-    except OSError as error:
-        Path(tmp).unlink(missing_ok=True)
-        raise PlanningInputError(f"{path}: expected a writable location ({error})") from None
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

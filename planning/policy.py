@@ -24,8 +24,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -34,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from planning.errors import PlanningInputError
+from planning.files import write_text_atomic
 from planning.model import POMDP, FloatArray
 
 FORMAT = "clothsep-policy/1"
@@ -152,7 +151,7 @@ def save_policy(policy: AlphaVectorPolicy, path: str | Path) -> None:
         value = float(getattr(policy, key))
         if math.isfinite(value):
             document[key] = value
-    write_text_atomic(Path(path), json.dumps(document, indent=1) + "\n")
+    write_text_atomic(path, json.dumps(document, indent=1) + "\n", make_parents=True)
 
 
 def load_policy(path: str | Path, model: POMDP | None = None) -> AlphaVectorPolicy:
@@ -254,20 +253,3 @@ def _number(document: dict[str, Any], key: str, source: str) -> float:
     if not isinstance(value, int | float) or isinstance(value, bool):
         raise PlanningInputError(f"{source}: {key}: expected a number, found {value!r}")
     return float(value)
-
-
-def write_text_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temporary file in the same folder and ``os.replace``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise

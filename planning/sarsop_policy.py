@@ -26,8 +26,9 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from planning.errors import PlanningInputError
+from planning.files import write_text_atomic
 from planning.model import POMDP
-from planning.policy import AlphaVectorPolicy, write_text_atomic
+from planning.policy import AlphaVectorPolicy
 
 
 def write_sarsop_policy(policy: AlphaVectorPolicy, path: str | Path, model_name: str = "") -> None:
@@ -42,7 +43,7 @@ def write_sarsop_policy(policy: AlphaVectorPolicy, path: str | Path, model_name:
         values = " ".join(repr(float(v)) for v in row)
         lines.append(f'<Vector action="{int(action)}" obsValue="0">{values} </Vector>')
     lines += ["</AlphaVector>", "</Policy>", ""]
-    write_text_atomic(Path(path), "\n".join(lines))
+    write_text_atomic(path, "\n".join(lines), make_parents=True)
 
 
 def read_sarsop_policy(path: str | Path, model: POMDP) -> AlphaVectorPolicy:
