@@ -7,8 +7,7 @@ probable one in bold.  The action taken at each step labels the column.
 
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -20,6 +19,7 @@ import matplotlib.pyplot as plt
 from behaviors.episode import StepRecord
 from behaviors.render import most_probable
 from behaviors.task import BUCKETS, state_label
+from perception.files import write_bytes_atomic
 
 
 def write_belief_png(records: Sequence[StepRecord], path: Path, top: int = 3) -> None:
@@ -54,14 +54,9 @@ def write_belief_png(records: Sequence[StepRecord], path: Path, top: int = 3) ->
     ax.set_xlim(-0.5, max(len(records) - 0.5, 0.5))
     ax.grid(axis="y", alpha=0.2)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
+    buffer = io.BytesIO()
     try:
-        with os.fdopen(fd, "wb") as handle:
-            fig.savefig(handle, format="png", dpi=100)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        fig.savefig(buffer, format="png", dpi=100)
     finally:
         plt.close(fig)
+    write_bytes_atomic(path, buffer.getvalue(), make_parents=True)

@@ -27,8 +27,8 @@ key                dtype / shape            meaning
 
 from __future__ import annotations
 
+import io
 import os
-import tempfile
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from perception.errors import PerceptionInputError
+from perception.files import write_bytes_atomic
 
 FORMAT = "clothsep-frame/1"
 
@@ -105,27 +106,20 @@ def _area_array(area: AreaBounds) -> NDArray[np.float64]:
 
 def save_frame(path: str | os.PathLike[str], frame: Frame) -> None:
     """Write ``frame`` to ``path`` (``.npz``) atomically: a reader never sees half a file."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
     i = frame.intrinsics
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".npz")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            np.savez_compressed(
-                handle,
-                color=np.ascontiguousarray(frame.color, dtype=np.uint8),
-                depth=np.ascontiguousarray(frame.depth, dtype=np.float32),
-                intrinsics=np.array([i.fx, i.fy, i.cx, i.cy], dtype=np.float64),
-                camera_pose=np.asarray(frame.camera_pose, dtype=np.float64),
-                table_top_z=np.float64(frame.table.top_z),
-                left_area=_area_array(frame.table.left),
-                right_area=_area_array(frame.table.right),
-                format=np.array(FORMAT),
-            )
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    buffer = io.BytesIO()
+    np.savez_compressed(
+        buffer,
+        color=np.ascontiguousarray(frame.color, dtype=np.uint8),
+        depth=np.ascontiguousarray(frame.depth, dtype=np.float32),
+        intrinsics=np.array([i.fx, i.fy, i.cx, i.cy], dtype=np.float64),
+        camera_pose=np.asarray(frame.camera_pose, dtype=np.float64),
+        table_top_z=np.float64(frame.table.top_z),
+        left_area=_area_array(frame.table.left),
+        right_area=_area_array(frame.table.right),
+        format=np.array(FORMAT),
+    )
+    write_bytes_atomic(path, buffer.getvalue(), make_parents=True)
 
 
 def _field(

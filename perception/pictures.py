@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import cv2
@@ -11,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from perception.areas import Area
+from perception.files import write_bytes_atomic
 from perception.frame import AreaBounds, Frame
 from perception.perceive import AreaView, Perception
 
@@ -103,15 +102,7 @@ def write_png(path: Path, image: NDArray[np.uint8]) -> None:
     ok, buf = cv2.imencode(".png", image)
     if not ok:
         raise OSError(f"{path}: PNG encoding failed")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(buf.tobytes())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_bytes_atomic(path, buf.tobytes(), make_parents=True)
 
 
 def write_pictures(outdir: Path, stem: str, frame: Frame, result: Perception) -> list[Path]:

@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from perception.files import write_text_atomic
+
 
 def grid_vertices(
     n: int, width_m: float, length_m: float, heights: NDArray[np.float64] | None = None
@@ -81,12 +83,5 @@ def grid_obj_file(
     target = cache_dir() / f"cloth_{n}_{digest}.obj"
     if target.exists():
         return target
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
-    try:
-        with os.fdopen(fd, "w") as handle:
-            handle.write(text)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_text_atomic(target, text)
     return target
