@@ -50,7 +50,14 @@ class _TimedMotion:
         self.watch = watch
 
     def step(self) -> MotionStatus:
-        result: MotionStatus = self.watch.time("twin", self.inner.step)
+        # inlined (no lambda, no helper call): this runs once per tick, and what
+        # the timing itself costs outside the timed span is booked to the tree
+        seconds = self.watch.seconds
+        start = time.perf_counter()
+        try:
+            result: MotionStatus = self.inner.step()
+        finally:
+            seconds["twin"] += time.perf_counter() - start
         return result
 
     def cancel(self) -> None:

@@ -229,14 +229,13 @@ class _Runner:
         return None
 
     def _tick(self) -> None:
-        """One tick and at most one physics step (an idle one if no motion stepped).
+        """One tick and one physics step (an idle one if no motion stepped).
 
         A tick that ends with the tree RUNNING has stepped (motion leaves only
         return RUNNING after stepping, or after waiting because this tick
         stepped already), so the blackboard is read only on the rare ticks
         that did not step.
         """
-        self.clock.begin_tick()
         self.root.tick_once()
         if not self.clock.end_tick() and self.board.get(keys.OUTCOME) is None:
             try:
@@ -244,17 +243,20 @@ class _Runner:
             except PhysicsFault as fault:
                 self.board.set(keys.OUTCOME, "aborted")
                 self.board.set(keys.REASON, f"physics fault while idling: {fault}")
+            else:
+                self.clock.after_idle()
         if self.on_tick is not None:
             self.on_tick()
 
     def run(self, on_step: Callable[[StepRecord], None]) -> Summary:
         tally = _Tally()
         basket = self.twin.ground_truth().basket
+        root, tick, running = self.root, self._tick, Status.RUNNING
         while True:
             plans_before = int(self.board.get(keys.PLAN_STEPS))
-            self._tick()
-            while self.root.status == Status.RUNNING:
-                self._tick()
+            tick()
+            while root.status is running:
+                tick()
             planned = int(self.board.get(keys.PLAN_STEPS)) > plans_before
             record = self._record(tally, planned=planned, basket_before=basket)
             basket = record.truth.basket

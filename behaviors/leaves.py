@@ -1,4 +1,4 @@
-"""The tree's leaves: perceive, update belief, guards, plan, dispatch guards.
+"""The tree's leaves: perceive, update belief, guards, plan; the dispatch guards.
 
 Lifecycle (py_trees): ``__init__`` stores configuration and declares
 blackboard keys; ``setup(**kwargs)`` takes the ports (``twin``,
@@ -15,11 +15,12 @@ import py_trees
 from py_trees.common import Access, Status
 
 from behaviors import keys
+from behaviors.fast_tick import FastBehaviour, FastEternalGuard, KeyReader
 from behaviors.ports import PerceptionPort, PlannerPort, TwinPort
 from behaviors.task import TaskModel, state_label
 
 
-class _Leaf(py_trees.behaviour.Behaviour):
+class _Leaf(FastBehaviour):
     """A leaf with one blackboard client and the ports it needs from ``setup``."""
 
     reads: tuple[str, ...] = ()
@@ -156,21 +157,37 @@ class Plan(_Leaf):
         return Status.SUCCESS
 
 
-class IsKind(_Leaf):
-    """Guard: SUCCESS if the planned action is a ``move`` (or a ``remove``)."""
+class KindGuard(FastEternalGuard):
+    """Guards a dispatch branch: its child runs while the planned action is of ``kind``.
 
-    reads = (keys.ACTION,)
-    needs = ("model",)
+    An eternal guard: the condition is checked on every tick, so a new plan
+    re-decides the dispatch and a branch whose kind no longer matches stops
+    its running child.
 
-    def __init__(self, name: str, kind: str) -> None:
-        super().__init__(name)
+    Args:
+        name: behaviour name.
+        child: the branch's motions.
+        kind: ``move`` or ``remove``.
+    """
+
+    def __init__(self, name: str, child: py_trees.behaviour.Behaviour, kind: str) -> None:
+        super().__init__(
+            name=name, child=child, condition=self._is_kind, blackboard_keys=[keys.ACTION]
+        )
         self.kind = kind
+        self._not_kind = f"not a {kind}"
+        self._kinds: tuple[str, ...] = ()
+        self._action = KeyReader(self.blackboard, keys.ACTION)
 
-    def update(self) -> Status:
-        model: TaskModel = self.ports["model"]
-        action = self.board.get(keys.ACTION)
-        if action is not None and model.actions[action].kind == self.kind:
+    def setup(self, **kwargs: Any) -> None:
+        """Take the action kinds from ``model``."""
+        model: TaskModel = kwargs["model"]
+        self._kinds = tuple(action.kind for action in model.actions)
+
+    def _is_kind(self) -> bool:
+        action = self._action()
+        if action is not None and self._kinds[action] == self.kind:
             self.feedback_message = ""
-            return Status.SUCCESS
-        self.feedback_message = f"not a {self.kind}"
-        return Status.FAILURE
+            return True
+        self.feedback_message = self._not_kind
+        return False

@@ -9,16 +9,16 @@
         --> Within budget?                           truncation guard
         --> Plan                                     writes /plan/action
         [o] Dispatch (selector, no memory)           re-decided on every tick
-            [-] Move branch (sequence, no memory)
-                --> Is move?
+            -^- Move branch (eternal guard: is the action a move?)
                 [-] Move (sequence, memory)
                     Grasp -> Lift -> Leave on other area -> Settle (each with a sim-time timeout)
-            [-] Remove branch (sequence, no memory)
-                --> Is remove?
+            -^- Remove branch (eternal guard: is the action a remove?)
                 [-] Remove (sequence, memory)
                     Remove grasp -> Lift -> Leave in basket -> Settle
 
-The runner ticks the root until ``/episode/outcome`` is set; a pass that
+Every node is fast-tickable (:mod:`behaviors.fast_tick`): the runner's
+``tick_once`` does what py_trees' generator ``tick`` does, without the
+generators.  The runner ticks the root until ``/episode/outcome`` is set; a pass that
 fails (a motion failed) simply starts again at Perceive on the next tick.
 The runner, not the tree, scores each pass from ground truth (a remove that
 put two or more garments in the basket ends the episode *failed*).
@@ -31,9 +31,9 @@ from dataclasses import dataclass
 import py_trees
 
 from behaviors import leaves
+from behaviors.fast_tick import FastSelector, FastSequence
 from behaviors.motions import MotionLeaf
 from behaviors.ports import MotionKind
-from behaviors.timeout import SimTimeout
 
 
 @dataclass(frozen=True)
@@ -52,21 +52,14 @@ class TreeConfig:
 
 
 def _motion(name: str, kind: MotionKind, config: TreeConfig) -> py_trees.behaviour.Behaviour:
-    return SimTimeout(
-        name=f"{name} <= {config.motion_timeout_s:g} s",
-        child=MotionLeaf(name=name, kind=kind),
-        timeout_s=config.motion_timeout_s,
-    )
+    return MotionLeaf(name=name, kind=kind, timeout_s=config.motion_timeout_s)
 
 
 def _branch(
     kind: str, label: str, steps: list[py_trees.behaviour.Behaviour]
 ) -> py_trees.behaviour.Behaviour:
-    guard = leaves.IsKind(name=f"Is {kind}?", kind=kind)
-    motions = py_trees.composites.Sequence(name=label, memory=True, children=steps)
-    return py_trees.composites.Sequence(
-        name=f"{label} branch", memory=False, children=[guard, motions]
-    )
+    motions = FastSequence(name=label, memory=True, children=steps)
+    return leaves.KindGuard(name=f"{label} branch", child=motions, kind=kind)
 
 
 def build_tree(config: TreeConfig) -> py_trees.behaviour.Behaviour:
@@ -91,8 +84,8 @@ def build_tree(config: TreeConfig) -> py_trees.behaviour.Behaviour:
             _motion("Settle", "settle", config),
         ],
     )
-    dispatch = py_trees.composites.Selector(name="Dispatch", memory=False, children=[move, remove])
-    return py_trees.composites.Sequence(
+    dispatch = FastSelector(name="Dispatch", memory=False, children=[move, remove])
+    return FastSequence(
         name="Cycle",
         memory=True,
         children=[
