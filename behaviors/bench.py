@@ -3,9 +3,12 @@
 Each repeat runs the bundled 3-garment default scenario with the real twin,
 perception and planner, timing every call through the ports
 (``time.perf_counter``; measuring only — the loop itself runs on simulated
-time).  The tree's share is what remains of the episode's wall time after
-the twin, perception and planner calls (it includes the runner and the
-blackboard).  Figures are medians over the repeats.
+time).  The twin's time is split: *physics steps* (motion steps and idle
+steps, one per tick) and its other calls (camera captures, motion starts,
+ground truth).  The tree's share is what remains of the episode's wall time
+after every port call (it includes the runner, the blackboard and the
+timing wrappers' own overhead); the goal compares tree + planner with the
+physics step.  Figures are medians over the repeats.
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ T = TypeVar("T")
 
 class _Stopwatch:
     def __init__(self) -> None:
-        self.seconds = {"twin": 0.0, "perception": 0.0, "planner": 0.0}
+        self.seconds = {"physics": 0.0, "twin": 0.0, "perception": 0.0, "planner": 0.0}
 
     def time(self, part: str, call: Callable[[], T]) -> T:
         start = time.perf_counter()
@@ -57,7 +60,7 @@ class _TimedMotion:
         try:
             result: MotionStatus = self.inner.step()
         finally:
-            seconds["twin"] += time.perf_counter() - start
+            seconds["physics"] += time.perf_counter() - start
         return result
 
     def cancel(self) -> None:
@@ -85,7 +88,7 @@ class _TimedTwin:
         return _TimedMotion(motion, self.watch)
 
     def step_idle(self) -> None:
-        self.watch.time("twin", self.inner.step_idle)
+        self.watch.time("physics", self.inner.step_idle)
 
     def ground_truth(self) -> GroundTruth:
         return self.watch.time("twin", self.inner.ground_truth)
@@ -120,7 +123,7 @@ class _TimedPlanner:
 
 
 def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
-    """One episode's wall time and per-part times (seconds, per tick in µs)."""
+    """One episode's wall time (s) and per-part times (µs per tick, perception also ms per step)."""
     watch = _Stopwatch()
     # the build (the twin's pile settling) is not part of the episode: built first, untimed
     parts = build(scenario, seed_streams(scenario.seed))
@@ -149,10 +152,11 @@ def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
         "perception_ms_per_planning_step": 1e3
         * watch.seconds["perception"]
         / max(summary.planning_steps, 1),
-        "twin_us_per_tick": 1e6 * watch.seconds["twin"] / ticks,
+        "physics_step_us_per_tick": 1e6 * watch.seconds["physics"] / ticks,
+        "twin_other_us_per_tick": 1e6 * watch.seconds["twin"] / ticks,
         "tree_and_planner_percent_of_step": 100.0
         * (tree + watch.seconds["planner"])
-        / max(watch.seconds["twin"], 1e-12),
+        / max(watch.seconds["physics"], 1e-12),
     }
 
 

@@ -2,21 +2,15 @@
 
 A motion leaf returns RUNNING while the twin steps, SUCCESS when the motion
 reports success, and FAILURE with the reason in ``feedback_message`` when it
-fails, when there is no grasp point to go to, when it is still running after
-its timeout in simulated seconds, or when the physics faults (then the
-episode outcome is *aborted*).  One motion step per tick
+fails, when there is no grasp point to go to, or when the physics faults
+(then the episode outcome is *aborted*).  One motion step per tick
 (:class:`behaviors.clock.SimClock`): a motion that starts in the tick in
-which the previous one stepped waits for the next tick.
-
-Simulated time is counted in ticks: the runner ticks in lockstep with the
-physics (one tick, one step of ``time_step_s``), so ``k`` ticks since
-``initialise`` are ``k * time_step_s`` simulated seconds; counting is
-cheaper than reading the twin's step counter on every tick.
+which the previous one stepped waits for the next tick.  Timeouts are a
+decorator (:class:`behaviors.timeout.SimTimeout`).
 """
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 from py_trees.common import Access, Status
@@ -37,17 +31,11 @@ class MotionLeaf(FastBehaviour):
             configuration), ``remove_grasp`` (the specialised grasp), ``lift``
             ``leave`` (on the action's target: the other area or the basket) or
             ``settle`` (wait until the garments are at rest).
-        timeout_s: simulated seconds after which a still running motion fails.
     """
 
-    def __init__(self, name: str, kind: MotionKind, timeout_s: float) -> None:
+    def __init__(self, name: str, kind: MotionKind) -> None:
         super().__init__(name=name)
-        if not timeout_s > 0:
-            raise ValueError(f"{name}: timeout_s must be > 0, got {timeout_s}")
         self.kind: MotionKind = kind
-        self.timeout_s = timeout_s
-        self._limit_ticks = 0
-        self._ticks = 0
         self.board = self.attach_blackboard_client(name=name)
         self.board.register_key(key=keys.ACTION, access=Access.READ)
         self.board.register_key(key=keys.GRASP_POINTS, access=Access.READ)
@@ -62,11 +50,8 @@ class MotionLeaf(FastBehaviour):
     def setup(self, **kwargs: Any) -> None:
         """Take ``twin``, ``clock`` and ``model``."""
         self._twin = kwargs["twin"]
-        clock: SimClock = kwargs["clock"]
-        self._clock = clock
+        self._clock = kwargs["clock"]
         self._model = kwargs["model"]
-        # the smallest tick count whose simulated time reaches the timeout
-        self._limit_ticks = max(1, math.ceil(self.timeout_s / clock.time_step_s - 1e-9))
 
     def _request(self, action: TaskAction) -> MotionRequest | str:
         """The twin request for this motion, or why there is none."""
@@ -88,7 +73,6 @@ class MotionLeaf(FastBehaviour):
         assert self._twin is not None and self._model is not None, "setup() not called"
         self._motion = None
         self._refused = ""
-        self._ticks = 0
         action = self._model.actions[self.board.get(keys.ACTION)]
         request = self._request(action)
         if isinstance(request, str):
@@ -104,7 +88,6 @@ class MotionLeaf(FastBehaviour):
             self.feedback_message = self._refused
             return Status.FAILURE
         assert self._motion is not None
-        self._ticks += 1
         if not self._clock.claim_step():
             self.feedback_message = "waiting for the next tick"
             return Status.RUNNING
@@ -117,8 +100,6 @@ class MotionLeaf(FastBehaviour):
             self.board.set(keys.REASON, f"physics fault during {self.name}: {fault}")
             return Status.FAILURE
         if status.state == "running":
-            if self._ticks >= self._limit_ticks:
-                return self._time_out()
             self.feedback_message = "moving"
             return Status.RUNNING
         self._motion = None
@@ -126,14 +107,6 @@ class MotionLeaf(FastBehaviour):
             self.feedback_message = "done"
             return Status.SUCCESS
         self.feedback_message = status.reason or "failed"
-        return Status.FAILURE
-
-    def _time_out(self) -> Status:
-        assert self._motion is not None and self._clock is not None
-        self._motion.cancel()
-        self._motion = None
-        elapsed = self._ticks * self._clock.time_step_s
-        self.feedback_message = f"timed out after {elapsed:.3f} s of simulated time"
         return Status.FAILURE
 
     def terminate(self, new_status: Status) -> None:

@@ -34,6 +34,7 @@ from behaviors import leaves
 from behaviors.fast_tick import FastSelector, FastSequence
 from behaviors.motions import MotionLeaf
 from behaviors.ports import MotionKind
+from behaviors.timeout import SimTimeout
 
 
 @dataclass(frozen=True)
@@ -52,7 +53,11 @@ class TreeConfig:
 
 
 def _motion(name: str, kind: MotionKind, config: TreeConfig) -> py_trees.behaviour.Behaviour:
-    return MotionLeaf(name=name, kind=kind, timeout_s=config.motion_timeout_s)
+    return SimTimeout(
+        name=f"{name} <= {config.motion_timeout_s:g} s",
+        child=MotionLeaf(name=name, kind=kind),
+        timeout_s=config.motion_timeout_s,
+    )
 
 
 def _branch(

@@ -17,7 +17,8 @@ def test_bench_reports_medians_per_part(scenario_file: Path) -> None:
         "tree_us_per_tick_median",
         "planner_us_per_tick_median",
         "perception_us_per_tick_median",
-        "twin_us_per_tick_median",
+        "physics_step_us_per_tick_median",
+        "twin_other_us_per_tick_median",
         "tree_and_planner_percent_of_step_median",
     ):
         assert figures[key] > 0.0, key

@@ -19,7 +19,8 @@ def test_tree_prints_every_behaviour_in_ascii(capsys: pytest.CaptureFixture[str]
     out = capsys.readouterr().out
     assert out.splitlines()[0] == "{-} Cycle"
     assert "    [o] Dispatch" in out
-    assert "        -^- Move branch\n            {-} Move\n                --> Grasp\n" in out
+    move = "        -^- Move branch\n            {-} Move\n                -^- Grasp <= 20 s\n"
+    assert move in out
     out.encode("ascii")
 
 

@@ -185,9 +185,9 @@ def test_sim_time_timeout_fails_a_stuck_motion() -> None:
     planner = ScriptedPlanner([REMOVE_RIGHT])
     config = TreeConfig(motion_timeout_s=0.05, step_budget=1)
     summary, records, traces = _run(twin, planner, config)
-    # dt = 0.01 s: after its 5th step the grasp has run 0.05 s, fails and is cancelled
-    assert traces["Remove grasp"] == "RRRRF" + "-"
-    timeout = next(n for n in records[0].tree if n.name == "Remove grasp")
+    # dt = 0.01 s: after its 5th step the grasp has run 0.05 s and is cancelled
+    assert traces["Remove grasp"] == "RRRR-" + "-"
+    timeout = next(n for n in records[0].tree if n.name.startswith("Remove grasp <="))
     assert timeout.status == "FAILURE"
     assert timeout.message.startswith("timed out after 0.050 s")
     assert twin.cancelled == 1
