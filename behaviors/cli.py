@@ -27,6 +27,7 @@ COMMAND_MODULES = (
     "perception.cli",
     "twin.cli",
     "behaviors.commands",
+    "behaviors.calibrate_command",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.

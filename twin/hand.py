@@ -16,7 +16,7 @@ between the converging fingers is gathered and pinched.  So a cloth node is
 held when, at the moment the hand closes, it lies inside the *grip volume*:
 the prism whose cross-section is the triangle of the three pre-shape
 fingertips (in the hand's xy plane), widened by the finger half-width
-(0.012 m), and whose height runs from 0.008 m below the fingertips up to
+(0.012 m), and whose height runs from 0.002 m below the fingertips up to
 ``GRIP_HEIGHT_M`` above them (the part of the fingers that wraps cloth).
 Every garment with at least one held node is carried.  Nothing else, no
 probability: which garments are held depends on where the cloth lies.
@@ -40,7 +40,7 @@ FINGER_HALF_WIDTH_M = 0.012
 #: Height above the fingertips over which closing fingers wrap and hold cloth, metres.
 GRIP_HEIGHT_M = 0.025
 #: Slack below the fingertips counted as inside the grip, metres.
-GRIP_BELOW_M = 0.008
+GRIP_BELOW_M = 0.002
 #: Flexion of closed fingers, radians.
 CLOSED_FLEX_RAD = 0.9
 

@@ -45,7 +45,7 @@ DEEP_CLEARANCE_M = 0.008
 #: Fingertips this far below the grasp point for a shallow grasp, metres.
 SHALLOW_BELOW_M = 0.012
 #: Fingertips this far below the grasp point for the remove grasp, metres.
-REMOVE_BELOW_M = 0.03
+REMOVE_BELOW_M = 0.008
 #: Fingertips this high above the grasp point before descending, metres.
 APPROACH_ABOVE_M = 0.12
 

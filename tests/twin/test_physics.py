@@ -64,8 +64,9 @@ def test_untouched_garment_stays_where_it_was() -> None:
 def test_remove_grasp_puts_a_lone_garment_in_the_basket() -> None:
     with Twin(make_config(1, 3)) as twin:
         twin.make_pile()
-        centre = twin.node_positions()[0].mean(axis=0)
-        for motion in (twin.remove_grasp(centre), twin.lift(), twin.leave(Target.BASKET)):
+        nodes = twin.node_positions()[0]
+        highest = nodes[int(np.argmax(nodes[:, 2]))]  # where the executive grasps: its highest point
+        for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
             assert twin.run(motion), motion.status
         assert twin.run(twin.settle())
         truth = twin.ground_truth()

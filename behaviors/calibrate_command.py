@@ -1,0 +1,161 @@
+"""``clothsep calibrate``: measure the grasp and observation tables in the twin.
+
+Writes a statistics file (``models/twin.yaml`` by default) that ``clothsep
+model check`` and ``clothsep solve`` read like ``models/paper.yaml``, and a
+trial log (JSON lines, one per trial in trial order, flushed as it goes).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from behaviors.batch import run_batch
+from behaviors.calibration import (
+    GarmentDraw,
+    TrialResult,
+    grasp_kinds,
+    plan_trials,
+    run_trial,
+)
+from behaviors.calibration_tables import count, statistics_document, write_statistics
+from behaviors.episode_log import EpisodeLogWriter, file_sha256, package_version
+from behaviors.errors import ExecutiveInputError
+from behaviors.scenario import PROJECT_ROOT, SCENARIO_DIR, load_scenario
+from planning.clothes import load_clothes_model
+
+LOG_FORMAT = "clothsep-calibration/1"
+
+MODELLING_CHOICES = """\
+Grasp and observation tables measured in the twin by `clothsep calibrate`
+(behaviors/calibration.py): per trial a fresh pile on the right area, one
+frame through the real perception, one grasp of the trial's kind, a lift;
+garments taken = garments the hand carries at the end of the lift (ground
+truth).  A failed or refused grasp takes 0.  Modelling choices:
+- a grasp kind's table, measured from the right, is used for both directions;
+- the observation table is shared by both areas: row 0 from the empty left
+  area, rows 1..>3 from the right;
+- >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
+  and total occlusion.
+Counts (units: counts) are smoothed by the planning package (alpha below)."""
+
+
+def register(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Add ``calibrate``."""
+    p = subparsers.add_parser(
+        "calibrate",
+        help="measure the grasp and observation tables in the twin (writes a statistics file)",
+    )
+    p.add_argument("--trials", type=int, default=10, help="trials per (grasp kind, present) cell")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes at a time")
+    p.add_argument("--seed", type=int, default=1, help="the calibration's one seed")
+    p.add_argument(
+        "--base",
+        type=Path,
+        default=PROJECT_ROOT / "models" / "paper.yaml",
+        help="statistics file whose actions and settings the result keeps",
+    )
+    p.add_argument(
+        "--garments",
+        type=Path,
+        default=SCENARIO_DIR / "paper-5-partial.yaml",
+        help="scenario whose garments (and camera noise) the piles are drawn from",
+    )
+    p.add_argument("--kinds", nargs="+", metavar="KIND", help="only these grasp kinds")
+    p.add_argument(
+        "--out", type=Path, default=PROJECT_ROOT / "models" / "twin.yaml", help="statistics file"
+    )
+    p.add_argument("--log", type=Path, help="trial log (default runs/calibration-seed<seed>.jsonl)")
+    p.add_argument("--quiet", action="store_true", help="no line per trial")
+    p.set_defaults(func=_calibrate)
+
+
+def _trial_line(result: TrialResult) -> str:
+    taken = "discarded" if result.taken is None else f"took {result.taken}"
+    seen = f"seen L={result.seen_left} R={result.seen_right}"
+    note = f" ({result.note})" if result.note else ""
+    head = f"trial {result.index:4d} {result.kind:<24} present {result.present}"
+    return f"{head}: {seen}, {taken}{note}"
+
+
+def _calibrate(args: argparse.Namespace) -> int:
+    if args.trials < 1:
+        raise ExecutiveInputError(f"calibrate: --trials: expected >= 1, found {args.trials}")
+    if args.workers < 1:
+        raise ExecutiveInputError(f"calibrate: --workers: expected >= 1, found {args.workers}")
+    model = load_clothes_model(args.base)
+    kinds = grasp_kinds(model.actions)
+    if args.kinds:
+        known = {k.name for k in kinds}
+        unknown = [k for k in args.kinds if k not in known]
+        if unknown:
+            raise ExecutiveInputError(
+                f"calibrate: --kinds: expected some of {sorted(known)}, found {unknown}"
+            )
+        kinds = tuple(k for k in kinds if k.name in args.kinds)
+    scenario = load_scenario(args.garments)
+    pool = tuple(GarmentDraw(g.width_m, g.length_m, g.colour) for g in scenario.garments)
+    if len(pool) < 4:
+        raise ExecutiveInputError(
+            f"{args.garments}: garments: expected at least 4 for the >3 rows, found {len(pool)}"
+        )
+    specs = plan_trials(kinds, args.trials, pool, args.seed, scenario.camera_noise.depth_std_m)
+    log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    results: dict[int, TrialResult] = {}
+    next_to_write = 0
+    with log_path.open("w", encoding="utf-8") as stream:
+        log = EpisodeLogWriter(stream)
+        log.write(
+            {
+                "type": "header",
+                "format": LOG_FORMAT,
+                "package_version": package_version(),
+                "seed": args.seed,
+                "trials_per_cell": args.trials,
+                "kinds": [k.name for k in kinds],
+                "garments": [[g.width_m, g.length_m, list(g.colour)] for g in pool],
+                "base_sha256": file_sha256(args.base),
+            }
+        )
+
+        def on_result(index: int, result: TrialResult) -> None:
+            nonlocal next_to_write
+            results[index] = result
+            if not args.quiet:
+                print(_trial_line(result), flush=True)
+            while next_to_write in results:  # the log keeps trial order, whatever finishes first
+                log.write({"type": "trial", **results[next_to_write].to_dict()})
+                next_to_write += 1
+
+        ordered = run_batch(run_trial, specs, workers=args.workers, on_result=on_result)
+        tables = count(ordered, [k.name for k in kinds])
+        log.write({"type": "summary", "used": tables.used, "discarded": tables.discarded})
+    if args.kinds:
+        print(
+            f"measured {len(kinds)} of {len(grasp_kinds(model.actions))} grasp kinds: "
+            f"no statistics file written (it needs every kind); trials in {log_path}"
+        )
+        return 0
+    base = yaml.safe_load(Path(args.base).read_text(encoding="utf-8"))
+    provenance = (
+        f"Measured in the twin (clothsep {package_version()}): {tables.used} trials used, "
+        f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}, garments "
+        f"from {args.garments.name}; actions and settings from {Path(args.base).name}."
+    )
+    doc = statistics_document(
+        tables, model.actions, base, name=f"twin-seed{args.seed}", provenance=provenance
+    )
+    write_statistics(args.out, doc, MODELLING_CHOICES)
+    load_clothes_model(args.out)  # the planning package's own checks
+    print(
+        f"{tables.used} trials used, {tables.discarded} discarded; wrote {args.out} "
+        f"(trials in {log_path})",
+        file=sys.stdout,
+    )
+    return 0

@@ -1,0 +1,251 @@
+"""Calibration: measure the clothes model's grasp and observation tables in the twin.
+
+The paper measured its tables on the real robot; here a *trial* does the
+same in the twin: a fresh pile of ``present`` garments on the right area,
+one camera frame through the real perception (garments seen per area: the
+observation samples), then one grasp of the trial's kind at its grasp point
+and a lift; the garments the hand carries at the end of the lift (ground
+truth) are the garments *taken*.  A grasp that fails or is refused (no grasp
+point, unreachable) takes 0 — in an episode nothing would move either.
+A trial whose physics faults measures nothing and is counted as discarded.
+
+Grasp kinds are the model's grasps without their direction: the paper's 20
+moves are 2 directions × 10 kinds (grasp point × depth × hand), plus the
+remove grasp.  Modelling choices, written into the statistics file:
+
+- the pile is always built on the right; a kind's table measured there is
+  used for both directions (the scene is mirror-symmetric about the border);
+- the observation table is the same for both areas: its row 0 comes from the
+  (empty) left area, rows 1..>3 from the right area;
+- ``>3`` rows alternate 4 and 5 garments (the model's ``more_than_three``:
+  4 or 5, equally likely); trials with 2 or more garments alternate partial
+  and total occlusion.
+
+Trials are independent and run one per fresh process
+(:func:`behaviors.batch.run_batch`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from behaviors.ports import MotionRequest, PhysicsFault, PointKind
+from planning.clothes_actions import ActionSpec
+
+#: The remove grasp's kind name (its point, depth and hand are fixed by the model).
+REMOVE_KIND = "remove"
+
+#: Bucket of a garment count: 0, 1, 2, 3, >3.
+N_BUCKETS = 5
+
+
+def bucket(count: int) -> int:
+    """0, 1, 2, 3 as themselves; 4 or more → 4 (``>3``)."""
+    return min(int(count), N_BUCKETS - 1)
+
+
+@dataclass(frozen=True)
+class GraspKind:
+    """A grasp without its direction.
+
+    Attributes:
+        name: ``"highest deep/config-1"`` …, or ``"remove"``.
+        point: grasp point kind, ``highest`` or ``wrinkle``.
+        depth: ``deep`` or ``shallow``.
+        hand: the model's hand configuration name (``config-1`` …, ``pinch``).
+        remove: the specialised single-garment grasp of the remove actions.
+    """
+
+    name: str
+    point: PointKind
+    depth: str
+    hand: str
+    remove: bool
+
+
+def grasp_kind(action: ActionSpec) -> GraspKind:
+    """The kind of an action's grasp."""
+    if action.kind == "remove":
+        return GraspKind(REMOVE_KIND, "highest", action.depth, action.hand, True)
+    name = f"{action.grasp_point} {action.depth}/{action.hand}"
+    return GraspKind(name, action.grasp_point, action.depth, action.hand, False)
+
+
+def grasp_kinds(actions: Sequence[ActionSpec]) -> tuple[GraspKind, ...]:
+    """The distinct grasp kinds of an action set, in first-seen order."""
+    seen: dict[str, GraspKind] = {}
+    for action in actions:
+        kind = grasp_kind(action)
+        seen.setdefault(kind.name, kind)
+    return tuple(seen.values())
+
+
+@dataclass(frozen=True)
+class GarmentDraw:
+    """One garment of the pool: flat size (m) and colour (0–255 RGB)."""
+
+    width_m: float
+    length_m: float
+    colour: tuple[int, int, int]
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """One calibration trial (picklable: it crosses into a worker process).
+
+    Attributes:
+        index: position in the batch.
+        kind: the grasp to try.
+        present: garments in the pile (1..len(garments pool)).
+        occlusion: ``partial`` or ``total``.
+        garments: the pile's garments, in drop order.
+        seed: the trial's seed (twin and perception streams spawn from it).
+        depth_noise_m: camera depth noise (standard deviation at 1 m).
+    """
+
+    index: int
+    kind: GraspKind
+    present: int
+    occlusion: str
+    garments: tuple[GarmentDraw, ...]
+    seed: int
+    depth_noise_m: float
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    """What one trial measured.
+
+    Attributes:
+        index, kind, present, occlusion, seed: from the spec (``kind`` by name).
+        seen_left, seen_right: garments perception saw per area before the grasp
+            (-1 if the trial was discarded before the frame).
+        taken: garments carried at the end of the lift, ``None`` if discarded.
+        note: what happened (the grasp's failure reason, "" if it succeeded) or
+            why the trial was discarded.
+    """
+
+    index: int
+    kind: str
+    present: int
+    occlusion: str
+    seed: int
+    seen_left: int
+    seen_right: int
+    taken: int | None
+    note: str
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready fields."""
+        return asdict(self)
+
+
+def plan_trials(
+    kinds: Sequence[GraspKind],
+    trials_per_cell: int,
+    pool: Sequence[GarmentDraw],
+    seed: int,
+    depth_noise_m: float,
+) -> list[TrialSpec]:
+    """Trials for every grasp kind × present bucket 1, 2, 3, >3, ``trials_per_cell`` each.
+
+    ``>3`` alternates 4 and 5 garments (only 4 if the pool has 4); the pile's
+    garments and their order are drawn from the pool per trial; trials with
+    2 or more garments alternate partial and total occlusion.
+
+    Raises:
+        ValueError: ``trials_per_cell < 1`` or a pool of fewer than 4 garments.
+    """
+    if trials_per_cell < 1:
+        raise ValueError(f"trials per cell must be >= 1, got {trials_per_cell}")
+    if len(pool) < 4:
+        raise ValueError(f"the garment pool needs at least 4 garments, has {len(pool)}")
+    cells = [(kind, row) for kind in kinds for row in (1, 2, 3, 4)]
+    seeds = np.random.SeedSequence(seed).spawn(len(cells) * trials_per_cell)
+    specs: list[TrialSpec] = []
+    for kind, row in cells:
+        for t in range(trials_per_cell):
+            child = seeds[len(specs)]
+            rng = np.random.default_rng(child)
+            present = row if row < 4 else (4 if t % 2 == 0 or len(pool) < 5 else 5)
+            picked = rng.permutation(len(pool))[:present]
+            occlusion = "partial" if present < 2 or (t // 2) % 2 == 0 else "total"
+            specs.append(
+                TrialSpec(
+                    index=len(specs),
+                    kind=kind,
+                    present=present,
+                    occlusion=occlusion,
+                    garments=tuple(pool[int(i)] for i in picked),
+                    seed=int(child.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+                    depth_noise_m=depth_noise_m,
+                )
+            )
+    return specs
+
+
+def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
+    from behaviors.wiring import TwinAdapter
+
+    assert isinstance(adapter, TwinAdapter)
+    motion = adapter.start(request)
+    while True:
+        status = motion.step()
+        if status.state != "running":
+            return status.state == "success", status.reason
+
+
+def run_trial(spec: TrialSpec) -> TrialResult:
+    """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
+    from behaviors.wiring import GARMENT_MASS_KG, PerceptionAdapter, TwinAdapter
+    from twin.config import GarmentSpec, Occlusion, TwinConfig
+
+    twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
+    garments = []
+    for g in spec.garments:
+        r, gr, b = (c / 255.0 for c in g.colour)
+        garments.append(GarmentSpec(g.width_m, g.length_m, GARMENT_MASS_KG, (r, gr, b, 1.0)))
+    config = TwinConfig(
+        garments=tuple(garments),
+        occlusion=Occlusion(spec.occlusion),
+        seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+        depth_noise_m=spec.depth_noise_m,
+        source=f"calibration trial {spec.index}",
+    )
+
+    def result(seen: tuple[int, int], taken: int | None, note: str) -> TrialResult:
+        return TrialResult(
+            spec.index, spec.kind.name, spec.present, spec.occlusion, spec.seed, *seen, taken, note
+        )
+
+    try:
+        adapter = TwinAdapter(config)
+    except PhysicsFault as fault:
+        return result((-1, -1), None, f"discarded: pile: {fault}")
+    try:
+        percept = PerceptionAdapter(np.random.default_rng(perception_seq)).perceive(
+            adapter.capture()
+        )
+        seen = (percept.seen_left, percept.seen_right)
+        point = percept.grasp_points.get(("right", spec.kind.point))
+        if point is None:
+            return result(seen, 0, f"no {spec.kind.point} grasp point in the right area")
+        request = MotionRequest(
+            kind="remove_grasp" if spec.kind.remove else "grasp",
+            place="right",
+            point=point,
+            depth=spec.kind.depth,
+            hand=spec.kind.hand,
+        )
+        gripped, reason = _run_motion(adapter, request)
+        if not gripped:
+            return result(seen, 0, reason or "grasp failed")
+        _run_motion(adapter, MotionRequest(kind="lift", place="right"))
+        return result(seen, len(adapter.twin.ground_truth().carried), "")
+    except PhysicsFault as fault:
+        return result((-1, -1), None, f"discarded: {fault}")
+    finally:
+        adapter.close()
