@@ -65,7 +65,7 @@ def test_remove_grasp_puts_a_lone_garment_in_the_basket() -> None:
     with Twin(make_config(1, 3)) as twin:
         twin.make_pile()
         nodes = twin.node_positions()[0]
-        highest = nodes[int(np.argmax(nodes[:, 2]))]  # where the executive grasps: its highest point
+        highest = nodes[int(np.argmax(nodes[:, 2]))]  # where the executive grasps
         for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
             assert twin.run(motion), motion.status
         assert twin.run(twin.settle())

@@ -1,0 +1,111 @@
+"""Calibration: the trial plan, the count tables, the statistics file, one real trial."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from behaviors.batch import run_batch
+from behaviors.calibration import (
+    REMOVE_KIND,
+    GarmentDraw,
+    TrialResult,
+    grasp_kinds,
+    plan_trials,
+    run_trial,
+)
+from behaviors.calibration_tables import count, statistics_document, write_statistics
+from behaviors.cli import main
+from planning.clothes import load_clothes_model
+from planning.clothes_actions import PAPER_ACTIONS
+
+POOL = tuple(
+    GarmentDraw(0.3, 0.26, colour)
+    for colour in ((200, 40, 40), (40, 170, 60), (40, 70, 200), (220, 200, 40), (170, 50, 170))
+)
+PAPER_YAML = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
+
+
+def test_the_paper_actions_have_ten_move_grasps_and_the_remove_grasp() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)
+    assert len(kinds) == 11 and kinds[-1].name == REMOVE_KIND and kinds[-1].remove
+    assert "wrinkle shallow/config-3" in [k.name for k in kinds]
+
+
+def test_trial_plan_covers_every_cell_and_is_seeded() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)[:2]
+    specs = plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002)
+    assert len(specs) == 2 * 4 * 4 and [s.index for s in specs] == list(range(32))
+    first = specs[:16]
+    assert [s.present for s in first] == [1] * 4 + [2] * 4 + [3] * 4 + [4, 5, 4, 5]
+    assert {s.occlusion for s in first[4:8]} == {"partial", "total"}
+    assert all(s.occlusion == "partial" for s in first[:4])
+    assert all(len(s.garments) == s.present for s in specs)
+    assert len({s.seed for s in specs}) == len(specs)
+    assert plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002) == specs
+    assert plan_trials(kinds, 4, POOL, seed=6, depth_noise_m=0.002) != specs
+    with pytest.raises(ValueError, match="at least 4 garments"):
+        plan_trials(kinds, 1, POOL[:3], seed=5, depth_noise_m=0.0)
+
+
+def _result(i: int, kind: str, present: int, taken: int | None, seen: int) -> TrialResult:
+    return TrialResult(i, kind, present, "partial", i, 0, seen, taken, "")
+
+
+def test_counts_become_a_statistics_file_the_planning_package_accepts(tmp_path: Path) -> None:
+    kinds = [k.name for k in grasp_kinds(PAPER_ACTIONS)]
+    results = [
+        _result(0, REMOVE_KIND, 1, 1, 1),
+        _result(1, REMOVE_KIND, 1, 1, 1),
+        _result(2, REMOVE_KIND, 3, 1, 2),
+        _result(3, REMOVE_KIND, 5, 2, 3),
+        _result(4, kinds[0], 2, None, -1),  # discarded: not counted anywhere
+    ]
+    tables = count(results, kinds)
+    assert tables.used == 4 and tables.discarded == 1
+    assert tables.grasp[REMOVE_KIND][1].tolist() == [0, 2, 0, 0, 0]
+    assert tables.grasp[REMOVE_KIND][4].tolist() == [0, 0, 1, 0, 0]  # 5 present -> >3 row
+    assert tables.observe[0].tolist() == [4, 0, 0, 0, 0]  # the empty left area, every trial
+    assert tables.observe[3].tolist() == [0, 0, 1, 0, 0]
+    assert int(tables.grasp[kinds[0]].sum()) == 0
+    base = yaml.safe_load(PAPER_YAML.read_text())
+    doc = statistics_document(tables, PAPER_ACTIONS, base, name="t", provenance="test")
+    out = tmp_path / "twin.yaml"
+    write_statistics(out, doc, "a test\nsecond line")
+    text = out.read_text()
+    assert text.startswith("# a test\n# second line\n")
+    model = load_clothes_model(out)
+    remove_right = [a.name for a in model.actions].index("remove R")
+    # smoothed counts (alpha 1 over the possible cells k <= n): row 1 = (2+1)/(2+2)
+    assert model.grasp[remove_right][1, 1] == pytest.approx(3 / 4)
+    assert model.grasp[remove_right][0, 0] == pytest.approx(1.0)
+    assert model.grasp[remove_right][4, 2] == pytest.approx(2 / 6)
+    assert np.allclose(model.grasp[0].sum(axis=1), 1.0)
+
+
+def test_one_real_trial_in_a_fresh_process() -> None:
+    kinds = {k.name: k for k in grasp_kinds(PAPER_ACTIONS)}
+    spec = plan_trials([kinds[REMOVE_KIND]], 1, POOL, seed=3, depth_noise_m=0.002)[0]
+    assert spec.present == 1
+    (result,) = run_batch(run_trial, [spec], workers=1)
+    assert result.kind == REMOVE_KIND and result.present == 1
+    assert result.taken in (0, 1), result
+    assert result.seen_left == 0 and result.seen_right == 1, result
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--trials", "0"], "calibrate: --trials: expected >= 1, found 0"),
+        (["--kinds", "sideways"], "calibrate: --kinds: expected some of"),
+    ],
+)
+def test_bad_calibrate_arguments_get_one_line(
+    argv: list[str], message: str, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    assert main(["calibrate", "--log", str(tmp_path / "c.jsonl"), *argv]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]
