@@ -28,6 +28,7 @@ COMMAND_MODULES = (
     "twin.cli",
     "behaviors.commands",
     "behaviors.calibrate_command",
+    "behaviors.experiment_command",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.

@@ -1,0 +1,75 @@
+"""``clothsep experiment``: episode batches over scenarios × seeds, and Table III from them."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+from behaviors.batch import run_batch
+from behaviors.episode_log import EpisodeLogWriter, package_version
+from behaviors.errors import ExecutiveInputError
+from behaviors.experiments import EpisodeJob, render_table, run_episode_job, table_iii
+from behaviors.scenario import load_scenario
+
+
+def register(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Add ``experiment``."""
+    p = subparsers.add_parser(
+        "experiment",
+        help="run episode batches (scenarios x seeds, one process each) and print Table III",
+    )
+    p.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario YAML files")
+    p.add_argument("--episodes", type=int, default=5, help="episodes per scenario")
+    p.add_argument("--first-seed", type=int, default=1, help="seeds first-seed, first-seed+1, ...")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes at a time")
+    p.add_argument(
+        "--out", type=Path, default=Path("runs") / "experiment", help="folder for the logs"
+    )
+    p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.set_defaults(func=_experiment)
+
+
+def _experiment(args: argparse.Namespace) -> int:
+    if args.episodes < 1:
+        raise ExecutiveInputError(f"experiment: --episodes: expected >= 1, found {args.episodes}")
+    if args.workers < 1:
+        raise ExecutiveInputError(f"experiment: --workers: expected >= 1, found {args.workers}")
+    names = [load_scenario(path).name for path in args.scenarios]  # bad files fail here, first
+    jobs = [
+        EpisodeJob(str(path), seed, str(args.out / f"{name}-seed{seed}.jsonl"))
+        for path, name in zip(args.scenarios, names, strict=True)
+        for seed in range(args.first_seed, args.first_seed + args.episodes)
+    ]
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows: dict[int, dict[str, Any]] = {}
+    written = 0
+    with (args.out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
+        log = EpisodeLogWriter(stream)
+        log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
+
+        def on_result(index: int, row: dict[str, Any]) -> None:
+            nonlocal written
+            rows[index] = row
+            if not args.json:
+                print(
+                    f"{row['scenario']} seed {row['seed']}: {row['outcome']}, "
+                    f"{row['actions']} actions, {row['garments_removed']} of "
+                    f"{row['garments_total']} removed",
+                    flush=True,
+                )
+            while written in rows:  # episodes.jsonl keeps job order
+                log.write({"type": "episode", **rows[written]})
+                written += 1
+
+        ordered = run_batch(run_episode_job, jobs, workers=args.workers, on_result=on_result)
+    table = table_iii(ordered)
+    if args.json:
+        print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))
+    else:
+        print(render_table(table))
+        print(f"episode logs and episodes.jsonl in {args.out}")
+    return 0
