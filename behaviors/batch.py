@@ -1,18 +1,25 @@
-"""Run many independent jobs (twin trials, episodes) on a local process pool.
+"""Run many independent jobs (twin trials, episodes) on a local process pool or a Ray cluster.
 
-Each job runs in a fresh process (``spawn``, one task per child): the twin
-reproduces a run bit for bit only for the first scene built in a process,
-so a worker is never reused.  Results come back in job order whatever order
-they finish in; ``on_result`` sees each one as it finishes (for an
-append-per-line log).
+Each job runs in a fresh process (locally: ``spawn``, one task per child; on
+Ray: a remote function with ``max_calls=1``, so its worker process exits
+after one call): the twin reproduces a run bit for bit only for the first
+scene built in a process, so a worker is never reused.  Results come back in
+job order whatever order they finish in; ``on_result`` sees each one as it
+finishes (for an append-per-line log).
 """
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
+import os
+import socket
+import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from typing import TypeVar
+
+from behaviors.errors import ExecutiveInputError
 
 S = TypeVar("S")
 R = TypeVar("R")
@@ -22,26 +29,36 @@ class BatchError(RuntimeError):
     """A job raised instead of returning a result; names the job."""
 
 
+class ClusterError(ExecutiveInputError):
+    """The Ray cluster given cannot be used (ray not installed, nothing at the address)."""
+
+
 def run_batch(
     job: Callable[[S], R],
     specs: Sequence[S],
     *,
     workers: int,
     on_result: Callable[[int, R], None] | None = None,
+    cluster: str | None = None,
 ) -> list[R]:
     """``[job(spec) for spec in specs]``, each call in its own fresh process.
 
     Args:
         job: a module-level function (it is pickled by name).
         specs: one picklable argument per job.
-        workers: processes at a time (>= 1).
+        workers: processes at a time on the local pool (>= 1); on a cluster
+            its CPUs decide (one CPU per job).
         on_result: called in this process with ``(index, result)`` as each job finishes.
+        cluster: a Ray cluster's address (``host:port``, ``ray://host:port`` or
+            ``auto``); ``None`` runs on the local pool.
 
     Raises:
         BatchError: a job raised; the jobs not yet started are cancelled.
     """
     if workers < 1:
         raise ValueError(f"workers must be >= 1, got {workers}")
+    if cluster is not None:
+        return _run_on_ray(job, specs, cluster, on_result)
     results: dict[int, R] = {}
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(
@@ -61,3 +78,68 @@ def run_batch(
                 if on_result is not None:
                     on_result(index, results[index])
     return [results[i] for i in range(len(specs))]
+
+
+def _check_reachable(address: str) -> None:
+    """Fail fast when nothing listens at a ``host:port`` address (Ray retries for minutes)."""
+    if address == "auto" or "://" in address or ":" not in address:
+        return
+    host, _, port = address.rpartition(":")
+    if not port.isdigit():
+        raise ClusterError(f"--cluster {address}: expected host:port, found port {port!r}")
+    try:
+        with socket.create_connection((host, int(port)), timeout=5.0):
+            pass
+    except OSError as error:
+        raise ClusterError(f"--cluster {address}: nothing answers there ({error})") from error
+
+
+def _run_on_ray(
+    job: Callable[[S], R],
+    specs: Sequence[S],
+    address: str,
+    on_result: Callable[[int, R], None] | None,
+) -> list[R]:
+    try:
+        import ray  # only batches on a cluster need it (the ``cluster`` extra)
+    except ImportError as error:
+        raise ClusterError(
+            f"--cluster {address}: ray is not installed (pip install 'clothsep[cluster]')"
+        ) from error
+    _check_reachable(address)
+    # the workers import the job's module: give them this process's import path
+    path = os.pathsep.join(p for p in sys.path if p)
+    try:
+        ray.init(
+            address=address,
+            runtime_env={"env_vars": {"PYTHONPATH": path}},
+            log_to_driver=False,
+            logging_level=logging.ERROR,
+        )
+    except (ConnectionError, RuntimeError, ValueError) as error:
+        message = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise ClusterError(
+            f"--cluster {address}: cannot connect to a Ray cluster: {message}"
+        ) from error
+    try:
+        remote = ray.remote(num_cpus=1, max_calls=1)(job)
+        refs = [remote.remote(spec) for spec in specs]
+        index_of = {ref: i for i, ref in enumerate(refs)}
+        results: dict[int, R] = {}
+        pending = list(refs)
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            for ref in done:
+                index = index_of[ref]
+                try:
+                    results[index] = ray.get(ref)
+                except ray.exceptions.RayTaskError as error:
+                    for other in pending:
+                        ray.cancel(other)
+                    cause = error.cause if error.cause is not None else error
+                    raise BatchError(f"job {index} ({specs[index]!r}) failed: {cause}") from error
+                if on_result is not None:
+                    on_result(index, results[index])
+        return [results[i] for i in range(len(specs))]
+    finally:
+        ray.shutdown()

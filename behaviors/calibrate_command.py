@@ -53,6 +53,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     )
     p.add_argument("--trials", type=int, default=10, help="trials per (grasp kind, present) cell")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes at a time")
+    p.add_argument(
+        "--cluster",
+        metavar="ADDRESS",
+        help="run on this Ray cluster (host:port, ray://host:port or auto; needs the "
+        "cluster extra) instead of the local process pool",
+    )
     p.add_argument("--seed", type=int, default=1, help="the calibration's one seed")
     p.add_argument(
         "--base",
@@ -133,7 +139,9 @@ def _calibrate(args: argparse.Namespace) -> int:
                 log.write({"type": "trial", **results[next_to_write].to_dict()})
                 next_to_write += 1
 
-        ordered = run_batch(run_trial, specs, workers=args.workers, on_result=on_result)
+        ordered = run_batch(
+            run_trial, specs, workers=args.workers, on_result=on_result, cluster=args.cluster
+        )
         tables = count(ordered, [k.name for k in kinds])
         log.write({"type": "summary", "used": tables.used, "discarded": tables.discarded})
     if args.kinds:

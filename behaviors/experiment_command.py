@@ -27,6 +27,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("--first-seed", type=int, default=1, help="seeds first-seed, first-seed+1, ...")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes at a time")
     p.add_argument(
+        "--cluster",
+        metavar="ADDRESS",
+        help="run on this Ray cluster (host:port, ray://host:port or auto; needs the "
+        "cluster extra) instead of the local process pool",
+    )
+    p.add_argument(
         "--out", type=Path, default=Path("runs") / "experiment", help="folder for the logs"
     )
     p.add_argument("--json", action="store_true", help="print the table as JSON")
@@ -65,7 +71,9 @@ def _experiment(args: argparse.Namespace) -> int:
                 log.write({"type": "episode", **rows[written]})
                 written += 1
 
-        ordered = run_batch(run_episode_job, jobs, workers=args.workers, on_result=on_result)
+        ordered = run_batch(
+            run_episode_job, jobs, workers=args.workers, on_result=on_result, cluster=args.cluster
+        )
     table = table_iii(ordered)
     if args.json:
         print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))

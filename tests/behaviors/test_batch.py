@@ -1,13 +1,19 @@
-"""The local process pool: fresh process per job, results in job order, failures named."""
+"""The process pool and a real Ray cluster: a fresh process per job, results in job order."""
 
 from __future__ import annotations
 
 import os
+import shutil
+import socket
+import subprocess
+import sys
 import time
+from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 
-from behaviors.batch import BatchError, run_batch
+from behaviors.batch import BatchError, ClusterError, run_batch
 
 
 def square_later(x: int) -> tuple[int, int]:
@@ -39,3 +45,46 @@ def test_a_failing_job_is_named() -> None:
 def test_workers_must_be_positive() -> None:
     with pytest.raises(ValueError, match="workers must be >= 1"):
         run_batch(fail_on_one, [0], workers=0)
+
+
+@pytest.fixture(scope="module")
+def ray_cluster() -> Iterator[str]:
+    """A real one-node Ray cluster (``ray start --head``), stopped afterwards."""
+    ray = shutil.which("ray", path=str(Path(sys.executable).parent))
+    if ray is None:
+        pytest.fail("ray is not installed: bin/test installs the dev extras, which include it")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+    start = [ray, "start", "--head", f"--port={port}", "--num-cpus=2", "--include-dashboard=false"]
+    subprocess.run(start, check=True, capture_output=True, env=env, timeout=180)
+    try:
+        yield f"127.0.0.1:{port}"
+    finally:
+        subprocess.run([ray, "stop", "--force"], capture_output=True, env=env, timeout=120)
+
+
+def test_a_batch_on_a_ray_cluster_runs_each_job_in_its_own_worker(ray_cluster: str) -> None:
+    seen: list[int] = []
+    results = run_batch(
+        square_later,
+        [0, 1, 2],
+        workers=1,
+        cluster=ray_cluster,
+        on_result=lambda i, r: seen.append(i),
+    )
+    assert [r[0] for r in results] == [0, 1, 4]
+    pids = {r[1] for r in results}
+    assert len(pids) == 3 and os.getpid() not in pids  # max_calls=1: no worker reused
+    assert sorted(seen) == [0, 1, 2]
+    with pytest.raises(BatchError, match=r"job 1 \(1\) failed: job one broke"):
+        run_batch(fail_on_one, [0, 1, 2], workers=1, cluster=ray_cluster)
+
+
+def test_a_cluster_address_where_nothing_answers_is_one_clear_error() -> None:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]  # closed again: nothing listens there
+    with pytest.raises(ClusterError, match=f"--cluster 127.0.0.1:{port}: nothing answers there"):
+        run_batch(fail_on_one, [0], workers=1, cluster=f"127.0.0.1:{port}")
