@@ -79,3 +79,17 @@ def test_mdp_planner_needs_no_policy_file(tmp_path: Path) -> None:
 def test_overrides_are_validated_too(tmp_path: Path) -> None:
     with pytest.raises(ExecutiveInputError, match="seed: expected an integer"):
         load_scenario(write_scenario(tmp_path), {"seed": -3})
+
+
+@pytest.mark.parametrize(
+    "path", sorted((PROJECT_ROOT / "scenarios").glob("*.yaml")), ids=lambda p: p.stem
+)
+def test_every_bundled_scenario_loads_with_a_policy_solved_for_its_model(path: Path) -> None:
+    from planning.clothes import load_clothes_model
+    from planning.policy import load_policy
+
+    scenario = load_scenario(path)
+    assert scenario.name == path.stem
+    model = load_clothes_model(scenario.model)
+    if scenario.planner == "pomdp":
+        load_policy(scenario.policy, model.pomdp)  # refuses a policy solved for another model

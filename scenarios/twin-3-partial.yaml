@@ -1,0 +1,16 @@
+# 3 garments partially occluded, POMDP planner on the model calibrated in the twin (models/twin.yaml)
+name: twin-3-partial
+description: "3 garments partially occluded, POMDP planner with the grasp and observation tables measured in the twin"
+seed: 7
+garments:                      # all start in the right area; size_m = [width, length]
+  - {size_m: [0.34, 0.28], colour: [200, 40, 40]}
+  - {size_m: [0.3, 0.26], colour: [40, 170, 60]}
+  - {size_m: [0.32, 0.24], colour: [40, 70, 200]}
+occlusion: partial             # partial: garments overlap; total: some lie fully under others
+model: ../models/twin.yaml     # the clothes model calibrated in the twin (clothsep calibrate)
+policy: ../models/twin.policy  # alpha-vector policy solved for that model
+planner: pomdp                 # pomdp (belief + policy) or mdp (perceptions taken as truth)
+step_budget: 40                # actions before the episode is truncated
+goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
+camera_noise: {depth_std_m: 0.002}
+motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
