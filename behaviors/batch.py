@@ -10,6 +10,7 @@ finishes (for an append-per-line log).
 
 from __future__ import annotations
 
+import argparse
 import logging
 import multiprocessing
 import os
@@ -23,6 +24,19 @@ from behaviors.errors import ExecutiveInputError
 
 S = TypeVar("S")
 R = TypeVar("R")
+
+
+def add_batch_options(parser: argparse.ArgumentParser) -> None:
+    """``--workers`` and ``--cluster``: where a command's batch runs."""
+    parser.add_argument(
+        "--workers", type=int, default=os.cpu_count() or 1, help="processes at a time"
+    )
+    parser.add_argument(
+        "--cluster",
+        metavar="ADDRESS",
+        help="run on this Ray cluster (host:port, ray://host:port or auto; needs the "
+        "cluster extra) instead of the local process pool",
+    )
 
 
 class BatchError(RuntimeError):

@@ -8,14 +8,13 @@ trial log (JSON lines, one per trial in trial order, flushed as it goes).
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from behaviors.batch import run_batch
+from behaviors.batch import add_batch_options, run_batch
 from behaviors.calibration import (
     GarmentDraw,
     TrialResult,
@@ -52,13 +51,7 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         help="measure the grasp and observation tables in the twin (writes a statistics file)",
     )
     p.add_argument("--trials", type=int, default=10, help="trials per (grasp kind, present) cell")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes at a time")
-    p.add_argument(
-        "--cluster",
-        metavar="ADDRESS",
-        help="run on this Ray cluster (host:port, ray://host:port or auto; needs the "
-        "cluster extra) instead of the local process pool",
-    )
+    add_batch_options(p)
     p.add_argument("--seed", type=int, default=1, help="the calibration's one seed")
     p.add_argument(
         "--base",

@@ -5,11 +5,10 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import os
 from pathlib import Path
 from typing import Any
 
-from behaviors.batch import run_batch
+from behaviors.batch import add_batch_options, run_batch
 from behaviors.episode_log import EpisodeLogWriter, package_version
 from behaviors.errors import ExecutiveInputError
 from behaviors.experiments import EpisodeJob, render_table, run_episode_job, table_iii
@@ -25,13 +24,7 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     p.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario YAML files")
     p.add_argument("--episodes", type=int, default=5, help="episodes per scenario")
     p.add_argument("--first-seed", type=int, default=1, help="seeds first-seed, first-seed+1, ...")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes at a time")
-    p.add_argument(
-        "--cluster",
-        metavar="ADDRESS",
-        help="run on this Ray cluster (host:port, ray://host:port or auto; needs the "
-        "cluster extra) instead of the local process pool",
-    )
+    add_batch_options(p)
     p.add_argument(
         "--out", type=Path, default=Path("runs") / "experiment", help="folder for the logs"
     )
