@@ -54,6 +54,8 @@ MIN_LIFT_HEIGHT_M = 0.16
 
 #: Steps the hand holds still at the drop pose before letting go.
 HOLD_BEFORE_RELEASE_STEPS = 60
+#: Steps the hand waits over the basket, at carrying height, before it goes down.
+HOLD_OVER_BASKET_STEPS = 120
 
 GRASP_BUDGET = 1500
 LIFT_BUDGET = 600
@@ -276,6 +278,15 @@ def lift(twin: Twin) -> Motion:
     return Motion("lift", twin, _lift_body(twin), LIFT_BUDGET)
 
 
+def _hold(twin: Twin, flange: NDArray[np.float64], steps: int) -> Generator[None, None, None]:
+    """Keep the flange at ``flange`` for ``steps`` physics steps."""
+    assert twin.arm is not None
+    for _ in range(steps):
+        twin.arm.track(flange)
+        twin.step()
+        yield
+
+
 def _leave_body(twin: Twin, target: Target) -> Body:
     assert twin.arm is not None
     config = twin.held_configuration
@@ -292,6 +303,9 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     if reason:
         return False, reason
     yield from _move(twin, over, TRANSIT_SPEED_M_S)
+    if target is Target.BASKET:
+        # a garment still swinging from the transit catches on the rim on the way down
+        yield from _hold(twin, over, HOLD_OVER_BASKET_STEPS)
     yield from _move(twin, drop, APPROACH_SPEED_M_S)
     for _ in range(HOLD_BEFORE_RELEASE_STEPS):  # let the hanging cloth stop swinging
         assert twin.arm is not None
