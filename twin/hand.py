@@ -154,12 +154,19 @@ def _inside_triangle(
 
 
 def grip_mask(
-    nodes_hand: NDArray[np.float64], configuration: HandConfiguration
+    nodes_hand: NDArray[np.float64],
+    configuration: HandConfiguration,
+    below_m: float = GRIP_BELOW_M,
 ) -> NDArray[np.bool_]:
-    """(N,) which nodes (hand-frame positions, (N, 3) metres) lie in the grip volume."""
+    """(N,) which nodes (hand-frame positions, (N, 3) metres) lie in the grip volume.
+
+    ``below_m``: how far below the fingertips the volume reaches (metres;
+    the motions pass more when the fingertips are down at the table, so the
+    volume reaches the table top: cloth lying flat is swept up there).
+    """
     tips = configuration.fingertips(configuration.preshape_flex_rad)
     tip_z = float(tips[:, 2].max())
     z = nodes_hand[:, 2]
     # hand z points down towards the table: "above the tips" is smaller z
-    in_slab = (z <= tip_z + GRIP_BELOW_M) & (z >= tip_z - GRIP_HEIGHT_M)
+    in_slab = (z <= tip_z + below_m) & (z >= tip_z - GRIP_HEIGHT_M)
     return in_slab & _inside_triangle(nodes_hand[:, :2], tips[:, :2], FINGER_HALF_WIDTH_M)

@@ -30,7 +30,13 @@ from numpy.typing import NDArray
 from twin import layout, pile
 from twin.arm import DOWN, REACH_TOLERANCE_M
 from twin.errors import TwinInputError
-from twin.hand import CLOSED_FLEX_RAD, CONFIGURATIONS, REMOVE_CONFIGURATION, HandConfiguration
+from twin.hand import (
+    CLOSED_FLEX_RAD,
+    CONFIGURATIONS,
+    GRIP_BELOW_M,
+    REMOVE_CONFIGURATION,
+    HandConfiguration,
+)
 from twin.watchdog import check_budget
 
 if TYPE_CHECKING:
@@ -208,6 +214,9 @@ def _grasp_body(
         tip_z = table + DEEP_CLEARANCE_M
     else:
         tip_z = max(float(point[2]) - below_m, table + DEEP_CLEARANCE_M)
+    # fingertips down at the table sweep up what lies flat on it: the grip reaches the top
+    at_table = tip_z <= table + DEEP_CLEARANCE_M + 1e-9
+    grip_below = DEEP_CLEARANCE_M + GRIP_BELOW_M if at_table else GRIP_BELOW_M
     down = flange_for_grip(point, tip_z, config)
     reason = _unreachable(twin, {"at grasp depth": down})
     if reason:
@@ -227,7 +236,7 @@ def _grasp_body(
     yield from _move(twin, above, TRANSIT_SPEED_M_S)
     yield from _fingers(twin, config, config.preshape_flex_rad)
     yield from _move(twin, down, APPROACH_SPEED_M_S)
-    held = twin.grip(config)  # the grip rule: nodes inside the closing fingers' volume
+    held = twin.grip(config, grip_below)  # the grip rule: nodes inside the closing fingers
     twin.held_configuration = config
     yield from _fingers(twin, config, CLOSED_FLEX_RAD)
     return True, f"hand closed ({'holding cloth' if held else 'empty'})"

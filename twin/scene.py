@@ -43,7 +43,13 @@ from twin.camera import KINECT, RgbdCapture, render
 from twin.config import SoftWorld, TwinConfig
 from twin.errors import PileFault, TwinInputError
 from twin.garments import Garment, load_garment
-from twin.hand import CONFIGURATIONS, REMOVE_CONFIGURATION, HandConfiguration, grip_mask
+from twin.hand import (
+    CONFIGURATIONS,
+    GRIP_BELOW_M,
+    REMOVE_CONFIGURATION,
+    HandConfiguration,
+    grip_mask,
+)
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
 from twin.truth import GroundTruth, ground_truth
 from twin.watchdog import Watchdog
@@ -245,9 +251,12 @@ class Twin:
         return self.capture_rgbd(segmentation=False).to_frame(layout.table_geometry())
 
     # -- gripping (used by the motions) ------------------------------------------
-    def grip(self, configuration: HandConfiguration) -> tuple[int, ...]:
+    def grip(
+        self, configuration: HandConfiguration, below_m: float = GRIP_BELOW_M
+    ) -> tuple[int, ...]:
         """Apply the grip rule (twin/hand.py): anchor nodes inside the grip volume.
 
+        ``below_m``: how far below the fingertips the volume reaches, metres.
         Returns the indices of the garments with at least one held node.
         """
         assert self.arm is not None
@@ -255,7 +264,7 @@ class Twin:
         held: list[int] = []
         for g in self.garments:
             nodes_hand = (g.nodes() - origin) @ rot  # world → hand frame
-            ids = np.flatnonzero(grip_mask(nodes_hand, configuration))
+            ids = np.flatnonzero(grip_mask(nodes_hand, configuration, below_m))
             if ids.size:
                 g.anchor(ids, self.arm.body, EE_LINK)
                 held.append(g.index)
