@@ -48,9 +48,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 4, 3, 0, 0]
+    - [0, 0, 7, 0, 0]
     - [0, 0, 0, 10, 0]
-    - [0, 0, 1, 3, 6]
+    - [0, 0, 0, 0, 10]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', measured from the right'
@@ -58,9 +58,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [1, 9, 0, 0, 0]
-    - [0, 2, 7, 0, 0]
-    - [0, 0, 2, 8, 0]
-    - [0, 0, 0, 2, 8]
+    - [0, 0, 9, 0, 0]
+    - [0, 0, 0, 10, 0]
+    - [0, 0, 0, 0, 10]
   move R->L highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', measured from the right'
@@ -69,8 +69,8 @@ grasp:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
     - [0, 0, 9, 0, 0]
-    - [0, 0, 1, 7, 0]
-    - [0, 0, 0, 3, 7]
+    - [0, 0, 0, 8, 0]
+    - [0, 0, 0, 0, 10]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', measured from the right'
@@ -97,10 +97,10 @@ grasp:
     trials: 35
     table:
     - [0, 0, 0, 0, 0]
-    - [2, 8, 0, 0, 0]
-    - [0, 2, 5, 0, 0]
-    - [0, 1, 2, 5, 0]
-    - [0, 0, 2, 3, 5]
+    - [0, 10, 0, 0, 0]
+    - [0, 0, 7, 0, 0]
+    - [0, 0, 1, 7, 0]
+    - [0, 0, 0, 1, 9]
   move R->L wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', measured from the right'
@@ -108,9 +108,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 2, 7, 0, 0]
-    - [0, 2, 0, 7, 0]
-    - [0, 0, 1, 2, 7]
+    - [0, 0, 9, 0, 0]
+    - [0, 0, 0, 9, 0]
+    - [0, 0, 0, 0, 10]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', measured from the right'
@@ -118,9 +118,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 2, 7, 0, 0]
-    - [0, 0, 2, 7, 0]
-    - [0, 0, 0, 3, 6]
+    - [0, 0, 9, 0, 0]
+    - [0, 0, 0, 9, 0]
+    - [0, 0, 0, 0, 9]
   move R->L wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', measured from the right'
@@ -129,8 +129,8 @@ grasp:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
     - [0, 5, 2, 0, 0]
-    - [0, 3, 5, 2, 0]
-    - [0, 3, 2, 4, 1]
+    - [0, 3, 4, 3, 0]
+    - [0, 3, 1, 4, 2]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', measured from the right'
@@ -138,9 +138,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 2, 6, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 3, 5, 1, 1]
+    - [0, 1, 7, 0, 0]
+    - [0, 2, 4, 4, 0]
+    - [0, 3, 5, 0, 2]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', measured from the right'
@@ -148,9 +148,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 4, 3, 0, 0]
+    - [0, 0, 7, 0, 0]
     - [0, 0, 0, 10, 0]
-    - [0, 0, 1, 3, 6]
+    - [0, 0, 0, 0, 10]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', measured from the right'
@@ -158,9 +158,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [1, 9, 0, 0, 0]
-    - [0, 2, 7, 0, 0]
-    - [0, 0, 2, 8, 0]
-    - [0, 0, 0, 2, 8]
+    - [0, 0, 9, 0, 0]
+    - [0, 0, 0, 10, 0]
+    - [0, 0, 0, 0, 10]
   move L->R highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', measured from the right'
@@ -169,8 +169,8 @@ grasp:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
     - [0, 0, 9, 0, 0]
-    - [0, 0, 1, 7, 0]
-    - [0, 0, 0, 3, 7]
+    - [0, 0, 0, 8, 0]
+    - [0, 0, 0, 0, 10]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', measured from the right'
@@ -197,10 +197,10 @@ grasp:
     trials: 35
     table:
     - [0, 0, 0, 0, 0]
-    - [2, 8, 0, 0, 0]
-    - [0, 2, 5, 0, 0]
-    - [0, 1, 2, 5, 0]
-    - [0, 0, 2, 3, 5]
+    - [0, 10, 0, 0, 0]
+    - [0, 0, 7, 0, 0]
+    - [0, 0, 1, 7, 0]
+    - [0, 0, 0, 1, 9]
   move L->R wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', measured from the right'
@@ -208,9 +208,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 2, 7, 0, 0]
-    - [0, 2, 0, 7, 0]
-    - [0, 0, 1, 2, 7]
+    - [0, 0, 9, 0, 0]
+    - [0, 0, 0, 9, 0]
+    - [0, 0, 0, 0, 10]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', measured from the right'
@@ -218,9 +218,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 2, 7, 0, 0]
-    - [0, 0, 2, 7, 0]
-    - [0, 0, 0, 3, 6]
+    - [0, 0, 9, 0, 0]
+    - [0, 0, 0, 9, 0]
+    - [0, 0, 0, 0, 9]
   move L->R wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', measured from the right'
@@ -229,8 +229,8 @@ grasp:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
     - [0, 5, 2, 0, 0]
-    - [0, 3, 5, 2, 0]
-    - [0, 3, 2, 4, 1]
+    - [0, 3, 4, 3, 0]
+    - [0, 3, 1, 4, 2]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', measured from the right'
@@ -238,9 +238,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 2, 6, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 3, 5, 1, 1]
+    - [0, 1, 7, 0, 0]
+    - [0, 2, 4, 4, 0]
+    - [0, 3, 5, 0, 2]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', measured from the right'
