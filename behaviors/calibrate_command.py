@@ -16,7 +16,6 @@ import yaml
 
 from behaviors.batch import add_batch_options, run_batch
 from behaviors.calibration import (
-    GarmentDraw,
     TrialResult,
     grasp_kinds,
     plan_trials,
@@ -98,7 +97,7 @@ def _calibrate(args: argparse.Namespace) -> int:
             )
         kinds = tuple(k for k in kinds if k.name in args.kinds)
     scenario = load_scenario(args.garments)
-    pool = tuple(GarmentDraw(g.width_m, g.length_m, g.colour) for g in scenario.garments)
+    pool = scenario.garments
     if len(pool) < 4:
         raise ExecutiveInputError(
             f"{args.garments}: garments: expected at least 4 for the >3 rows, found {len(pool)}"

@@ -33,6 +33,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from behaviors.ports import MotionRequest, PhysicsFault, PointKind
+from behaviors.scenario import Garment
 from planning.clothes_actions import ActionSpec
 
 #: The remove grasp's kind name (its point, depth and hand are fixed by the model).
@@ -84,15 +85,6 @@ def grasp_kinds(actions: Sequence[ActionSpec]) -> tuple[GraspKind, ...]:
 
 
 @dataclass(frozen=True)
-class GarmentDraw:
-    """One garment of the pool: flat size (m) and colour (0–255 RGB)."""
-
-    width_m: float
-    length_m: float
-    colour: tuple[int, int, int]
-
-
-@dataclass(frozen=True)
 class TrialSpec:
     """One calibration trial (picklable: it crosses into a worker process).
 
@@ -110,7 +102,7 @@ class TrialSpec:
     kind: GraspKind
     present: int
     occlusion: str
-    garments: tuple[GarmentDraw, ...]
+    garments: tuple[Garment, ...]
     seed: int
     depth_noise_m: float
 
@@ -146,7 +138,7 @@ class TrialResult:
 def plan_trials(
     kinds: Sequence[GraspKind],
     trials_per_cell: int,
-    pool: Sequence[GarmentDraw],
+    pool: Sequence[Garment],
     seed: int,
     depth_noise_m: float,
 ) -> list[TrialSpec]:
@@ -200,16 +192,12 @@ def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
 
 def run_trial(spec: TrialSpec) -> TrialResult:
     """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
-    from behaviors.wiring import GARMENT_MASS_KG, PerceptionAdapter, TwinAdapter
-    from twin.config import GarmentSpec, Occlusion, TwinConfig
+    from behaviors.wiring import PerceptionAdapter, TwinAdapter, garment_specs
+    from twin.config import Occlusion, TwinConfig
 
     twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
-    garments = []
-    for g in spec.garments:
-        r, gr, b = (c / 255.0 for c in g.colour)
-        garments.append(GarmentSpec(g.width_m, g.length_m, GARMENT_MASS_KG, (r, gr, b, 1.0)))
     config = TwinConfig(
-        garments=tuple(garments),
+        garments=garment_specs(spec.garments),
         occlusion=Occlusion(spec.occlusion),
         seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
         depth_noise_m=spec.depth_noise_m,

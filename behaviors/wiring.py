@@ -22,6 +22,8 @@ Modelling choices made here (the places where two packages meet):
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from behaviors.planners import MdpPlanner, PomdpPlanner
@@ -38,7 +40,7 @@ from behaviors.ports import (
     PlannerPort,
     PointKind,
 )
-from behaviors.scenario import Scenario
+from behaviors.scenario import Garment, Scenario
 from behaviors.session import Components, SeedStreams
 from behaviors.task import TaskAction, TaskModel
 from perception.frame import Frame
@@ -190,14 +192,19 @@ class TwinAdapter:
         self.twin.close()
 
 
+def garment_specs(garments: Sequence[Garment]) -> tuple[GarmentSpec, ...]:
+    """The twin's garment specs for scenario garments (mass :data:`GARMENT_MASS_KG`, opaque)."""
+    specs = []
+    for g in garments:
+        r, gr, b = (c / 255.0 for c in g.colour)
+        specs.append(GarmentSpec(g.width_m, g.length_m, GARMENT_MASS_KG, (r, gr, b, 1.0)))
+    return tuple(specs)
+
+
 def twin_config(scenario: Scenario, seed: int) -> TwinConfig:
     """The twin's configuration for a scenario."""
-    garments = []
-    for g in scenario.garments:
-        r, gr, b = (c / 255.0 for c in g.colour)
-        garments.append(GarmentSpec(g.width_m, g.length_m, GARMENT_MASS_KG, (r, gr, b, 1.0)))
     return TwinConfig(
-        garments=tuple(garments),
+        garments=garment_specs(scenario.garments),
         occlusion=Occlusion(scenario.occlusion),
         seed=seed,
         depth_noise_m=scenario.camera_noise.depth_std_m,

@@ -11,7 +11,6 @@ import yaml
 from behaviors.batch import run_batch
 from behaviors.calibration import (
     REMOVE_KIND,
-    GarmentDraw,
     TrialResult,
     grasp_kinds,
     plan_trials,
@@ -19,11 +18,12 @@ from behaviors.calibration import (
 )
 from behaviors.calibration_tables import count, statistics_document, write_statistics
 from behaviors.cli import main
+from behaviors.scenario import Garment
 from planning.clothes import load_clothes_model
 from planning.clothes_actions import PAPER_ACTIONS
 
 POOL = tuple(
-    GarmentDraw(0.3, 0.26, colour)
+    Garment(0.3, 0.26, colour)
     for colour in ((200, 40, 40), (40, 170, 60), (40, 70, 200), (220, 200, 40), (170, 50, 170))
 )
 PAPER_YAML = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
