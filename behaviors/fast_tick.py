@@ -21,6 +21,7 @@ own ``tick_fast``): :func:`check_fast_tickable` says which one is not.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import py_trees
@@ -86,7 +87,17 @@ def _checked(new_status: object) -> Status:
     return new_status if isinstance(new_status, Status) else _INVALID
 
 
-class FastBehaviour(py_trees.behaviour.Behaviour):
+class _TickOnceFast:
+    """``tick_once`` through ``tick_fast`` (put first in the bases, before the py_trees class)."""
+
+    tick_fast: Callable[[], Status]  # every fast class below defines it
+
+    def tick_once(self) -> None:
+        """Tick this behaviour (and its subtree) once."""
+        self.tick_fast()
+
+
+class FastBehaviour(_TickOnceFast, py_trees.behaviour.Behaviour):
     """A leaf: ``initialise`` when not running, ``update``, ``stop`` when done."""
 
     def tick_fast(self) -> Status:
@@ -99,12 +110,8 @@ class FastBehaviour(py_trees.behaviour.Behaviour):
         self.status = new_status
         return new_status
 
-    def tick_once(self) -> None:
-        """Tick this behaviour (and its subtree) once."""
-        self.tick_fast()
 
-
-class FastSequence(py_trees.composites.Sequence):
+class FastSequence(_TickOnceFast, py_trees.composites.Sequence):
     """py_trees' ``Sequence`` (with or without memory), fast-tickable."""
 
     def tick_fast(self) -> Status:
@@ -145,12 +152,8 @@ class FastSequence(py_trees.composites.Sequence):
         self.stop(_SUCCESS)
         return _SUCCESS
 
-    def tick_once(self) -> None:
-        """Tick this behaviour (and its subtree) once."""
-        self.tick_fast()
 
-
-class FastSelector(py_trees.composites.Selector):
+class FastSelector(_TickOnceFast, py_trees.composites.Selector):
     """py_trees' ``Selector`` (with or without memory), fast-tickable."""
 
     def tick_fast(self) -> Status:
@@ -192,12 +195,8 @@ class FastSelector(py_trees.composites.Selector):
         self.current_child = children[-1]
         return _FAILURE
 
-    def tick_once(self) -> None:
-        """Tick this behaviour (and its subtree) once."""
-        self.tick_fast()
 
-
-class FastDecorator(py_trees.decorators.Decorator):
+class FastDecorator(_TickOnceFast, py_trees.decorators.Decorator):
     """py_trees' ``Decorator``: tick the child, then ``update`` decides, fast-tickable."""
 
     def tick_fast(self) -> Status:
@@ -211,12 +210,8 @@ class FastDecorator(py_trees.decorators.Decorator):
         self.status = new_status
         return new_status
 
-    def tick_once(self) -> None:
-        """Tick this behaviour (and its subtree) once."""
-        self.tick_fast()
 
-
-class FastEternalGuard(py_trees.decorators.EternalGuard):
+class FastEternalGuard(_TickOnceFast, py_trees.decorators.EternalGuard):
     """py_trees' ``EternalGuard``: check the condition on every tick, fast-tickable.
 
     The condition is evaluated before the child is ticked; when it fails the
@@ -243,7 +238,3 @@ class FastEternalGuard(py_trees.decorators.EternalGuard):
             self.stop(new_status)
         self.status = new_status
         return new_status
-
-    def tick_once(self) -> None:
-        """Tick this behaviour (and its subtree) once."""
-        self.tick_fast()
