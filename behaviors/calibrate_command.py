@@ -77,7 +77,11 @@ def _trial_line(result: TrialResult) -> str:
     taken = "discarded" if result.taken is None else f"took {result.taken}"
     seen = f"seen L={result.seen_left} R={result.seen_right}"
     note = f" ({result.note})" if result.note else ""
-    head = f"trial {result.index:4d} {result.kind:<24} present {result.present}"
+    pile = "handled" if result.handled else "fresh"
+    head = (
+        f"trial {result.index:4d} {result.kind:<24} {pile:<7} {result.area:<5} "
+        f"present {result.present}"
+    )
     return f"{head}: {seen}, {taken}{note}"
 
 

@@ -1,11 +1,18 @@
 """Calibration: measure the clothes model's grasp and observation tables in the twin.
 
 The paper measured its tables on the real robot; here a *trial* does the
-same in the twin: a fresh pile of ``present`` garments on the right area,
-one camera frame through the real perception (garments seen per area: the
-observation samples), then one grasp of the trial's kind at its grasp point
-and a lift; the garments the hand carries at the end of the lift (ground
-truth) are the garments *taken*.  A grasp that fails or is refused (no grasp
+same in the twin: a pile of ``present`` garments, one camera frame through
+the real perception (garments seen per area, against the garments there:
+the observation samples), then one grasp of the trial's kind at its grasp
+point and a lift; the garments the hand carries at the end of the lift
+(ground truth) are the garments *taken*.  Half the trials measure a fresh
+pile on the right area; the other half (*handled*) a pile the robot has
+made: the fresh pile is first carried to the left area by deep grasps
+(``HANDLING_GRASP``, at most ``HANDLING_MOVES`` of them, each
+grasp → lift → leave → settle, until the right area is empty), and the
+trial grasps there; its row is the number of garments the left area then
+holds (ground truth), which a grasp that dropped one may make smaller than
+planned.  A grasp that fails or is refused (no grasp
 point, unreachable) takes 0 — in an episode nothing would move either.
 A trial whose physics faults measures nothing and is counted as discarded.
 
@@ -32,12 +39,18 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from behaviors.ports import MotionRequest, PhysicsFault, PointKind
+from behaviors.ports import Area, MotionKind, MotionRequest, PhysicsFault, PointKind
 from behaviors.scenario import Garment
 from planning.clothes_actions import ActionSpec
 
 #: The remove grasp's kind name (its point, depth and hand are fixed by the model).
 REMOVE_KIND = "remove"
+
+#: The grasp that carries a fresh pile to the left area before a handled trial:
+#: (point, depth, the model's hand name).
+HANDLING_GRASP: tuple[PointKind, str, str] = ("highest", "deep", "config-4")
+#: At most this many moves carry the pile over.
+HANDLING_MOVES = 3
 
 #: Bucket of a garment count: 0, 1, 2, 3, >3.
 N_BUCKETS = 5
@@ -96,6 +109,8 @@ class TrialSpec:
         garments: the pile's garments, in drop order.
         seed: the trial's seed (twin and perception streams spawn from it).
         depth_noise_m: camera depth noise (standard deviation at 1 m).
+        handled: the pile is first carried to the left area by the robot (see the
+            module docstring), and the trial grasps there.
     """
 
     index: int
@@ -105,6 +120,7 @@ class TrialSpec:
     garments: tuple[Garment, ...]
     seed: int
     depth_noise_m: float
+    handled: bool = False
 
 
 @dataclass(frozen=True)
@@ -112,12 +128,17 @@ class TrialResult:
     """What one trial measured.
 
     Attributes:
-        index, kind, present, occlusion, seed: from the spec (``kind`` by name).
+        index, kind, occlusion, seed: from the spec (``kind`` by name).
+        present: garments in the grasped area at the frame (ground truth; the
+            spec's count for a fresh pile).
         seen_left, seen_right: garments perception saw per area before the grasp
             (-1 if the trial was discarded before the frame).
         taken: garments carried at the end of the lift, ``None`` if discarded.
         note: what happened (the grasp's failure reason, "" if it succeeded) or
             why the trial was discarded.
+        area: the area grasped (``right``; ``left`` for a handled pile).
+        present_other: garments in the other area at the frame (ground truth).
+        handled: the pile was made by the robot's moves.
     """
 
     index: int
@@ -129,6 +150,15 @@ class TrialResult:
     seen_right: int
     taken: int | None
     note: str
+    area: str = "right"
+    present_other: int = 0
+    handled: bool = False
+
+    def observation_samples(self) -> tuple[tuple[int, int], tuple[int, int]]:
+        """((present, seen), (present, seen)): the grasped area's and the other area's."""
+        seen_here = self.seen_right if self.area == "right" else self.seen_left
+        seen_other = self.seen_left if self.area == "right" else self.seen_right
+        return (self.present, seen_here), (self.present_other, seen_other)
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready fields."""
@@ -141,12 +171,15 @@ def plan_trials(
     pool: Sequence[Garment],
     seed: int,
     depth_noise_m: float,
+    handled: bool = True,
 ) -> list[TrialSpec]:
     """Trials for every grasp kind × present bucket 1, 2, 3, >3, ``trials_per_cell`` each.
 
     ``>3`` alternates 4 and 5 garments (only 4 if the pool has 4); the pile's
     garments and their order are drawn from the pool per trial; trials with
-    2 or more garments alternate partial and total occlusion.
+    2 or more garments alternate partial and total occlusion; with
+    ``handled``, every second trial of a cell is a handled one (fresh and
+    handled each meet both occlusion modes).
 
     Raises:
         ValueError: ``trials_per_cell < 1`` or a pool of fewer than 4 garments.
@@ -174,6 +207,7 @@ def plan_trials(
                     garments=tuple(pool[int(i)] for i in picked),
                     seed=int(child.generate_state(1, np.uint64)[0] >> np.uint64(2)),
                     depth_noise_m=depth_noise_m,
+                    handled=handled and t % 2 == 1,
                 )
             )
     return specs
@@ -204,9 +238,22 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         source=f"calibration trial {spec.index}",
     )
 
+    area: Area = "left" if spec.handled else "right"
+    counts = {"present": spec.present, "other": 0}
+
     def result(seen: tuple[int, int], taken: int | None, note: str) -> TrialResult:
         return TrialResult(
-            spec.index, spec.kind.name, spec.present, spec.occlusion, spec.seed, *seen, taken, note
+            spec.index,
+            spec.kind.name,
+            counts["present"],
+            spec.occlusion,
+            spec.seed,
+            *seen,
+            taken,
+            note,
+            area=area,
+            present_other=counts["other"],
+            handled=spec.handled,
         )
 
     try:
@@ -214,16 +261,21 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     except PhysicsFault as fault:
         return result((-1, -1), None, f"discarded: pile: {fault}")
     try:
-        percept = PerceptionAdapter(np.random.default_rng(perception_seq)).perceive(
-            adapter.capture()
-        )
+        perception = PerceptionAdapter(np.random.default_rng(perception_seq))
+        if spec.handled:
+            _carry_pile_left(adapter, perception)
+            truth = adapter.ground_truth()
+            counts["present"], counts["other"] = truth.left, truth.right
+            if truth.left == 0:
+                return result((-1, -1), None, "discarded: handling left no garment on the left")
+        percept = perception.perceive(adapter.capture())
         seen = (percept.seen_left, percept.seen_right)
-        point = percept.grasp_points.get(("right", spec.kind.point))
+        point = percept.grasp_points.get((area, spec.kind.point))
         if point is None:
-            return result(seen, 0, f"no {spec.kind.point} grasp point in the right area")
+            return result(seen, 0, f"no {spec.kind.point} grasp point in the {area} area")
         request = MotionRequest(
             kind="remove_grasp" if spec.kind.remove else "grasp",
-            place="right",
+            place=area,
             point=point,
             depth=spec.kind.depth,
             hand=spec.kind.hand,
@@ -231,9 +283,29 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         gripped, reason = _run_motion(adapter, request)
         if not gripped:
             return result(seen, 0, reason or "grasp failed")
-        _run_motion(adapter, MotionRequest(kind="lift", place="right"))
+        _run_motion(adapter, MotionRequest(kind="lift", place=area))
         return result(seen, len(adapter.twin.ground_truth().carried), "")
     except PhysicsFault as fault:
         return result((-1, -1), None, f"discarded: {fault}")
     finally:
         adapter.close()
+
+
+def _carry_pile_left(adapter: object, perception: object) -> None:
+    """Carry the right area's pile to the left area by deep grasps (a handled trial)."""
+    from behaviors.wiring import PerceptionAdapter, TwinAdapter
+
+    assert isinstance(adapter, TwinAdapter) and isinstance(perception, PerceptionAdapter)
+    point_kind, depth, hand = HANDLING_GRASP
+    for _ in range(HANDLING_MOVES):
+        if adapter.ground_truth().right == 0:
+            return
+        point = perception.perceive(adapter.capture()).grasp_points.get(("right", point_kind))
+        if point is None:
+            return
+        grasp = MotionRequest(kind="grasp", place="right", point=point, depth=depth, hand=hand)
+        if not _run_motion(adapter, grasp)[0]:
+            return
+        kinds: tuple[MotionKind, ...] = ("lift", "leave", "settle")
+        for kind in kinds:
+            _run_motion(adapter, MotionRequest(kind=kind, place="left"))

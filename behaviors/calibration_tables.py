@@ -53,8 +53,8 @@ def count(results: Sequence[TrialResult], kind_names: Sequence[str]) -> CountTab
             continue
         used += 1
         grasp[r.kind][bucket(r.present), bucket(r.taken)] += 1
-        observe[0, bucket(r.seen_left)] += 1
-        observe[bucket(r.present), bucket(r.seen_right)] += 1
+        for present, seen in r.observation_samples():
+            observe[bucket(present), bucket(seen)] += 1
     return CountTables(grasp, observe, used, discarded)
 
 

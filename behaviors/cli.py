@@ -38,6 +38,7 @@ BENCH_MODULES = {
     "perception": "perception.bench",
     "episode": "behaviors.bench",
     "twin": "twin.bench",
+    "separation": "twin.separation",
 }
 
 INPUT_ERRORS: tuple[type[Exception], ...] = (

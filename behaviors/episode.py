@@ -177,7 +177,7 @@ def step_reward(is_remove: bool, removed: int, truth: GroundTruth) -> float:
     if removed >= 2:
         return REWARD_SEVERAL
     if removed == 1:
-        on_table = truth.left + truth.right
+        on_table = truth.left + truth.right + truth.stray
         return REWARD_LAST if on_table == 0 else REWARD_ONE
     return REWARD_OTHER
 
@@ -305,7 +305,7 @@ class _Runner:
     def _summary(self, tally: _Tally, last: StepRecord) -> Summary:
         truth = last.truth
         assert last.outcome is not None
-        total = truth.left + truth.right + truth.basket + truth.elsewhere
+        total = truth.left + truth.right + truth.basket + truth.elsewhere + truth.stray
         return Summary(
             outcome=last.outcome,
             reason=last.reason,

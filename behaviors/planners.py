@@ -11,6 +11,13 @@ they differ in how they treat perception:
   baseline, section IV-A): the belief is one-hot on the observed state and
   the action is the MDP policy's action for that state.
 
+- :class:`OraclePlanner` is a *diagnostic*, not a planner of the paper: it
+  reads the twin's ground truth (the one planner allowed to), believes the
+  true state, removes from an area that holds exactly one garment and
+  otherwise moves from the fuller area with the move most likely, by the
+  model's grasp tables, to take exactly one garment.  What it reaches is the
+  physics ceiling of the twin: what any planner could reach there.
+
 The first perception of an episode comes before any action; the POMDP
 planner keeps its prior ``b0`` then (the paper's Fig. 6 starts from ``b0``),
 the MDP planner takes it as the state.
@@ -18,12 +25,14 @@ the MDP planner takes it as the state.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
-from behaviors.ports import BeliefStep, FloatArray
+from behaviors.ports import BeliefStep, FloatArray, GroundTruth
+from behaviors.task import TaskAction
 from planning.belief import update_with_floor
 from planning.model import POMDP
 from planning.simulate import observed_states
@@ -107,3 +116,73 @@ class MdpPlanner:
     def action(self, belief: FloatArray) -> int:
         """The MDP policy's action in the (believed) state."""
         return int(self.state_actions[int(np.argmax(belief))])
+
+
+#: The oracle's name wherever it appears (logs, tables): it is a diagnostic.
+ORACLE_NAME = "oracle (diagnostic: reads ground truth)"
+
+
+def _bucket(count: int) -> int:
+    return min(count, 4)
+
+
+class OraclePlanner:
+    """The diagnostic planner that reads ground truth (see the module docstring).
+
+    Args:
+        pomdp: the model (states ``5 * bucket(n_left) + bucket(n_right)``).
+        actions: the model's actions as the executive executes them.
+        grasp: per action, ``(5, 5)`` P(k taken | n present) (the model's tables).
+        truth: returns the twin's ground truth now.
+    """
+
+    name = ORACLE_NAME
+
+    def __init__(
+        self,
+        pomdp: POMDP,
+        actions: Sequence[TaskAction],
+        grasp: Sequence[FloatArray],
+        truth: Callable[[], GroundTruth],
+    ) -> None:
+        self.pomdp = pomdp
+        self.actions = tuple(actions)
+        self.grasp = tuple(np.asarray(g, dtype=np.float64) for g in grasp)
+        self.truth = truth
+
+    def _state(self) -> tuple[int, int]:
+        truth = self.truth()
+        return truth.left, truth.right
+
+    def initial_belief(self) -> FloatArray:
+        """One-hot on the true state."""
+        return self._one_hot()
+
+    def _one_hot(self) -> FloatArray:
+        left, right = self._state()
+        out = np.zeros(self.pomdp.n_states, dtype=np.float64)
+        out[5 * _bucket(left) + _bucket(right)] = 1.0
+        return out
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        """One-hot on the true state (the observation is ignored)."""
+        return BeliefStep(self._one_hot(), "oracle: the true state")
+
+    def action(self, belief: FloatArray) -> int:
+        """Remove a lone garment, else move from the fuller area, most likely taking one."""
+        left, right = self._state()
+        for area, count in (("left", left), ("right", right)):
+            if count == 1:
+                return self._remove_from(area)
+        source = "left" if left > right else "right"
+        n = _bucket(max(left, right))
+        moves = [i for i, a in enumerate(self.actions) if a.kind == "move" and a.source == source]
+        if not moves:
+            raise ValueError(f"the model has no move from the {source} area")
+        return max(moves, key=lambda i: (float(self.grasp[i][n, 1]), -i))
+
+    def _remove_from(self, area: str) -> int:
+        for i, a in enumerate(self.actions):
+            if a.kind == "remove" and a.source == area:
+                return i
+        raise ValueError(f"the model has no remove from the {area} area")

@@ -107,14 +107,17 @@ class GroundTruth:
         left: garments lying in the left area.
         right: garments lying in the right area.
         basket: garments in the basket.
-        elsewhere: garments neither on the table nor in the basket (dropped, or
-            in the hand mid-motion).
+        elsewhere: garments neither on the table nor in the basket (lost off the
+            table, or in the hand mid-motion).
+        stray: garments on the table but in neither area (no majority of their
+            cloth in one): the planner's model has no place for them.
     """
 
     left: int
     right: int
     basket: int
     elsewhere: int
+    stray: int = 0
 
 
 class TwinPort(Protocol):
@@ -197,7 +200,7 @@ class PlannerPort(Protocol):
 
     @property
     def name(self) -> str:
-        """``"pomdp"`` or ``"mdp"``."""
+        """``"pomdp"``, ``"mdp"`` or the diagnostic oracle's name."""
         ...
 
     def initial_belief(self) -> FloatArray:

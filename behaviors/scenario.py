@@ -37,7 +37,8 @@ SCENARIO_DIR = PROJECT_ROOT / "scenarios"
 DEFAULT_SCENARIO = SCENARIO_DIR / "default.yaml"
 
 OCCLUSIONS = ("partial", "total")
-PLANNERS = ("pomdp", "mdp")
+#: ``oracle`` is a diagnostic that reads ground truth (behaviors/planners.py).
+PLANNERS = ("pomdp", "mdp", "oracle")
 FIELDS = (
     "name",
     "description",

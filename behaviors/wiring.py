@@ -22,11 +22,11 @@ Modelling choices made here (the places where two packages meet):
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from behaviors.planners import MdpPlanner, PomdpPlanner
+from behaviors.planners import MdpPlanner, OraclePlanner, PomdpPlanner
 from behaviors.ports import (
     Area,
     BeliefStep,
@@ -81,7 +81,7 @@ def task_model(clothes: ClothesModel) -> TaskModel:
 class _Planner:
     """Either planner, behind the port (keeps the concrete class's name)."""
 
-    def __init__(self, inner: PomdpPlanner | MdpPlanner) -> None:
+    def __init__(self, inner: PomdpPlanner | MdpPlanner | OraclePlanner) -> None:
         self.inner = inner
         self.name = inner.name
 
@@ -95,10 +95,17 @@ class _Planner:
         return self.inner.action(belief)
 
 
-def load_planner(scenario: Scenario) -> tuple[TaskModel, PlannerPort]:
-    """The model and the scenario's planner (POMDP policy file, or the MDP baseline)."""
+def load_planner(
+    scenario: Scenario, truth: Callable[[], GroundTruth] | None = None
+) -> tuple[TaskModel, PlannerPort]:
+    """The model and the scenario's planner (POMDP policy file, the MDP baseline, or the
+    diagnostic oracle, which needs ``truth``: the twin's ground truth)."""
     clothes = load_clothes_model(scenario.model)
     model = task_model(clothes)
+    if scenario.planner == "oracle":
+        if truth is None:
+            raise ValueError("the oracle planner needs the twin's ground truth")
+        return model, _Planner(OraclePlanner(clothes.pomdp, model.actions, clothes.grasp, truth))
     if scenario.planner == "mdp":
         return model, _Planner(MdpPlanner(clothes.pomdp, mdp_baseline(clothes.pomdp).q))
     policy = load_policy(scenario.policy, clothes.pomdp)
@@ -186,6 +193,7 @@ class TwinAdapter:
             right=len(truth.right),
             basket=len(truth.basket),
             elsewhere=len(truth.elsewhere),
+            stray=len(truth.stray),
         )
 
     def close(self) -> None:
@@ -236,10 +244,15 @@ class PerceptionAdapter:
 
 def build_real(scenario: Scenario, seeds: SeedStreams) -> Components:
     """The real parts for a scenario."""
-    model, planner = load_planner(scenario)
     twin_seed = int(seeds.twin.integers(0, 2**62))
+    twin = TwinAdapter(twin_config(scenario, twin_seed))
+    try:
+        model, planner = load_planner(scenario, twin.ground_truth)
+    except BaseException:
+        twin.close()
+        raise
     return Components(
-        twin=TwinAdapter(twin_config(scenario, twin_seed)),
+        twin=twin,
         perception=PerceptionAdapter(seeds.perception),
         planner=planner,
         model=model,

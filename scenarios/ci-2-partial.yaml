@@ -3,8 +3,8 @@ name: ci-2-partial
 description: "Small real episode for the tests: 2 garments, partial occlusion, POMDP"
 seed: 3
 garments:                      # all start in the right area; size_m = [width, length]
-  - {size_m: [0.34, 0.28], colour: [200, 40, 40]}
-  - {size_m: [0.3, 0.26], colour: [40, 170, 60]}
+  - {size_m: [0.2, 0.17], colour: [200, 40, 40]}
+  - {size_m: [0.18, 0.16], colour: [40, 170, 60]}
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
 model: ../models/paper.yaml    # the clothes model (statistics file), relative to this file
 policy: ../models/paper.policy # alpha-vector policy solved for that model

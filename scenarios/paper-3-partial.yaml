@@ -3,9 +3,9 @@ name: paper-3-partial
 description: "Paper Table III row 1: 3 garments, partial occlusion, POMDP"
 seed: 101
 garments:                      # all start in the right area; size_m = [width, length]
-  - {size_m: [0.34, 0.28], colour: [200, 40, 40]}
-  - {size_m: [0.3, 0.26], colour: [40, 170, 60]}
-  - {size_m: [0.32, 0.24], colour: [40, 70, 200]}
+  - {size_m: [0.2, 0.17], colour: [200, 40, 40]}
+  - {size_m: [0.18, 0.16], colour: [40, 170, 60]}
+  - {size_m: [0.19, 0.14], colour: [40, 70, 200]}
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
 model: ../models/paper.yaml    # the clothes model (statistics file), relative to this file
 policy: ../models/paper.policy # alpha-vector policy solved for that model

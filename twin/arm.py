@@ -28,10 +28,14 @@ from twin import layout
 from twin.hand import HandConfiguration
 
 ARM_URDF = "kuka_iiwa/model.urdf"
+#: The iiwa is loaded this much larger than life (``globalScaling``): at scale 1 it
+#: reaches, hand down, only an annulus 0.41-0.76 m around its base, too narrow
+#: for two areas that each hold a pile of five garments (twin/layout.py).
+ARM_SCALE = 1.4
 EE_LINK = 6
 N_JOINTS = 7
 #: Flange face beyond the last link's frame, metres (along the link's z).
-FLANGE_OFFSET_M = 0.045
+FLANGE_OFFSET_M = 0.045 * ARM_SCALE
 #: A target the IK cannot bring the flange closer to than this is unreachable, metres.
 #: Kept below the motions' arrival tolerance (8 mm), so a reachable goal is arrived at.
 REACH_TOLERANCE_M = 0.005
@@ -65,6 +69,7 @@ class _ArmModel:
             str(Path(pybullet_data.getDataPath()) / ARM_URDF),
             basePosition=layout.ROBOT_BASE,
             useFixedBase=True,
+            globalScaling=ARM_SCALE,
             physicsClientId=client,
         )
         lower, upper = [], []

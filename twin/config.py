@@ -73,10 +73,11 @@ class GarmentSpec:
 
 
 def default_garments(count: int, rng: np.random.Generator) -> tuple[GarmentSpec, ...]:
-    """``count`` garments with seeded sizes (0.20-0.30 m) and the palette's colours."""
+    """``count`` garments with seeded sizes (0.14-0.20 m, the bundled scenarios' range)
+    and the palette's colours."""
     if not (1 <= count <= MAX_GARMENTS):
         raise TwinInputError(f"options: garments: expected 1..{MAX_GARMENTS}, found {count}")
-    sizes = rng.uniform(0.20, 0.30, size=(count, 2))
+    sizes = rng.uniform(0.14, 0.20, size=(count, 2))
     masses = rng.uniform(0.06, 0.12, size=count)
     return tuple(
         GarmentSpec(float(w), float(h), float(m), PALETTE[i])

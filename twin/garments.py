@@ -60,8 +60,21 @@ class Garment:
         )
         return np.asarray(positions, dtype=np.float64)
 
+    def wake(self) -> None:
+        """Wake the soft body up if the solver put it to sleep.
+
+        A soft body at rest is deactivated, and the deformable solver skips the
+        anchors of an inactive body: a garment gripped while asleep stays on
+        the table however the hand moves (seen: six removes in a row of a lone
+        garment, each holding anchored nodes, none lifting it).
+        """
+        pb.changeDynamics(
+            self.body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client
+        )
+
     def anchor(self, node_ids: NDArray[np.int64], arm_body: int, link: int) -> None:
         """Hold the given nodes to ``link`` of ``arm_body`` at their current offsets."""
+        self.wake()
         for node in node_ids:
             self.anchors.append(
                 pb.createSoftBodyAnchor(

@@ -7,11 +7,21 @@ The basket stands beyond the right area's far side.  The camera hangs above
 the table centre looking straight down (OpenCV axes: image right = world -y,
 image down = world -x), so the left area is on the left of the picture.
 
-The arm's reach bounds this layout: with the hand pointing down, the KUKA
-iiwa (base 0.03 m behind the table's near edge line x = 0) reaches the areas'
-far corners only below the carrying height, and cannot point the hand down
-closer than about 0.35 m to its base; the areas, the basket and the home
-pose lie inside what it reaches (checked point by point while building it).
+The table top *is* the two areas: they meet at ``y = 0`` and the table's
+edges are theirs, so cloth resting on the table lies in the left or the right
+area, for perception and ground truth alike (twin/truth.py counts a garment
+where most of its nodes lie; one that has no majority in either area but
+still touches the table is *stray*).  The areas are 0.40 x 0.42 m, the
+garments 0.14-0.20 m (``scenarios/``): a pile of five fits inside one area,
+and a garment hanging from the hand, dropped at an area's centre, lands
+inside it.
+
+The arm's reach bounds this layout.  The KUKA iiwa of ``pybullet_data``
+loaded at scale ``ARM_SCALE`` (twin/arm.py) reaches, with the hand pointing
+down, an annulus about 0.55-1.10 m around its base at the table top; its
+base stands 0.58 m before the areas' near edge so that both areas and the
+basket lie inside it (measured on a 5 cm grid at the grasp and the carrying
+heights; tests/twin check the corners).
 """
 
 from __future__ import annotations
@@ -25,16 +35,16 @@ from perception.frame import AreaBounds, TableGeometry
 
 #: Table top height (world z, metres).
 TABLE_TOP_Z = 0.0
-#: Table top rectangle: x_min, x_max, y_min, y_max (metres).
-TABLE_EXTENT = (0.10, 0.86, -0.50, 0.50)
+#: Table top rectangle: x_min, x_max, y_min, y_max (metres): the union of the areas.
+TABLE_EXTENT = (0.38, 0.78, -0.42, 0.42)
 #: Floor height (world z, metres): garments dropped off the table land here.
 FLOOR_Z = -0.75
 #: Table thickness below the top (metres): a solid block down to the floor, so
 #: soft bodies cannot tunnel through it.
 TABLE_THICKNESS = TABLE_TOP_Z - FLOOR_Z
 
-LEFT_AREA = AreaBounds(x_min=0.34, x_max=0.66, y_min=0.04, y_max=0.30)
-RIGHT_AREA = AreaBounds(x_min=0.34, x_max=0.66, y_min=-0.30, y_max=-0.04)
+LEFT_AREA = AreaBounds(x_min=0.38, x_max=0.78, y_min=0.0, y_max=0.42)
+RIGHT_AREA = AreaBounds(x_min=0.38, x_max=0.78, y_min=-0.42, y_max=0.0)
 
 
 @dataclass(frozen=True)
@@ -66,14 +76,14 @@ class BasketGeometry:
 
 
 BASKET = BasketGeometry(
-    x_min=0.12, x_max=0.44, y_min=-0.82, y_max=-0.54, floor_z=-0.25, wall_height=0.30
+    x_min=0.10, x_max=0.46, y_min=-0.94, y_max=-0.56, floor_z=-0.12, wall_height=0.20
 )
 
 #: Robot base position (world, metres).
-ROBOT_BASE = (-0.06, 0.0, 0.0)
+ROBOT_BASE = (-0.20, 0.0, 0.0)
 
 #: Camera optical centre (world, metres), looking straight down at the table centre.
-CAMERA_POSITION = (0.52, 0.0, 0.90)
+CAMERA_POSITION = (0.58, 0.0, 0.90)
 
 
 def table_geometry() -> TableGeometry:
@@ -96,8 +106,10 @@ def camera_pose() -> NDArray[np.float64]:
 
 
 #: Flange position of the arm's home pose (world, metres): hand pointing down,
-#: outside the camera's view, so captures see the whole table.
-HOME_FLANGE = np.array([0.30, 0.40, 0.45])
+#: between the right area and the basket, outside the camera's view (the camera
+#: sees x >= 0.37 m and |y| <= 0.29 m at the fingertips' height there), so captures
+#: see the whole table, and close to where most motions start and end.
+HOME_FLANGE = np.array([0.26, -0.36, 0.50])
 #: Fingertip height above the table top while carrying, metres.
 CARRY_HEIGHT_M = 0.28
 #: Fingertip height above the table top when letting go over an area, metres.

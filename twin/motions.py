@@ -59,9 +59,9 @@ APPROACH_ABOVE_M = 0.12
 MIN_LIFT_HEIGHT_M = 0.16
 
 #: Steps the hand holds still at the drop pose before letting go.
-HOLD_BEFORE_RELEASE_STEPS = 60
+HOLD_BEFORE_RELEASE_STEPS = 30
 #: Steps the hand waits over the basket, at carrying height, before it goes down.
-HOLD_OVER_BASKET_STEPS = 120
+HOLD_OVER_BASKET_STEPS = 60
 
 GRASP_BUDGET = 1500
 LIFT_BUDGET = 600
@@ -236,7 +236,8 @@ def _grasp_body(
     yield from _move(twin, above, TRANSIT_SPEED_M_S)
     yield from _fingers(twin, config, config.preshape_flex_rad)
     yield from _move(twin, down, APPROACH_SPEED_M_S)
-    held = twin.grip(config, grip_below)  # the grip rule: nodes inside the closing fingers
+    # the grip rule: nodes inside the closing fingers (a deep grasp: all of them)
+    held = twin.grip(config, grip_below, top_layer_only=below_m is not None)
     twin.held_configuration = config
     yield from _fingers(twin, config, CLOSED_FLEX_RAD)
     return True, f"hand closed ({'holding cloth' if held else 'empty'})"
@@ -324,11 +325,7 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     twin.release()
     yield from _fingers(twin, config, config.preshape_flex_rad)
     if target is Target.BASKET:
-        # home by way of the table centre: the straight line from the basket passes
-        # too close to the arm's base, where the hand cannot point down
-        yield from _move(twin, over, TRANSIT_SPEED_M_S)
-        via = flange_for_grip(np.array([0.52, 0.0, 0.0]), carry_tip_z, config)
-        yield from _move(twin, via, TRANSIT_SPEED_M_S)
+        yield from _move(twin, over, TRANSIT_SPEED_M_S)  # up out of the basket first
     # the hand has no collision shapes, so it can leave the released cloth sideways
     yield from _move(twin, layout.HOME_FLANGE, TRANSIT_SPEED_M_S)
     return True, f"left at the {target.value}"

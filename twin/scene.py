@@ -54,6 +54,12 @@ from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_
 from twin.truth import GroundTruth, ground_truth
 from twin.watchdog import Watchdog
 
+#: A shallow or remove grasp closes on the garments whose cloth in the grip volume
+#: reaches within this of the highest cloth there (the top layer), metres.  Layers
+#: of a pile lie about 10 mm apart (twice the collision margin of 6 mm, less the
+#: cloth's give): half of that separates one layer from the next.
+TOP_LAYER_M = 0.005
+
 #: Internal physics substeps per ``Twin.step`` (each of ``time_step_s / PHYSICS_SUBSTEPS``).
 PHYSICS_SUBSTEPS = 2
 
@@ -91,6 +97,8 @@ class Twin:
         self.steps = 0
         self.garments: list[Garment] = []
         self.carried: tuple[int, ...] = ()
+        #: Garments with nodes anchored by the last grip.
+        self.held: tuple[int, ...] = ()
         self.held_configuration: HandConfiguration = CONFIGURATIONS[REMOVE_CONFIGURATION]
         self.watchdog = Watchdog(self.dt)
         self.arm: Arm | None = None
@@ -252,23 +260,40 @@ class Twin:
 
     # -- gripping (used by the motions) ------------------------------------------
     def grip(
-        self, configuration: HandConfiguration, below_m: float = GRIP_BELOW_M
+        self,
+        configuration: HandConfiguration,
+        below_m: float = GRIP_BELOW_M,
+        top_layer_only: bool = False,
     ) -> tuple[int, ...]:
         """Apply the grip rule (twin/hand.py): anchor nodes inside the grip volume.
 
         ``below_m``: how far below the fingertips the volume reaches, metres.
+        ``top_layer_only``: the fingertips stop in the pile's top layer (shallow and
+        remove grasps), so they close on the surface cloth only: of the garments
+        with nodes in the volume, those whose highest such node lies within
+        ``TOP_LAYER_M`` of the highest one (the top layer; two garments
+        interleaved at that height are both in it).  A deep grasp closes on
+        everything in the volume.
         Returns the indices of the garments with at least one held node.
         """
         assert self.arm is not None
         origin, rot = self.arm.hand_frame()
-        held: list[int] = []
+        inside: dict[int, NDArray[np.int64]] = {}
+        tops: dict[int, float] = {}
         for g in self.garments:
-            nodes_hand = (g.nodes() - origin) @ rot  # world → hand frame
-            ids = np.flatnonzero(grip_mask(nodes_hand, configuration, below_m))
+            g.wake()  # what lies on or under the gripped cloth must move with it
+            nodes = g.nodes()
+            ids = np.flatnonzero(grip_mask((nodes - origin) @ rot, configuration, below_m))
             if ids.size:
-                g.anchor(ids, self.arm.body, EE_LINK)
-                held.append(g.index)
-        return tuple(held)
+                inside[g.index] = ids
+                tops[g.index] = float(nodes[ids, 2].max())
+        if top_layer_only and tops:
+            highest = max(tops.values())
+            inside = {i: ids for i, ids in inside.items() if tops[i] >= highest - TOP_LAYER_M}
+        for index, ids in inside.items():
+            self.garments[index].anchor(ids, self.arm.body, EE_LINK)
+        self.held = tuple(sorted(inside))
+        return self.held
 
     def release(self) -> None:
         """Let go of every held node."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from behaviors.planners import MdpPlanner, PomdpPlanner
@@ -58,3 +60,36 @@ def test_mdp_planner_takes_the_observation_as_the_state() -> None:
     assert step.belief.tolist() == [0.0, 1.0]
     assert planner.action(step.belief) == 0
     assert planner.action(planner.update(step.belief, None, 0).belief) == 1
+
+
+def test_oracle_removes_a_lone_garment_and_otherwise_moves_from_the_fuller_area() -> None:
+    from behaviors.planners import ORACLE_NAME, OraclePlanner
+    from behaviors.ports import GroundTruth
+    from behaviors.wiring import task_model
+    from planning.clothes import load_clothes_model
+
+    clothes = load_clothes_model(Path(__file__).resolve().parents[2] / "models" / "paper.yaml")
+    actions = task_model(clothes).actions
+    state = {"truth": GroundTruth(left=0, right=3, basket=0, elsewhere=0)}
+    oracle = OraclePlanner(clothes.pomdp, actions, clothes.grasp, lambda: state["truth"])
+    assert "diagnostic" in oracle.name and oracle.name == ORACLE_NAME
+    b0 = oracle.initial_belief()
+    assert b0[5 * 0 + 3] == 1.0 and b0.sum() == 1.0
+
+    move = actions[oracle.action(b0)]
+    assert move.kind == "move" and move.source == "right"
+    from_right = [i for i, a in enumerate(actions) if a.kind == "move" and a.source == "right"]
+    best = max(clothes.grasp[i][3, 1] for i in from_right)
+    assert clothes.grasp[actions.index(move)][3, 1] == best
+
+    state["truth"] = GroundTruth(left=1, right=2, basket=0, elsewhere=0)
+    belief = oracle.update(b0, 0, 0).belief  # the observation is ignored
+    assert belief[5 * 1 + 2] == 1.0
+    remove = actions[oracle.action(belief)]
+    assert remove.kind == "remove" and remove.source == "left"
+
+    state["truth"] = GroundTruth(left=3, right=2, basket=0, elsewhere=0)
+    assert actions[oracle.action(belief)].source == "left"
+    state["truth"] = GroundTruth(left=0, right=1, basket=2, elsewhere=0)
+    pick = actions[oracle.action(belief)]
+    assert pick.kind == "remove" and pick.source == "right"

@@ -17,7 +17,7 @@ def test_scene_writes_pngs_and_a_loadable_frame(tmp_path: Path) -> None:
         assert (tmp_path / name).stat().st_size > 1000
     frame = load_frame(tmp_path / "frame.npz")
     assert frame.shape == (480, 640)
-    assert frame.table.right.y_max < 0 < frame.table.left.y_min
+    assert frame.table.right.y_max <= 0 <= frame.table.left.y_min
 
 
 def test_bad_grasp_option_is_one_line_and_exit_2(

@@ -1,0 +1,260 @@
+"""``clothsep bench separation``: does the twin's physics let clothes be separated?
+
+Scripted trials, each in a fresh process (the twin is bit-reproducible only
+for the first world of a process), each on its own seeded pile of garments
+drawn like the bundled scenarios' (:func:`twin.config.make_config`).  The
+grasp point of a scripted trial is the highest cloth node in the area (the
+twin's own geometry: these trials test the physics, not perception).  Kinds:
+
+- ``remove_lone``: one garment on the right area; the remove grasp, lift,
+  leave in the basket → success when it lies in the basket, *wholly* inside;
+- ``move_lone``: one garment; a shallow ``parallel-narrow`` grasp, lift,
+  leave on the left area → success when every node lies inside the left area;
+- ``shallow_fresh_2``: a fresh pile of two; a shallow grasp and lift →
+  success when exactly one garment is carried;
+- ``shallow_handled_2``: a pile of two the robot has made: both taken by a
+  deep grasp and dropped together on the left area (even seeds) or moved
+  there one at a time, the second onto the first (odd seeds); then the same
+  shallow grasp and lift → exactly one carried;
+- ``deep_3``: a fresh pile of three; a deep ``tripod-wide`` grasp and lift →
+  two or more carried.
+
+Every trial also counts its actions (grasp, lift, leave / settle), the
+physics faults (a :class:`twin.errors.TwinFault` ends the trial and counts
+as its failure) and the deepest garment–garment penetration
+(:mod:`twin.penetration`) after each action.  :func:`run` prints each rate
+with its count and Wilson 95 % interval, faults per 1,000 actions and the
+deepest penetration.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from twin import layout
+from twin.config import Occlusion, make_config
+from twin.errors import TwinFault
+from twin.motions import GraspDepth, Motion, Target
+from twin.penetration import max_penetration
+from twin.scene import Twin
+from twin.truth import place_of, wholly_inside
+
+#: Trial kinds, in the order the bench prints them, with what success means.
+KINDS: dict[str, str] = {
+    "remove_lone": "lone garment removed -> in the basket, wholly inside",
+    "move_lone": "lone garment moved -> wholly inside the target area",
+    "shallow_fresh_2": "shallow grasp, fresh pile of 2 -> exactly one taken",
+    "shallow_handled_2": "shallow grasp, pile of 2 made by the robot -> exactly one taken",
+    "deep_3": "deep grasp, fresh pile of 3 -> two or more taken",
+}
+SHALLOW_HAND = "parallel-narrow"
+DEEP_HAND = "tripod-wide"
+#: First seed of the bench's trials (trial k of a kind uses seed FIRST_SEED + k).
+FIRST_SEED = 1000
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    """One scripted trial.
+
+    Attributes:
+        kind: the trial kind (a key of KINDS).
+        seed: its seed.
+        success: did it end as the kind's success says?
+        detail: what happened (garments carried, places), or the fault.
+        actions: motions that ran (grasp, lift, leave and settle count one each).
+        faults: physics faults (0 or 1: a fault ends the trial).
+        penetration_m: deepest garment-garment crossing seen after any action, metres.
+        wall_s: wall-clock seconds the trial took.
+    """
+
+    kind: str
+    seed: int
+    success: bool
+    detail: str
+    actions: int
+    faults: int
+    penetration_m: float
+    wall_s: float
+
+
+class NoClothError(Exception):
+    """A scripted trial found no cloth where it was to grasp."""
+
+
+def highest_in(twin: Twin, area: str) -> NDArray[np.float64]:
+    """(3,) the highest cloth node over ``area`` ('left' or 'right'), world metres."""
+    bounds = layout.LEFT_AREA if area == "left" else layout.RIGHT_AREA
+    nodes = np.concatenate(twin.node_positions())
+    over = bounds.contains(nodes[:, 0], nodes[:, 1])
+    if not np.any(over):
+        raise NoClothError(f"no cloth over the {area} area")
+    points = nodes[over]
+    return points[int(np.argmax(points[:, 2]))]
+
+
+class _Run:
+    """Runs motions on a twin, counting actions and the deepest penetration."""
+
+    def __init__(self, twin: Twin) -> None:
+        self.twin = twin
+        self.actions = 0
+        self.penetration_m = 0.0
+
+    def motions(self, *motions: Motion) -> bool:
+        for motion in motions:
+            self.actions += 1
+            if not self.twin.run(motion):
+                return False
+        self._measure()
+        return True
+
+    def settle(self) -> None:
+        self.actions += 1
+        self.twin.run(self.twin.settle())
+        self._measure()
+
+    def _measure(self) -> None:
+        depth = max_penetration(self.twin.node_positions(), self.twin.config.nodes_per_side)
+        self.penetration_m = max(self.penetration_m, depth)
+
+    def grasp_lift(self, area: str, depth: GraspDepth, hand: str) -> tuple[int, ...]:
+        point = highest_in(self.twin, area)
+        self.motions(self.twin.grasp(point.tolist(), depth, hand), self.twin.lift())
+        return self.twin.carried
+
+    def move(self, area: str, depth: GraspDepth, hand: str, target: Target) -> tuple[int, ...]:
+        carried = self.grasp_lift(area, depth, hand)
+        self.motions(self.twin.leave(target))
+        self.settle()
+        return carried
+
+
+def _trial_body(run: _Run, kind: str, seed: int) -> tuple[bool, str]:
+    twin = run.twin
+    if kind == "remove_lone":
+        point = highest_in(twin, "right")
+        run.motions(twin.remove_grasp(point.tolist()), twin.lift(), twin.leave(Target.BASKET))
+        run.settle()
+        nodes = twin.node_positions()[0]
+        place = place_of(nodes)
+        inside = wholly_inside(nodes, "basket")
+        return place == "basket" and inside, f"place {place}, wholly inside {inside}"
+    if kind == "move_lone":
+        carried = run.move("right", GraspDepth.SHALLOW, SHALLOW_HAND, Target.LEFT)
+        nodes = twin.node_positions()[0]
+        inside = wholly_inside(nodes, "left")
+        return inside, f"carried {list(carried)}, place {place_of(nodes)}, wholly inside {inside}"
+    if kind in ("shallow_fresh_2", "shallow_handled_2"):
+        area = "right"
+        if kind == "shallow_handled_2":
+            area = "left"
+            if seed % 2 == 0:
+                run.move("right", GraspDepth.DEEP, DEEP_HAND, Target.LEFT)
+            else:  # one at a time (if the first move took both, they lie there already)
+                for _ in range(2):
+                    if twin.ground_truth().right:
+                        run.move("right", GraspDepth.SHALLOW, SHALLOW_HAND, Target.LEFT)
+            truth = twin.ground_truth()
+            if len(truth.left) != 2:
+                return False, f"setup: the left area holds {list(truth.left)}, not both"
+        carried = run.grasp_lift(area, GraspDepth.SHALLOW, SHALLOW_HAND)
+        return len(carried) == 1, f"carried {list(carried)}"
+    if kind == "deep_3":
+        carried = run.grasp_lift("right", GraspDepth.DEEP, DEEP_HAND)
+        return len(carried) >= 2, f"carried {list(carried)}"
+    raise ValueError(f"unknown trial kind {kind!r}")
+
+
+GARMENTS_FOR = {
+    "remove_lone": 1,
+    "move_lone": 1,
+    "shallow_fresh_2": 2,
+    "shallow_handled_2": 2,
+    "deep_3": 3,
+}
+
+
+def run_trial(kind: str, seed: int) -> TrialResult:
+    """One scripted trial of ``kind`` on the pile of ``seed`` (run it in a fresh process)."""
+    start = time.perf_counter()
+    config = make_config(GARMENTS_FOR[kind], seed, Occlusion.PARTIAL)
+    twin = Twin(config)
+    run = _Run(twin)
+    faults = 0
+    try:
+        twin.make_pile()
+        success, detail = _trial_body(run, kind, seed)
+    except TwinFault as fault:
+        success, detail, faults = False, f"{type(fault).__name__}: {fault}", 1
+    except NoClothError as missing:
+        success, detail = False, str(missing)
+    finally:
+        twin.close()
+    return TrialResult(
+        kind,
+        seed,
+        success,
+        detail,
+        run.actions,
+        faults,
+        run.penetration_m,
+        time.perf_counter() - start,
+    )
+
+
+def _trial_job(job: tuple[str, int]) -> TrialResult:
+    return run_trial(*job)
+
+
+def wilson(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson score interval (low, high) for a rate of ``successes`` in ``n``."""
+    if n == 0:
+        return 0.0, 1.0
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return float(max(0.0, centre - half)), float(min(1.0, centre + half))
+
+
+def run_trials(trials: int, workers: int | None = None) -> list[TrialResult]:
+    """``trials`` of every kind, each in a fresh process, in job order."""
+    jobs = [(kind, FIRST_SEED + k) for kind in KINDS for k in range(trials)]
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(workers, maxtasksperchild=1) as pool:
+        return pool.map(_trial_job, jobs, chunksize=1)
+
+
+def summarise(results: list[TrialResult]) -> dict[str, Any]:
+    """The bench's figures from trial results."""
+    figures: dict[str, Any] = {}
+    for kind, meaning in KINDS.items():
+        mine = [r for r in results if r.kind == kind]
+        ok = sum(r.success for r in mine)
+        low, high = wilson(ok, len(mine))
+        figures[kind] = f"{ok}/{len(mine)} = {ok / max(1, len(mine)):.0%} [{low:.0%}, {high:.0%}]"
+        figures[f"{kind}_means"] = meaning
+    actions = sum(r.actions for r in results)
+    faults = sum(r.faults for r in results)
+    figures["faults_per_1000_actions"] = 1000.0 * faults / max(1, actions)
+    figures["faults"] = f"{faults} in {actions} actions"
+    figures["max_penetration_m"] = max((r.penetration_m for r in results), default=0.0)
+    figures["trial_wall_s_median"] = float(np.median([r.wall_s for r in results]))
+    figures["failures"] = [f"{r.kind} seed {r.seed}: {r.detail}" for r in results if not r.success]
+    return figures
+
+
+def run(repeats: int) -> dict[str, Any]:
+    """``clothsep bench separation``: ``repeats`` trials of each kind (the bench's entry)."""
+    return summarise(run_trials(repeats))
+
+
+def results_as_dicts(results: list[TrialResult]) -> list[dict[str, Any]]:
+    """Trial results as plain dicts (for JSON)."""
+    return [asdict(r) for r in results]
