@@ -50,7 +50,7 @@ REMOVE_KIND = "remove"
 #: (point, depth, the model's hand name).
 HANDLING_GRASP: tuple[PointKind, str, str] = ("highest", "deep", "config-4")
 #: At most this many moves carry the pile over.
-HANDLING_MOVES = 3
+HANDLING_MOVES = 2
 
 #: Bucket of a garment count: 0, 1, 2, 3, >3.
 N_BUCKETS = 5

@@ -43,6 +43,11 @@ FLOOR_Z = -0.75
 #: soft bodies cannot tunnel through it.
 TABLE_THICKNESS = TABLE_TOP_Z - FLOOR_Z
 
+#: A lip round the table top, just outside the areas (metres): cloth dragged to the
+#: edge stays on the table instead of sliding off it.
+RIM_HEIGHT_M = 0.03
+RIM_THICKNESS_M = 0.02
+
 LEFT_AREA = AreaBounds(x_min=0.38, x_max=0.78, y_min=0.0, y_max=0.42)
 RIGHT_AREA = AreaBounds(x_min=0.38, x_max=0.78, y_min=-0.42, y_max=0.0)
 

@@ -42,7 +42,7 @@ from twin.watchdog import check_budget
 if TYPE_CHECKING:
     from twin.scene import Twin
 
-TRANSIT_SPEED_M_S = 1.2
+TRANSIT_SPEED_M_S = 1.6
 APPROACH_SPEED_M_S = 0.5
 #: The flange counts as arrived within this distance of its goal, metres.
 ARRIVED_M = 0.008
@@ -336,9 +336,9 @@ def leave(twin: Twin, target: Target) -> Motion:
     return Motion("leave", twin, _leave_body(twin, target), LEAVE_BUDGET)
 
 
-def _settle_body(twin: Twin) -> Body:
+def _settle_body(twin: Twin, budget: int) -> Body:
     calm = 0
-    for _ in range(pile.SETTLE_BUDGET_STEPS):
+    for _ in range(budget):
         twin.step()
         yield
         dog = twin.watchdog
@@ -347,14 +347,14 @@ def _settle_body(twin: Twin) -> Body:
         if calm >= pile.REST_STEPS:
             return True, "at rest"
     return False, (
-        f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps "
+        f"not at rest within {budget} steps "
         f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s, "
         f"fastest garment centre {twin.watchdog.centroid_speed_m_s:.4f} m/s)"
     )
 
 
-def settle(twin: Twin) -> Motion:
+def settle(twin: Twin, budget: int = pile.SETTLE_BUDGET_STEPS) -> Motion:
     """Step until the pile is at rest (twin/pile.py): nodes' 95th-percentile speed below
     REST_SPEED_M_S and every garment's centre slower than REST_CENTROID_SPEED_M_S, for
-    REST_STEPS steps in a row."""
-    return Motion("settle", twin, _settle_body(twin), pile.SETTLE_BUDGET_STEPS + 1)
+    REST_STEPS steps in a row, within ``budget`` steps."""
+    return Motion("settle", twin, _settle_body(twin, budget), budget + 1)

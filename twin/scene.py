@@ -60,6 +60,10 @@ from twin.watchdog import Watchdog
 #: cloth's give): half of that separates one layer from the next.
 TOP_LAYER_M = 0.005
 
+#: Steps an action's settle may take (3 s): after a drop most piles rest within a
+#: second; a jittering heap would otherwise hold the episode for 10 s per action.
+ACTION_SETTLE_STEPS = 720
+
 #: Internal physics substeps per ``Twin.step`` (each of ``time_step_s / PHYSICS_SUBSTEPS``).
 PHYSICS_SUBSTEPS = 2
 
@@ -122,6 +126,7 @@ class Twin:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
         self._add_floor()
         self._add_table()
+        self._add_rim()
         self._add_basket()
         self.arm = Arm(c, self.dt)
         self.steps = 0
@@ -160,6 +165,19 @@ class Twin:
                 basePosition=[centre[0], centre[1], layout.TABLE_TOP_Z - 0.0004],
                 physicsClientId=self.client,
             )
+
+    def _add_rim(self) -> None:
+        # a low lip round the table top, just outside the areas: cloth pushed or
+        # dragged to the table's edge stays on the table, and so in an area
+        x0, x1, y0, y1 = layout.TABLE_EXTENT
+        h, t = layout.RIM_HEIGHT_M, layout.RIM_THICKNESS_M
+        z = layout.TABLE_TOP_Z + h / 2
+        grey = [0.55, 0.53, 0.50, 1]
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        self._box([(x1 - x0) / 2 + t, t / 2, h / 2], [cx, y0 - t / 2, z], grey)
+        self._box([(x1 - x0) / 2 + t, t / 2, h / 2], [cx, y1 + t / 2, z], grey)
+        self._box([t / 2, (y1 - y0) / 2, h / 2], [x0 - t / 2, cy, z], grey)
+        self._box([t / 2, (y1 - y0) / 2, h / 2], [x1 + t / 2, cy, z], grey)
 
     def _add_basket(self) -> None:
         b = layout.BASKET
@@ -211,7 +229,7 @@ class Twin:
                     )
                 )
             self.watchdog.reset()
-            settled = self.run(settle(self))
+            settled = self.run(settle(self, pile.SETTLE_BUDGET_STEPS))
             if not settled:
                 last = f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps"
                 continue
@@ -326,9 +344,10 @@ class Twin:
         """Carry to ``target`` (an area or the basket), let go, go back home."""
         return leave(self, target)
 
-    def settle(self) -> Motion:
-        """Step until every garment is at rest (SUCCESS) or the budget runs out (FAILURE)."""
-        return settle(self)
+    def settle(self, budget: int = ACTION_SETTLE_STEPS) -> Motion:
+        """Step until every garment is at rest (SUCCESS) or ``budget`` steps have passed
+        (FAILURE: still moving; a heap of cloth can jitter for many seconds)."""
+        return settle(self, budget)
 
     # -- truth -------------------------------------------------------------------------
     def ground_truth(self) -> GroundTruth:

@@ -43,6 +43,14 @@ def test_trial_plan_covers_every_cell_and_is_seeded() -> None:
     assert [s.present for s in first] == [1] * 4 + [2] * 4 + [3] * 4 + [4, 5, 4, 5]
     assert {s.occlusion for s in first[4:8]} == {"partial", "total"}
     assert all(s.occlusion == "partial" for s in first[:4])
+    assert [s.handled for s in first[4:8]] == [False, True, False, True]
+    assert {(s.handled, s.occlusion) for s in first[4:8]} == {
+        (False, "partial"),
+        (True, "partial"),
+        (False, "total"),
+        (True, "total"),
+    }
+    assert not any(s.handled for s in plan_trials(kinds, 4, POOL, 5, 0.002, handled=False))
     assert all(len(s.garments) == s.present for s in specs)
     assert len({s.seed for s in specs}) == len(specs)
     assert plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002) == specs
@@ -64,6 +72,12 @@ def test_counts_become_a_statistics_file_the_planning_package_accepts(tmp_path: 
         _result(3, REMOVE_KIND, 5, 2, 3),
         _result(4, kinds[0], 2, None, -1),  # discarded: not counted anywhere
     ]
+    handled = TrialResult(
+        5, kinds[1], 2, "total", 5, 2, 1, 1, "", area="left", present_other=1, handled=True
+    )
+    assert handled.observation_samples() == ((2, 2), (1, 1))
+    assert count([handled], kinds).observe[2].tolist() == [0, 0, 1, 0, 0]
+    assert count([handled], kinds).observe[1].tolist() == [0, 1, 0, 0, 0]
     tables = count(results, kinds)
     assert tables.used == 4 and tables.discarded == 1
     assert tables.grasp[REMOVE_KIND][1].tolist() == [0, 2, 0, 0, 0]

@@ -115,3 +115,11 @@ def test_same_config_and_seed_give_the_same_nodes_bit_for_bit() -> None:
         a, b = pool.map(_after_grasp_lift_leave, [7, 7])
     for x, y in zip(a, b, strict=True):
         assert x.tobytes() == y.tobytes()
+
+
+def test_a_lone_garment_left_on_an_area_lies_wholly_inside_it() -> None:
+    from twin.separation import run_trial
+
+    result = run_trial("move_lone", 1000)
+    assert result.faults == 0, result.detail
+    assert result.success, result.detail  # every node inside the left area
