@@ -118,6 +118,8 @@ class Summary:
         planning_steps: planning steps recorded.
         sim_steps: physics steps (= ticks).
         sim_time_s: simulated seconds.
+        garments_lost: garments off the table and out of the basket at the end.
+        garments_stray: garments on the table but in neither area at the end.
     """
 
     outcome: str
@@ -132,6 +134,8 @@ class Summary:
     planning_steps: int
     sim_steps: int
     sim_time_s: float
+    garments_lost: int = 0
+    garments_stray: int = 0
 
 
 @dataclass
@@ -319,6 +323,8 @@ class _Runner:
             planning_steps=tally.steps,
             sim_steps=self.clock.steps,
             sim_time_s=self.clock.time_s,
+            garments_lost=truth.elsewhere,
+            garments_stray=truth.stray,
         )
 
 

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from twin.intervals import wilson
+
 
 @dataclass(frozen=True)
 class EpisodeJob:
@@ -68,6 +70,9 @@ class TableRow:
         first_removal_mean: mean first-removal action number, ``None`` if no episode removed.
         outcomes: episodes per outcome (goal, truncated, aborted, failed).
         removed_mean: mean garments in the basket at the end.
+        goal_interval: Wilson 95 % interval of the goal rate, percent (low, high).
+        lost: garments off the table at the end, summed over the episodes.
+        stray: garments on the table but in neither area at the end, summed.
     """
 
     scenario: str
@@ -78,6 +83,9 @@ class TableRow:
     first_removal_mean: float | None
     outcomes: dict[str, int]
     removed_mean: float
+    goal_interval: tuple[float, float] = (0.0, 100.0)
+    lost: int = 0
+    stray: int = 0
 
 
 def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
@@ -89,16 +97,20 @@ def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
     for name, group in groups.items():
         firsts = [r["first_removal_action"] for r in group if r["first_removal_action"]]
         outcomes = {k: sum(r["outcome"] == k for r in group) for k in OUTCOME_ORDER}
+        separated = sum(bool(r["separated"]) for r in group)
         table.append(
             TableRow(
                 scenario=name,
                 episodes=len(group),
-                goal_percent=100.0 * sum(bool(r["separated"]) for r in group) / len(group),
+                goal_percent=100.0 * separated / len(group),
                 actions_mean=statistics.fmean(r["actions"] for r in group),
                 diversity_mean=statistics.fmean(r["distinct_actions"] for r in group),
                 first_removal_mean=statistics.fmean(firsts) if firsts else None,
                 outcomes=outcomes,
                 removed_mean=statistics.fmean(r["garments_removed"] for r in group),
+                goal_interval=_percent(wilson(separated, len(group))),
+                lost=sum(int(r.get("garments_lost", 0)) for r in group),
+                stray=sum(int(r.get("garments_stray", 0)) for r in group),
             )
         )
     return table
@@ -107,18 +119,25 @@ def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
 OUTCOME_ORDER = ("goal", "truncated", "aborted", "failed")
 
 
+def _percent(interval: tuple[float, float]) -> tuple[float, float]:
+    return 100.0 * interval[0], 100.0 * interval[1]
+
+
 def render_table(table: Sequence[TableRow]) -> str:
     """Table III as aligned text."""
     head = (
-        f"{'scenario':<22} {'episodes':>8} {'goal %':>7} {'actions':>8} {'diversity':>9} "
-        f"{'1st removal':>11} {'removed':>8}  outcomes (goal/truncated/aborted/failed)"
+        f"{'scenario':<22} {'episodes':>8} {'goal %':>7} {'95% interval':>12} {'actions':>8} "
+        f"{'diversity':>9} {'1st removal':>11} {'removed':>8} {'lost':>5} {'stray':>5}  "
+        "outcomes (goal/truncated/aborted/failed)"
     )
     lines = [head]
     for r in table:
         first = "-" if r.first_removal_mean is None else f"{r.first_removal_mean:.1f}"
         counts = "/".join(str(r.outcomes[k]) for k in OUTCOME_ORDER)
+        interval = f"{r.goal_interval[0]:.0f}-{r.goal_interval[1]:.0f}"
         lines.append(
-            f"{r.scenario:<22} {r.episodes:>8} {r.goal_percent:>7.0f} {r.actions_mean:>8.1f} "
-            f"{r.diversity_mean:>9.1f} {first:>11} {r.removed_mean:>8.2f}  {counts}"
+            f"{r.scenario:<22} {r.episodes:>8} {r.goal_percent:>7.0f} {interval:>12} "
+            f"{r.actions_mean:>8.1f} {r.diversity_mean:>9.1f} {first:>11} {r.removed_mean:>8.2f} "
+            f"{r.lost:>5} {r.stray:>5}  {counts}"
         )
     return "\n".join(lines)

@@ -40,6 +40,7 @@ from numpy.typing import NDArray
 from twin import layout
 from twin.config import Occlusion, make_config
 from twin.errors import TwinFault
+from twin.intervals import wilson
 from twin.motions import GraspDepth, Motion, Target
 from twin.penetration import max_penetration
 from twin.scene import Twin
@@ -211,16 +212,6 @@ def run_trial(kind: str, seed: int) -> TrialResult:
 
 def _trial_job(job: tuple[str, int]) -> TrialResult:
     return run_trial(*job)
-
-
-def wilson(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """Wilson score interval (low, high) for a rate of ``successes`` in ``n``."""
-    if n == 0:
-        return 0.0, 1.0
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
 def run_trials(trials: int, workers: int | None = None) -> list[TrialResult]:
