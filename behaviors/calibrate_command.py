@@ -31,13 +31,16 @@ LOG_FORMAT = "clothsep-calibration/1"
 
 MODELLING_CHOICES = """\
 Grasp and observation tables measured in the twin by `clothsep calibrate`
-(behaviors/calibration.py): per trial a fresh pile on the right area, one
-frame through the real perception, one grasp of the trial's kind, a lift;
-garments taken = garments the hand carries at the end of the lift (ground
-truth).  A failed or refused grasp takes 0.  Modelling choices:
-- a grasp kind's table, measured from the right, is used for both directions;
-- the observation table is shared by both areas: row 0 from the empty left
-  area, rows 1..>3 from the right;
+(behaviors/calibration.py): per trial a pile, one frame through the real
+perception, one grasp of the trial's kind, a lift; garments taken = garments
+the hand carries at the end of the lift (ground truth).  Half the trials
+grasp a fresh pile on the right area, half a pile the robot has made (carried
+to the left area by deep grasps first; its row is the garments the left area
+then holds).  A failed or refused grasp takes 0.  Modelling choices:
+- a grasp kind's table is used for both directions (the scene is
+  mirror-symmetric about the border between the areas);
+- the observation table is shared by both areas: every trial adds one sample
+  per area (garments there, ground truth, against garments seen there);
 - >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
   and total occlusion.
 Counts (units: counts) are smoothed by the planning package (alpha below)."""
@@ -69,8 +72,42 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "--out", type=Path, default=PROJECT_ROOT / "models" / "twin.yaml", help="statistics file"
     )
     p.add_argument("--log", type=Path, help="trial log (default runs/calibration-seed<seed>.jsonl)")
+    p.add_argument(
+        "--add",
+        type=Path,
+        nargs="+",
+        default=[],
+        metavar="LOG",
+        help="trial logs of earlier calibrations whose trials count too (same base actions)",
+    )
     p.add_argument("--quiet", action="store_true", help="no line per trial")
     p.set_defaults(func=_calibrate)
+
+
+def read_trial_log(path: Path) -> list[TrialResult]:
+    """The trials of a calibration trial log (``--log`` of an earlier run).
+
+    Raises:
+        ExecutiveInputError: the file is missing or is not a calibration trial log.
+    """
+    import json
+
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except OSError as error:
+        raise ExecutiveInputError(f"{path}: expected a calibration trial log: {error}") from error
+    fields = set(TrialResult.__dataclass_fields__)
+    results = []
+    for number, line in enumerate(lines, start=1):
+        try:
+            obj = json.loads(line)
+        except json.JSONDecodeError as error:
+            raise ExecutiveInputError(f"{path}: line {number}: expected JSON: {error}") from error
+        if number == 1 and obj.get("format") != LOG_FORMAT:
+            raise ExecutiveInputError(f"{path}: format: expected {LOG_FORMAT!r}")
+        if obj.get("type") == "trial":
+            results.append(TrialResult(**{k: v for k, v in obj.items() if k in fields}))
+    return results
 
 
 def _trial_line(result: TrialResult) -> str:
@@ -138,8 +175,10 @@ def _calibrate(args: argparse.Namespace) -> int:
         ordered = run_batch(
             run_trial, specs, workers=args.workers, on_result=on_result, cluster=args.cluster
         )
-        tables = count(ordered, [k.name for k in kinds])
-        log.write({"type": "summary", "used": tables.used, "discarded": tables.discarded})
+        own = count(ordered, [k.name for k in kinds])
+        log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
+    earlier = [r for path in args.add for r in read_trial_log(path)]
+    tables = count([*earlier, *ordered], [k.name for k in kinds])
     if args.kinds:
         print(
             f"measured {len(kinds)} of {len(grasp_kinds(model.actions))} grasp kinds: "
@@ -147,10 +186,15 @@ def _calibrate(args: argparse.Namespace) -> int:
         )
         return 0
     base = yaml.safe_load(Path(args.base).read_text(encoding="utf-8"))
+    added = "".join(
+        f"; plus the {sum(1 for _ in read_trial_log(p))} trials of {p.name} "
+        f"(sha256 {(file_sha256(p) or '')[:16]})"
+        for p in args.add
+    )
     provenance = (
         f"Measured in the twin (clothsep {package_version()}): {tables.used} trials used, "
-        f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}, garments "
-        f"from {args.garments.name}; actions and settings from {Path(args.base).name}."
+        f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}{added}, "
+        f"garments from {args.garments.name}; actions and settings from {Path(args.base).name}."
     )
     doc = statistics_document(
         tables, model.actions, base, name=f"twin-seed{args.seed}", provenance=provenance

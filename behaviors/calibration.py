@@ -177,7 +177,8 @@ def plan_trials(
 
     ``>3`` alternates 4 and 5 garments (only 4 if the pool has 4); the pile's
     garments and their order are drawn from the pool per trial; trials with
-    2 or more garments alternate partial and total occlusion; with
+    2 or more garments alternate partial and total occlusion (a total pile
+    always holds the pool's smallest garment: the one the others can hide); with
     ``handled``, every second trial of a cell is a handled one (fresh and
     handled each meet both occlusion modes).
 
@@ -189,6 +190,7 @@ def plan_trials(
     if len(pool) < 4:
         raise ValueError(f"the garment pool needs at least 4 garments, has {len(pool)}")
     cells = [(kind, row) for kind in kinds for row in (1, 2, 3, 4)]
+    smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
     seeds = np.random.SeedSequence(seed).spawn(len(cells) * trials_per_cell)
     specs: list[TrialSpec] = []
     for kind, row in cells:
@@ -196,8 +198,10 @@ def plan_trials(
             child = seeds[len(specs)]
             rng = np.random.default_rng(child)
             present = row if row < 4 else (4 if t % 2 == 0 or len(pool) < 5 else 5)
-            picked = rng.permutation(len(pool))[:present]
             occlusion = "partial" if present < 2 or (t // 2) % 2 == 0 else "total"
+            picked = rng.permutation(len(pool))[:present]
+            if occlusion == "total" and smallest not in picked:
+                picked[0] = smallest  # a total pile hides its smallest garment
             specs.append(
                 TrialSpec(
                     index=len(specs),

@@ -129,6 +129,8 @@ def render_summary(summary: Summary) -> str:
         ("first removal at action", first),
         ("garments removed", f"{summary.garments_removed} of {summary.garments_total}"),
         ("all separated (truth)", "yes" if summary.separated else "no"),
+        ("lost off the table", str(summary.garments_lost)),
+        ("stray (in no area)", str(summary.garments_stray)),
         ("total reward", f"{summary.total_reward:g}"),
         ("planning steps", str(summary.planning_steps)),
         ("simulation", f"{summary.sim_steps} steps, {summary.sim_time_s:.3f} s"),

@@ -5,7 +5,7 @@ seed: 103
 garments:                      # all start in the right area; size_m = [width, length]
   - {size_m: [0.2, 0.17], colour: [200, 40, 40]}
   - {size_m: [0.18, 0.16], colour: [40, 170, 60]}
-  - {size_m: [0.19, 0.14], colour: [40, 70, 200]}
+  - {size_m: [0.12, 0.1], colour: [40, 70, 200]}   # small: the one the others hide
 occlusion: total               # partial: garments overlap; total: some lie fully under others
 model: ../models/twin.yaml     # the clothes model (statistics file), relative to this file
 policy: ../models/twin.policy  # alpha-vector policy solved for that model

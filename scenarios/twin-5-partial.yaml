@@ -6,7 +6,7 @@ garments:                      # all start in the right area; size_m = [width, l
   - {size_m: [0.2, 0.17], colour: [200, 40, 40]}
   - {size_m: [0.18, 0.16], colour: [40, 170, 60]}
   - {size_m: [0.19, 0.14], colour: [40, 70, 200]}
-  - {size_m: [0.17, 0.17], colour: [220, 200, 40]}
+  - {size_m: [0.12, 0.1], colour: [220, 200, 40]}   # small: a total pile hides it
   - {size_m: [0.18, 0.18], colour: [170, 50, 170]}
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
 model: ../models/twin.yaml     # the clothes model (statistics file), relative to this file

@@ -123,3 +123,26 @@ def test_bad_calibrate_arguments_get_one_line(
     assert main(["calibrate", "--log", str(tmp_path / "c.jsonl"), *argv]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]
+
+
+def test_an_earlier_trial_log_reads_back_and_a_bad_one_gets_one_line(tmp_path: Path) -> None:
+    import json
+
+    from behaviors.calibrate_command import LOG_FORMAT, read_trial_log
+    from behaviors.errors import ExecutiveInputError
+
+    trial = TrialResult(3, REMOVE_KIND, 2, "total", 9, 2, 0, 1, "", "left", 0, True)
+    log = tmp_path / "calibration-seed9.jsonl"
+    log.write_text(
+        json.dumps({"type": "header", "format": LOG_FORMAT})
+        + "\n"
+        + json.dumps({"type": "trial", **trial.to_dict()})
+        + "\n"
+        + json.dumps({"type": "summary", "used": 1, "discarded": 0})
+        + "\n"
+    )
+    assert read_trial_log(log) == [trial]
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(json.dumps({"type": "header", "format": "other"}) + "\n")
+    with pytest.raises(ExecutiveInputError, match="bad.jsonl: format: expected"):
+        read_trial_log(bad)
