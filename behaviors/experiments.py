@@ -52,7 +52,12 @@ def run_episode_job(job: EpisodeJob) -> dict[str, Any]:
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", encoding="utf-8") as log:
         summary = run_scenario(scenario, build_real, log=log)
-    row: dict[str, Any] = {"scenario": scenario.name, "seed": job.seed, "log": job.log}
+    row: dict[str, Any] = {
+        "scenario": scenario.name,
+        "planner": scenario.planner,
+        "seed": job.seed,
+        "log": job.log,
+    }
     row.update(dataclasses.asdict(summary))
     return row
 
@@ -95,6 +100,8 @@ def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
         groups.setdefault(str(row["scenario"]), []).append(row)
     table = []
     for name, group in groups.items():
+        if any(r.get("planner") == "oracle" for r in group):
+            name = f"{name} (diagnostic)"
         firsts = [r["first_removal_action"] for r in group if r["first_removal_action"]]
         outcomes = {k: sum(r["outcome"] == k for r in group) for k in OUTCOME_ORDER}
         separated = sum(bool(r["separated"]) for r in group)
@@ -126,7 +133,7 @@ def _percent(interval: tuple[float, float]) -> tuple[float, float]:
 def render_table(table: Sequence[TableRow]) -> str:
     """Table III as aligned text."""
     head = (
-        f"{'scenario':<22} {'episodes':>8} {'goal %':>7} {'95% interval':>12} {'actions':>8} "
+        f"{'scenario':<29} {'episodes':>8} {'goal %':>7} {'95% interval':>12} {'actions':>8} "
         f"{'diversity':>9} {'1st removal':>11} {'removed':>8} {'lost':>5} {'stray':>5}  "
         "outcomes (goal/truncated/aborted/failed)"
     )
@@ -136,7 +143,7 @@ def render_table(table: Sequence[TableRow]) -> str:
         counts = "/".join(str(r.outcomes[k]) for k in OUTCOME_ORDER)
         interval = f"{r.goal_interval[0]:.0f}-{r.goal_interval[1]:.0f}"
         lines.append(
-            f"{r.scenario:<22} {r.episodes:>8} {r.goal_percent:>7.0f} {interval:>12} "
+            f"{r.scenario:<29} {r.episodes:>8} {r.goal_percent:>7.0f} {interval:>12} "
             f"{r.actions_mean:>8.1f} {r.diversity_mean:>9.1f} {first:>11} {r.removed_mean:>8.2f} "
             f"{r.lost:>5} {r.stray:>5}  {counts}"
         )

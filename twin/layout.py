@@ -7,8 +7,8 @@ The basket stands beyond the right area's far side.  The camera hangs above
 the table centre looking straight down (OpenCV axes: image right = world -y,
 image down = world -x), so the left area is on the left of the picture.
 
-The table top *is* the two areas: they meet at ``y = 0`` and the table's
-edges are theirs, so cloth resting on the table lies in the left or the right
+The table top is the two areas, which meet at ``y = 0``, and a 2.5 cm margin
+inside a low rim: cloth resting on the table lies in the left or the right
 area, for perception and ground truth alike (twin/truth.py counts a garment
 where most of its nodes lie; one that has no majority in either area but
 still touches the table is *stray*).  The areas are 0.40 x 0.42 m, the
@@ -35,16 +35,20 @@ from perception.frame import AreaBounds, TableGeometry
 
 #: Table top height (world z, metres).
 TABLE_TOP_Z = 0.0
-#: Table top rectangle: x_min, x_max, y_min, y_max (metres): the union of the areas.
-TABLE_EXTENT = (0.38, 0.78, -0.42, 0.42)
+#: Table top rectangle: x_min, x_max, y_min, y_max (metres): the union of the areas
+#: and a margin of ``RIM_GAP_M`` round it, inside the rim.
+RIM_GAP_M = 0.025
+TABLE_EXTENT = (0.38 - RIM_GAP_M, 0.78 + RIM_GAP_M, -0.42 - RIM_GAP_M, 0.42 + RIM_GAP_M)
 #: Floor height (world z, metres): garments dropped off the table land here.
 FLOOR_Z = -0.75
 #: Table thickness below the top (metres): a solid block down to the floor, so
 #: soft bodies cannot tunnel through it.
 TABLE_THICKNESS = TABLE_TOP_Z - FLOOR_Z
 
-#: A lip round the table top, just outside the areas (metres): cloth dragged to the
-#: edge stays on the table instead of sliding off it.
+#: A lip round the table top (metres): cloth dragged to the edge stays on the table
+#: instead of sliding off it.  It stands ``RIM_GAP_M`` outside the areas: seen from
+#: the camera, the top of a rim right at an area's edge lies up to 1.4 cm inside
+#: the area (at |y| = 0.42 m), and perception took it for the area's highest cloth.
 RIM_HEIGHT_M = 0.03
 RIM_THICKNESS_M = 0.02
 

@@ -47,7 +47,16 @@ def test_table_iii_per_scenario() -> None:
     text = render_table([a, b]).splitlines()
     assert text[0].split()[:3] == ["scenario", "episodes", "goal"]
     assert text[1].split()[:3] == ["a", "3", "33"] and text[1].endswith("2/0/0/1")
-    assert text[2].split()[5] == "-"
+    assert text[2].split()[6] == "-"  # no first removal
+    assert text[1].split()[3] == "6-79"  # Wilson 95 % interval of 1 in 3
+    assert a.lost == 0 and a.stray == 0 and a.goal_interval[0] < 33 < a.goal_interval[1]
+
+
+def test_oracle_rows_are_labelled_diagnostic_and_count_lost_garments() -> None:
+    row = {**_row("o", "goal", 5, 2, 2, 2, False), "planner": "oracle", "garments_lost": 1}
+    (table,) = table_iii([row, {**row, "garments_lost": 0, "garments_stray": 1}])
+    assert table.scenario == "o (diagnostic)"
+    assert (table.lost, table.stray) == (1, 1)
 
 
 @pytest.mark.parametrize(
