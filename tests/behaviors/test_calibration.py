@@ -144,5 +144,5 @@ def test_an_earlier_trial_log_reads_back_and_a_bad_one_gets_one_line(tmp_path: P
     assert read_trial_log(log) == [trial]
     bad = tmp_path / "bad.jsonl"
     bad.write_text(json.dumps({"type": "header", "format": "other"}) + "\n")
-    with pytest.raises(ExecutiveInputError, match="bad.jsonl: format: expected"):
+    with pytest.raises(ExecutiveInputError, match=r"bad\.jsonl: format: expected"):
         read_trial_log(bad)
