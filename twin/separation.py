@@ -19,7 +19,7 @@ twin's own geometry: these trials test the physics, not perception).  Kinds:
 - ``deep_3``: a fresh pile of three; a deep ``tripod-wide`` grasp and lift →
   two or more carried.
 
-Every trial also counts its actions (grasp, lift, leave / settle), the
+Every trial also counts its actions (a grasp with its lift, leave and settle), the
 physics faults (a :class:`twin.errors.TwinFault` ends the trial and counts
 as its failure) and the deepest garment–garment penetration
 (:mod:`twin.penetration`) after each action.  :func:`run` prints each rate
@@ -69,7 +69,7 @@ class TrialResult:
         seed: its seed.
         success: did it end as the kind's success says?
         detail: what happened (garments carried, places), or the fault.
-        actions: motions that ran (grasp, lift, leave and settle count one each).
+        actions: actions begun (a grasp with its lift, leave and settle is one).
         faults: physics faults (0 or 1: a fault ends the trial).
         penetration_m: deepest garment-garment crossing seen after any action, metres.
         wall_s: wall-clock seconds the trial took.
@@ -108,16 +108,16 @@ class _Run:
         self.actions = 0
         self.penetration_m = 0.0
 
-    def motions(self, *motions: Motion) -> bool:
+    def motions(self, *motions: Motion, action: bool = True) -> bool:
+        """Run motions in turn (``action``: they begin an action: grasp ... leave)."""
+        self.actions += int(action)
         for motion in motions:
-            self.actions += 1
             if not self.twin.run(motion):
                 return False
         self._measure()
         return True
 
     def settle(self) -> None:
-        self.actions += 1
         self.twin.run(self.twin.settle())
         self._measure()
 
@@ -132,7 +132,7 @@ class _Run:
 
     def move(self, area: str, depth: GraspDepth, hand: str, target: Target) -> tuple[int, ...]:
         carried = self.grasp_lift(area, depth, hand)
-        self.motions(self.twin.leave(target))
+        self.motions(self.twin.leave(target), action=False)
         self.settle()
         return carried
 
