@@ -84,14 +84,15 @@ def statistics_document(
     doc["smoothing"] = {"alpha": 1.0}
     observe = _table(
         tables.observe,
-        "twin calibration: row 0 seen on the empty left area, rows 1..>3 on the right",
+        "twin calibration: one sample per area and trial (garments there against seen there)",
     )
     doc["observe"] = {"left": observe, "right": observe}
     grasp: dict[str, Any] = {}
     for action in actions:
         kind = grasp_kind(action).name
         grasp[action.name] = _table(
-            tables.grasp[kind], f"twin calibration: grasp kind {kind!r}, measured from the right"
+            tables.grasp[kind],
+            f"twin calibration: grasp kind {kind!r}, fresh piles (right) and robot-made (left)",
         )
     doc["grasp"] = grasp
     return doc

@@ -1,17 +1,20 @@
 # Grasp and observation tables measured in the twin by `clothsep calibrate`
-# (behaviors/calibration.py): per trial a fresh pile on the right area, one
-# frame through the real perception, one grasp of the trial's kind, a lift;
-# garments taken = garments the hand carries at the end of the lift (ground
-# truth).  A failed or refused grasp takes 0.  Modelling choices:
-# - a grasp kind's table, measured from the right, is used for both directions;
-# - the observation table is shared by both areas: row 0 from the empty left
-#   area, rows 1..>3 from the right;
+# (behaviors/calibration.py): per trial a pile, one frame through the real
+# perception, one grasp of the trial's kind, a lift; garments taken = garments
+# the hand carries at the end of the lift (ground truth).  Half the trials
+# grasp a fresh pile on the right area, half a pile the robot has made (carried
+# to the left area by deep grasps first; its row is the garments the left area
+# then holds).  A failed or refused grasp takes 0.  Modelling choices:
+# - a grasp kind's table is used for both directions (the scene is
+#   mirror-symmetric about the border between the areas);
+# - the observation table is shared by both areas: every trial adds one sample
+#   per area (garments there, ground truth, against garments seen there);
 # - >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
 name: twin-seed1
-provenance: 'Measured in the twin (clothsep 0.1.0): 406 trials used, 34 discarded, 10 per cell, seed 1,
+provenance: 'Measured in the twin (clothsep 0.1.0): 440 trials used, 0 discarded, 10 per cell, seed 1,
   garments from paper-5-partial.yaml; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
@@ -31,233 +34,233 @@ smoothing:
 observe:
   left: &id001
     units: counts
-    source: 'twin calibration: row 0 seen on the empty left area, rows 1..>3 on the right'
-    trials: 812
+    source: 'twin calibration: one sample per area and trial (garments there against seen there)'
+    trials: 880
     table:
-    - [375, 31, 0, 0, 0]
+    - [439, 1, 0, 0, 0]
     - [0, 110, 0, 0, 0]
-    - [0, 20, 64, 0, 0]
-    - [0, 33, 31, 39, 0]
-    - [0, 29, 30, 41, 9]
+    - [0, 48, 62, 0, 0]
+    - [0, 36, 21, 53, 0]
+    - [0, 27, 13, 17, 53]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''highest deep/config-1'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 7, 0, 0]
+    - [0, 3, 7, 0, 0]
     - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move R->L highest deep/config-2:
     units: counts
-    source: 'twin calibration: grasp kind ''highest deep/config-2'', measured from the right'
-    trials: 39
+    source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 9, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
+    - [0, 10, 0, 0, 0]
+    - [0, 3, 7, 0, 0]
     - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move R->L highest deep/config-4:
     units: counts
-    source: 'twin calibration: grasp kind ''highest deep/config-4'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
-    - [0, 0, 0, 8, 0]
+    - [0, 0, 10, 0, 0]
+    - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move R->L highest shallow/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''highest shallow/config-1'', measured from the right'
-    trials: 36
+    source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 5, 2, 0, 0]
-    - [0, 7, 2, 0, 0]
-    - [0, 8, 2, 0, 0]
+    - [0, 10, 0, 0, 0]
+    - [0, 9, 1, 0, 0]
+    - [0, 10, 0, 0, 0]
   move R->L highest shallow/config-3:
     units: counts
-    source: 'twin calibration: grasp kind ''highest shallow/config-3'', measured from the right'
-    trials: 36
+    source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 5, 1, 0, 0]
-    - [0, 5, 4, 1, 0]
+    - [0, 8, 2, 0, 0]
+    - [0, 9, 1, 0, 0]
     - [0, 9, 1, 0, 0]
   move R->L wrinkle deep/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', measured from the right'
-    trials: 35
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 7, 0, 0]
-    - [0, 0, 1, 7, 0]
+    - [0, 1, 9, 0, 0]
+    - [0, 0, 1, 9, 0]
     - [0, 0, 0, 1, 9]
   move R->L wrinkle deep/config-2:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', measured from the right'
-    trials: 38
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
-    - [0, 0, 0, 9, 0]
+    - [0, 1, 9, 0, 0]
+    - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move R->L wrinkle deep/config-4:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
-    - [0, 0, 0, 9, 0]
-    - [0, 0, 0, 0, 9]
+    - [0, 0, 10, 0, 0]
+    - [0, 0, 1, 9, 0]
+    - [0, 0, 0, 0, 10]
   move R->L wrinkle shallow/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 5, 2, 0, 0]
-    - [0, 3, 4, 3, 0]
-    - [0, 3, 1, 4, 2]
+    - [0, 9, 1, 0, 0]
+    - [0, 9, 1, 0, 0]
+    - [0, 9, 1, 0, 0]
   move R->L wrinkle shallow/config-3:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', measured from the right'
-    trials: 38
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 1, 7, 0, 0]
-    - [0, 2, 4, 4, 0]
-    - [0, 3, 5, 0, 2]
+    - [0, 8, 2, 0, 0]
+    - [0, 9, 1, 0, 0]
+    - [0, 7, 2, 1, 0]
   move L->R highest deep/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''highest deep/config-1'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 7, 0, 0]
+    - [0, 3, 7, 0, 0]
     - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move L->R highest deep/config-2:
     units: counts
-    source: 'twin calibration: grasp kind ''highest deep/config-2'', measured from the right'
-    trials: 39
+    source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 9, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
+    - [0, 10, 0, 0, 0]
+    - [0, 3, 7, 0, 0]
     - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move L->R highest deep/config-4:
     units: counts
-    source: 'twin calibration: grasp kind ''highest deep/config-4'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
-    - [0, 0, 0, 8, 0]
+    - [0, 0, 10, 0, 0]
+    - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move L->R highest shallow/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''highest shallow/config-1'', measured from the right'
-    trials: 36
+    source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 5, 2, 0, 0]
-    - [0, 7, 2, 0, 0]
-    - [0, 8, 2, 0, 0]
+    - [0, 10, 0, 0, 0]
+    - [0, 9, 1, 0, 0]
+    - [0, 10, 0, 0, 0]
   move L->R highest shallow/config-3:
     units: counts
-    source: 'twin calibration: grasp kind ''highest shallow/config-3'', measured from the right'
-    trials: 36
+    source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 5, 1, 0, 0]
-    - [0, 5, 4, 1, 0]
+    - [0, 8, 2, 0, 0]
+    - [0, 9, 1, 0, 0]
     - [0, 9, 1, 0, 0]
   move L->R wrinkle deep/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', measured from the right'
-    trials: 35
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 7, 0, 0]
-    - [0, 0, 1, 7, 0]
+    - [0, 1, 9, 0, 0]
+    - [0, 0, 1, 9, 0]
     - [0, 0, 0, 1, 9]
   move L->R wrinkle deep/config-2:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', measured from the right'
-    trials: 38
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
-    - [0, 0, 0, 9, 0]
+    - [0, 1, 9, 0, 0]
+    - [0, 0, 0, 10, 0]
     - [0, 0, 0, 0, 10]
   move L->R wrinkle deep/config-4:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 0, 9, 0, 0]
-    - [0, 0, 0, 9, 0]
-    - [0, 0, 0, 0, 9]
+    - [0, 0, 10, 0, 0]
+    - [0, 0, 1, 9, 0]
+    - [0, 0, 0, 0, 10]
   move L->R wrinkle shallow/config-1:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', measured from the right'
-    trials: 37
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 5, 2, 0, 0]
-    - [0, 3, 4, 3, 0]
-    - [0, 3, 1, 4, 2]
+    - [0, 9, 1, 0, 0]
+    - [0, 9, 1, 0, 0]
+    - [0, 9, 1, 0, 0]
   move L->R wrinkle shallow/config-3:
     units: counts
-    source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', measured from the right'
-    trials: 38
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 1, 7, 0, 0]
-    - [0, 2, 4, 4, 0]
-    - [0, 3, 5, 0, 2]
+    - [0, 8, 2, 0, 0]
+    - [0, 9, 1, 0, 0]
+    - [0, 7, 2, 1, 0]
   remove L:
     units: counts
-    source: 'twin calibration: grasp kind ''remove'', measured from the right'
-    trials: 36
+    source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 6, 0, 0, 0]
-    - [1, 9, 0, 0, 0]
-    - [0, 9, 1, 0, 0]
+    - [0, 8, 2, 0, 0]
+    - [0, 10, 0, 0, 0]
+    - [0, 8, 1, 1, 0]
   remove R:
     units: counts
-    source: 'twin calibration: grasp kind ''remove'', measured from the right'
-    trials: 36
+    source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
+    trials: 40
     table:
     - [0, 0, 0, 0, 0]
     - [0, 10, 0, 0, 0]
-    - [0, 6, 0, 0, 0]
-    - [1, 9, 0, 0, 0]
-    - [0, 9, 1, 0, 0]
+    - [0, 8, 2, 0, 0]
+    - [0, 10, 0, 0, 0]
+    - [0, 8, 1, 1, 0]
