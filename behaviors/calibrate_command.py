@@ -32,8 +32,9 @@ LOG_FORMAT = "clothsep-calibration/1"
 MODELLING_CHOICES = """\
 Grasp and observation tables measured in the twin by `clothsep calibrate`
 (behaviors/calibration.py): per trial a pile, one frame through the real
-perception, one grasp of the trial's kind, a lift; garments taken = garments
-the hand carries at the end of the lift (ground truth).  Half the trials
+perception, one action of the trial's kind (grasp, lift, leave on the other
+area or in the basket, settle); garments taken = garments that left the
+grasped area (ground truth).  Half the trials
 grasp a fresh pile on the right area, half a pile the robot has made (carried
 to the left area by deep grasps first; its row is the garments the left area
 then holds).  A failed or refused grasp takes 0.  Modelling choices:

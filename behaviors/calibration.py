@@ -3,9 +3,12 @@
 The paper measured its tables on the real robot; here a *trial* does the
 same in the twin: a pile of ``present`` garments, one camera frame through
 the real perception (garments seen per area, against the garments there:
-the observation samples), then one grasp of the trial's kind at its grasp
-point and a lift; the garments the hand carries at the end of the lift
-(ground truth) are the garments *taken*.  Half the trials measure a fresh
+the observation samples), then one action of the trial's kind at its grasp
+point — grasp, lift, leave on the other area (the basket for the remove
+grasp), settle — and the garments that left the grasped area (ground
+truth) are the garments *taken*, as the model's transition counts them (a
+garment dragged along under the one gripped is taken; one that ends stray
+or lost is taken too, and the trial's note names it).  Half the trials measure a fresh
 pile on the right area; the other half (*handled*) a pile the robot has
 made: the fresh pile is first carried to the left area by deep grasps
 (``HANDLING_GRASP``, at most ``HANDLING_MOVES`` of them, each
@@ -39,7 +42,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from behaviors.ports import Area, MotionKind, MotionRequest, PhysicsFault, PointKind
+from behaviors.ports import Area, MotionKind, MotionRequest, PhysicsFault, Place, PointKind
 from behaviors.scenario import Garment
 from planning.clothes_actions import ActionSpec
 
@@ -284,11 +287,19 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             depth=spec.kind.depth,
             hand=spec.kind.hand,
         )
+        before = adapter.twin.ground_truth()
+        source = set(before.right if area == "right" else before.left)
         gripped, reason = _run_motion(adapter, request)
         if not gripped:
             return result(seen, 0, reason or "grasp failed")
-        _run_motion(adapter, MotionRequest(kind="lift", place=area))
-        return result(seen, len(adapter.twin.ground_truth().carried), "")
+        target: Place = "basket" if spec.kind.remove else ("left" if area == "right" else "right")
+        for kind in ("lift", "leave", "settle"):
+            _run_motion(adapter, MotionRequest(kind=kind, place=target))
+        after = adapter.twin.ground_truth()
+        still = set(after.right if area == "right" else after.left)
+        astray = sorted((source - still) & set(after.stray + after.elsewhere))
+        note = f"ended stray or lost: {astray}" if astray else ""
+        return result(seen, len(source - still), note)
     except PhysicsFault as fault:
         return result((-1, -1), None, f"discarded: {fault}")
     finally:

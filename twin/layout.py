@@ -120,7 +120,7 @@ def camera_pose() -> NDArray[np.float64]:
 #: see the whole table, and close to where most motions start and end.
 HOME_FLANGE = np.array([0.26, -0.36, 0.50])
 #: Fingertip height above the table top while carrying, metres.
-CARRY_HEIGHT_M = 0.28
+CARRY_HEIGHT_M = 0.40
 #: Fingertip height above the table top when letting go over an area, metres.
 DROP_HEIGHT_M = 0.10
 #: Fingertip height above the basket floor when letting go into it, metres (below

@@ -58,6 +58,8 @@ APPROACH_ABOVE_M = 0.12
 #: Lowest fingertip height above the table a lift settles for, metres.
 MIN_LIFT_HEIGHT_M = 0.16
 
+#: Steps the hand holds still at the top of a lift before what it carries is noted.
+HOLD_AFTER_LIFT_STEPS = 40
 #: Steps the hand holds still at the drop pose before letting go.
 HOLD_BEFORE_RELEASE_STEPS = 30
 #: Steps the hand waits over the basket, at carrying height, before it goes down.
@@ -278,6 +280,9 @@ def _lift_body(twin: Twin) -> Body:
     if reason:
         return False, reason
     yield from _move(twin, goal, APPROACH_SPEED_M_S)
+    # cloth that only hangs on the gripped garment by a fold slides off here, not on
+    # the way across the table (where it fell on the border between the areas)
+    yield from _hold(twin, goal, HOLD_AFTER_LIFT_STEPS)
     twin.record_carried()
     return True, "lifted"
 

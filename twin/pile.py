@@ -39,6 +39,13 @@ REST_CENTROID_SPEED_M_S = 0.004
 REST_STEPS = 20
 SETTLE_BUDGET_STEPS = 2400
 MAX_ATTEMPTS = 6
+#: A draw whose garments landed through each other deeper than this is redrawn,
+#: metres (twin/penetration.py): crossed garments move as one from the start.
+MAX_CROSSING_M = 0.0005
+#: From this draw on a pile whose garments crossed is accepted: piles of five cross
+#: on landing in most draws (4.5-7 mm; dropping them one at a time, each just over
+#: the pile, crossed as often), piles of three in about one draw of six.
+CROSSING_ATTEMPTS = 3
 #: Fewest camera pixels a garment needs to count as visible in a partial pile.
 MIN_VISIBLE_PIXELS = 150
 
@@ -109,7 +116,8 @@ def plan_pile(
         z += 2 * rise + 0.025
         q = pb.getQuaternionFromEuler([float(tilt[0]), float(tilt[1]), float(yaw)])
         heights = wrinkle_heights(nodes_per_side, g.width_m, g.length_m, WRINKLE_AMPLITUDE_M, rng)
-        poses[i] = DropPose(position, (float(q[0]), float(q[1]), float(q[2]), float(q[3])), heights)
+        orientation = (float(q[0]), float(q[1]), float(q[2]), float(q[3]))
+        poses[i] = DropPose(position, orientation, heights)
     return PilePlan(poses=tuple(poses[i] for i in range(n)), hidden=hidden)
 
 

@@ -51,6 +51,7 @@ from twin.hand import (
     grip_mask,
 )
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
+from twin.penetration import max_penetration
 from twin.truth import GroundTruth, ground_truth
 from twin.watchdog import Watchdog
 
@@ -201,8 +202,12 @@ class Twin:
     def make_pile(self) -> PileReport:
         """Drop the config's garments on the right area and step until the pile is at rest.
 
+        A draw is accepted when the pile comes to rest, meets the occlusion mode
+        and no garment crossed another on landing (``pile.MAX_CROSSING_M``; from
+        draw ``pile.CROSSING_ATTEMPTS`` on, a crossed pile is accepted too).
+
         Raises:
-            PileFault: no draw met the occlusion mode / came to rest (after MAX_ATTEMPTS).
+            PileFault: no draw was accepted (after MAX_ATTEMPTS).
             TwinFault: the watchdog saw the physics fail.
         """
         last = ""
@@ -235,9 +240,15 @@ class Twin:
                 continue
             seg = self.capture_rgbd().segmentation
             assert seg is not None
-            if pile.occlusion_holds(plan, [g.body for g in self.garments], seg):
-                return PileReport(attempt, self.steps, self.watchdog.max_speed_m_s, plan.hidden)
-            last = f"occlusion mode '{self.config.occlusion.value}' not met"
+            if not pile.occlusion_holds(plan, [g.body for g in self.garments], seg):
+                last = f"occlusion mode '{self.config.occlusion.value}' not met"
+                continue
+            crossing = max_penetration(self.node_positions(), self.config.nodes_per_side)
+            if crossing > pile.MAX_CROSSING_M and attempt < pile.CROSSING_ATTEMPTS:
+                # garments that landed through each other would move as one from the start
+                last = f"garments crossed each other ({crossing * 1000:.1f} mm)"
+                continue
+            return PileReport(attempt, self.steps, self.watchdog.max_speed_m_s, plan.hidden)
         raise PileFault(self.steps, -1, f"{last} after {pile.MAX_ATTEMPTS} draws")
 
     def run(self, motion: Motion) -> bool:
