@@ -73,8 +73,8 @@ class Garment:
         )
 
     def anchor(self, node_ids: NDArray[np.int64], arm_body: int, link: int) -> None:
-        """Hold the given nodes to ``link`` of ``arm_body`` at their current offsets."""
-        self.wake()
+        """Hold the given nodes to ``link`` of ``arm_body`` at their current offsets
+        (wake the body first: ``Twin.grip`` does)."""
         for node in node_ids:
             self.anchors.append(
                 pb.createSoftBodyAnchor(

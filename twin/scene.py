@@ -168,8 +168,8 @@ class Twin:
             )
 
     def _add_rim(self) -> None:
-        # a low lip round the table top, just outside the areas: cloth pushed or
-        # dragged to the table's edge stays on the table, and so in an area
+        # a low lip round the table top, RIM_GAP_M outside the areas: cloth pushed
+        # or dragged to the table's edge stays on the table
         x0, x1, y0, y1 = layout.TABLE_EXTENT
         h, t = layout.RIM_HEIGHT_M, layout.RIM_THICKNESS_M
         z = layout.TABLE_TOP_Z + h / 2
