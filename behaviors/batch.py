@@ -11,12 +11,15 @@ finishes (for an append-per-line log).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import multiprocessing
 import os
+import signal
 import socket
 import sys
-from collections.abc import Callable, Sequence
+import threading
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from typing import TypeVar
 
@@ -75,23 +78,55 @@ def run_batch(
         return _run_on_ray(job, specs, cluster, on_result)
     results: dict[int, R] = {}
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(
-        max_workers=workers, mp_context=context, max_tasks_per_child=1
-    ) as pool:
-        pending: dict[Future[R], int] = {pool.submit(job, spec): i for i, spec in enumerate(specs)}
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                index = pending.pop(future)
-                error = future.exception()
-                if error is not None:
-                    for other in pending:
-                        other.cancel()
-                    raise BatchError(f"job {index} ({specs[index]!r}) failed: {error}") from error
-                results[index] = future.result()
-                if on_result is not None:
-                    on_result(index, results[index])
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, max_tasks_per_child=1)
+    try:
+        with _sigterm_interrupts():
+            _collect(pool, job, specs, results, on_result)
+    except BaseException:
+        # Ctrl-C, SIGTERM or a failed job: the workers must not run on as orphans
+        for process in list(pool._processes.values()):
+            process.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
     return [results[i] for i in range(len(specs))]
+
+
+@contextlib.contextmanager
+def _sigterm_interrupts() -> Iterator[None]:
+    """Turn SIGTERM into KeyboardInterrupt while a batch runs (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _collect(
+    pool: ProcessPoolExecutor,
+    job: Callable[[S], R],
+    specs: Sequence[S],
+    results: dict[int, R],
+    on_result: Callable[[int, R], None] | None,
+) -> None:
+    pending: dict[Future[R], int] = {pool.submit(job, spec): i for i, spec in enumerate(specs)}
+    while pending:
+        done, _ = wait(pending, return_when=FIRST_COMPLETED)
+        for future in done:
+            index = pending.pop(future)
+            error = future.exception()
+            if error is not None:
+                raise BatchError(f"job {index} ({specs[index]!r}) failed: {error}") from error
+            results[index] = future.result()
+            if on_result is not None:
+                on_result(index, results[index])
 
 
 def _check_reachable(address: str) -> None:

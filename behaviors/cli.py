@@ -49,6 +49,8 @@ INPUT_ERRORS: tuple[type[Exception], ...] = (
 )
 
 EXIT_BAD_INPUT = 2
+#: Exit status after Ctrl-C or SIGTERM (128 + SIGINT, as shells report it).
+EXIT_INTERRUPTED = 130
 
 
 def _bench(args: argparse.Namespace) -> int:
@@ -93,6 +95,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     except BrokenPipeError:
         return 0
+    except KeyboardInterrupt:  # Ctrl-C, or SIGTERM during a batch (behaviors/batch.py)
+        print("clothsep: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     return status
 
 

@@ -12,6 +12,8 @@ from behaviors.batch import add_batch_options, run_batch
 from behaviors.episode_log import EpisodeLogWriter, package_version
 from behaviors.errors import ExecutiveInputError
 from behaviors.experiments import EpisodeJob, render_table, run_episode_job, table_iii
+from behaviors.progress import Progress
+from behaviors.resume import finished_row
 from behaviors.scenario import load_scenario
 
 
@@ -28,7 +30,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     p.add_argument(
         "--out", type=Path, default=Path("runs") / "experiment", help="folder for the logs"
     )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the episodes whose complete log is already in --out; run the others",
+    )
     p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.add_argument("--quiet", action="store_true", help="no per-episode lines, no progress")
     p.set_defaults(func=_experiment)
 
 
@@ -45,29 +53,46 @@ def _experiment(args: argparse.Namespace) -> int:
     ]
     args.out.mkdir(parents=True, exist_ok=True)
     rows: dict[int, dict[str, Any]] = {}
+    if args.resume:
+        for index, job in enumerate(jobs):
+            row = finished_row(job)
+            if row is not None:
+                rows[index] = row
+    todo = [i for i in range(len(jobs)) if i not in rows]
+    progress = Progress(len(jobs), quiet=args.quiet or args.json)
+    progress.resumed(rows.values())
     written = 0
     with (args.out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
         log = EpisodeLogWriter(stream)
         log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
 
-        def on_result(index: int, row: dict[str, Any]) -> None:
+        def write_ready() -> None:
             nonlocal written
-            rows[index] = row
-            if not args.json:
+            while written in rows:  # episodes.jsonl keeps job order
+                log.write({"type": "episode", **rows[written]})
+                written += 1
+
+        def on_result(position: int, row: dict[str, Any]) -> None:
+            rows[todo[position]] = row
+            if not (args.json or args.quiet):
                 print(
                     f"{row['scenario']} seed {row['seed']}: {row['outcome']}, "
                     f"{row['actions']} actions, {row['garments_removed']} of "
                     f"{row['garments_total']} removed",
                     flush=True,
                 )
-            while written in rows:  # episodes.jsonl keeps job order
-                log.write({"type": "episode", **rows[written]})
-                written += 1
+            progress.finished(row)
+            write_ready()
 
-        ordered = run_batch(
-            run_episode_job, jobs, workers=args.workers, on_result=on_result, cluster=args.cluster
+        write_ready()
+        run_batch(
+            run_episode_job,
+            [jobs[i] for i in todo],
+            workers=args.workers,
+            on_result=on_result,
+            cluster=args.cluster,
         )
-    table = table_iii(ordered)
+    table = table_iii([rows[i] for i in range(len(jobs))])
     if args.json:
         print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))
     else:

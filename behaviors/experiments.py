@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from behaviors.episode import Summary
 from twin.intervals import wilson
 
 
@@ -52,9 +53,14 @@ def run_episode_job(job: EpisodeJob) -> dict[str, Any]:
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", encoding="utf-8") as log:
         summary = run_scenario(scenario, build_real, log=log)
+    return episode_row(scenario.name, scenario.planner, job, summary)
+
+
+def episode_row(scenario: str, planner: str, job: EpisodeJob, summary: Summary) -> dict[str, Any]:
+    """A batch's row for one episode: its summary's fields with scenario, planner, seed, log."""
     row: dict[str, Any] = {
-        "scenario": scenario.name,
-        "planner": scenario.planner,
+        "scenario": scenario,
+        "planner": planner,
         "seed": job.seed,
         "log": job.log,
     }

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -88,3 +89,41 @@ def test_a_cluster_address_where_nothing_answers_is_one_clear_error() -> None:
         port = s.getsockname()[1]  # closed again: nothing listens there
     with pytest.raises(ClusterError, match=f"--cluster 127.0.0.1:{port}: nothing answers there"):
         run_batch(fail_on_one, [0], workers=1, cluster=f"127.0.0.1:{port}")
+
+
+def record_pid_and_wait(path: str) -> int:
+    """Write this worker's pid to ``path``, then sleep far longer than the test waits."""
+    Path(path).write_text(str(os.getpid()))
+    time.sleep(120)
+    return 0
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def test_sigterm_stops_the_batch_and_its_workers(tmp_path: Path) -> None:
+    files = [str(tmp_path / f"worker{i}.pid") for i in range(2)]
+    driver = (
+        "import sys; from behaviors.batch import run_batch; "
+        "from tests.behaviors.test_batch import record_pid_and_wait as job; "
+        f"run_batch(job, {files!r}, workers=2)"
+    )
+    root = Path(__file__).resolve().parents[2]
+    batch = subprocess.Popen([sys.executable, "-c", driver], cwd=root, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 60
+    while not all(Path(f).is_file() and Path(f).read_text() for f in files):
+        assert time.monotonic() < deadline and batch.poll() is None, "the workers never started"
+        time.sleep(0.1)
+    pids = [int(Path(f).read_text()) for f in files]
+    batch.send_signal(signal.SIGTERM)
+    batch.wait(timeout=30)
+    assert batch.returncode != 0
+    deadline = time.monotonic() + 10
+    while any(_alive(pid) for pid in pids) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(_alive(pid) for pid in pids), "a worker ran on after SIGTERM"
