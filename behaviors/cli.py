@@ -55,8 +55,10 @@ EXIT_INTERRUPTED = 130
 
 def _bench(args: argparse.Namespace) -> int:
     module = importlib.import_module(BENCH_MODULES[args.part])
-    run: Callable[[int], dict[str, Any]] = module.run
-    figures = run(args.repeats)
+    if args.only and args.part != "separation":
+        raise ExecutiveInputError(f"bench {args.part}: --only: only 'separation' has trial kinds")
+    run: Callable[..., dict[str, Any]] = module.run
+    figures = run(args.repeats, only=args.only.split(",")) if args.only else run(args.repeats)
     if args.json:
         print(json.dumps(figures, indent=2, sort_keys=False))
     else:
@@ -80,6 +82,9 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("part", choices=sorted(BENCH_MODULES))
     bench.add_argument("--repeats", type=int, default=7, help="runs per figure (median taken)")
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
+    bench.add_argument(
+        "--only", metavar="KINDS", help="separation: only these trial kinds (comma-separated)"
+    )
     bench.set_defaults(func=_bench)
     return parser
 

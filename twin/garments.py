@@ -33,7 +33,13 @@ FRICTION = 0.6
 #: rests after ~400 steps, nodes at most ~1.2 cm deep.
 SPRING_DAMPING = 0.4
 BENDING_STIFFNESS = 0.5
-SELF_COLLISION = 1
+#: Self-collision (one garment's cloth against its own) is off.  With it on, a small
+#: garment (0.12 x 0.10 m: nodes 1.4-1.7 cm apart, close to twice the margin) that a
+#: drop left crumpled pushed itself across the table, 0.12 m and 0.59 m within 5 s of
+#: the drop on two seeds (0.013 m with it off), in episodes over the rim and along the
+#: floor until a node was 5 m away (ExplodingNodesFault).  Garment-garment contact does
+#: not depend on it: a pile of three settles to the same node positions either way.
+SELF_COLLISION = 0
 
 
 @dataclass

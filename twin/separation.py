@@ -17,7 +17,14 @@ twin's own geometry: these trials test the physics, not perception).  Kinds:
   there one at a time, the second onto the first (odd seeds); then the same
   shallow grasp and lift → exactly one carried;
 - ``deep_3``: a fresh pile of three; a deep ``tripod-wide`` grasp and lift →
-  two or more carried.
+  two or more carried;
+- ``random_5``: a fresh pile of five (partial occlusion on even seeds, total
+  on odd ones), then ``RANDOM_ACTIONS`` random actions: from a random area
+  that holds a garment, a remove (probability ``RANDOM_REMOVE_P``) into the
+  basket, or a move to the other area with a random depth and hand
+  configuration → success when no physics fault ends it.  These trials are
+  where faults per 1,000 actions come from in earnest (run them alone with
+  ``--only random_5``).
 
 Every trial also counts its actions (a grasp with its lift, leave and settle), the
 physics faults (a :class:`twin.errors.TwinFault` ends the trial and counts
@@ -31,6 +38,7 @@ from __future__ import annotations
 
 import multiprocessing
 import time
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -39,7 +47,8 @@ from numpy.typing import NDArray
 
 from twin import layout
 from twin.config import Occlusion, make_config
-from twin.errors import TwinFault
+from twin.errors import TwinFault, TwinInputError
+from twin.hand import CONFIGURATIONS, REMOVE_CONFIGURATION
 from twin.intervals import wilson
 from twin.motions import GraspDepth, Motion, Target
 from twin.penetration import max_penetration
@@ -53,7 +62,12 @@ KINDS: dict[str, str] = {
     "shallow_fresh_2": "shallow grasp, fresh pile of 2 -> exactly one taken",
     "shallow_handled_2": "shallow grasp, pile of 2 made by the robot -> exactly one taken",
     "deep_3": "deep grasp, fresh pile of 3 -> two or more taken",
+    "random_5": "random actions on a pile of 5 -> no physics fault",
 }
+#: Actions of a ``random_5`` trial, and the chance that one is a remove.
+RANDOM_ACTIONS = 12
+RANDOM_REMOVE_P = 0.25
+MOVE_HANDS = tuple(name for name in CONFIGURATIONS if name != REMOVE_CONFIGURATION)
 SHALLOW_HAND = "parallel-narrow"
 DEEP_HAND = "tripod-wide"
 #: First seed of the bench's trials (trial k of a kind uses seed FIRST_SEED + k).
@@ -73,6 +87,8 @@ class TrialResult:
         faults: physics faults (0 or 1: a fault ends the trial).
         penetration_m: deepest garment-garment crossing seen after any action, metres.
         wall_s: wall-clock seconds the trial took.
+        stray: garments on the table but in neither area at the end.
+        lost: garments off the table and out of the basket at the end.
     """
 
     kind: str
@@ -83,6 +99,8 @@ class TrialResult:
     faults: int
     penetration_m: float
     wall_s: float
+    stray: int = 0
+    lost: int = 0
 
 
 class NoClothError(Exception):
@@ -170,7 +188,33 @@ def _trial_body(run: _Run, kind: str, seed: int) -> tuple[bool, str]:
     if kind == "deep_3":
         carried = run.grasp_lift("right", GraspDepth.DEEP, DEEP_HAND)
         return len(carried) >= 2, f"carried {list(carried)}"
+    if kind == "random_5":
+        return True, _random_actions(run, np.random.default_rng(seed))
     raise ValueError(f"unknown trial kind {kind!r}")
+
+
+def _random_actions(run: _Run, rng: np.random.Generator) -> str:
+    """``RANDOM_ACTIONS`` random actions (fewer if the areas empty); where the garments end."""
+    twin = run.twin
+    for _ in range(RANDOM_ACTIONS):
+        truth = twin.ground_truth()
+        areas = [a for a in ("left", "right") if getattr(truth, a)]
+        if not areas:
+            break
+        area = areas[int(rng.integers(len(areas)))]
+        if rng.random() < RANDOM_REMOVE_P:
+            point = highest_in(twin, area)
+            run.motions(twin.remove_grasp(point.tolist()), twin.lift(), twin.leave(Target.BASKET))
+            run.settle()
+        else:
+            depth = GraspDepth.DEEP if rng.random() < 0.5 else GraspDepth.SHALLOW
+            hand = MOVE_HANDS[int(rng.integers(len(MOVE_HANDS)))]
+            run.move(area, depth, hand, Target.RIGHT if area == "left" else Target.LEFT)
+    t = twin.ground_truth()
+    return (
+        f"{run.actions} actions; left {len(t.left)}, right {len(t.right)}, basket "
+        f"{len(t.basket)}, stray {len(t.stray)}, lost {len(t.elsewhere)}"
+    )
 
 
 GARMENTS_FOR = {
@@ -179,19 +223,23 @@ GARMENTS_FOR = {
     "shallow_fresh_2": 2,
     "shallow_handled_2": 2,
     "deep_3": 3,
+    "random_5": 5,
 }
 
 
 def run_trial(kind: str, seed: int) -> TrialResult:
     """One scripted trial of ``kind`` on the pile of ``seed`` (run it in a fresh process)."""
     start = time.perf_counter()
-    config = make_config(GARMENTS_FOR[kind], seed, Occlusion.PARTIAL)
+    occlusion = Occlusion.TOTAL if kind == "random_5" and seed % 2 else Occlusion.PARTIAL
+    config = make_config(GARMENTS_FOR[kind], seed, occlusion)
     twin = Twin(config)
     run = _Run(twin)
-    faults = 0
+    faults = stray = lost = 0
     try:
         twin.make_pile()
         success, detail = _trial_body(run, kind, seed)
+        truth = twin.ground_truth()
+        stray, lost = len(truth.stray), len(truth.elsewhere)
     except TwinFault as fault:
         success, detail, faults = False, f"{type(fault).__name__}: {fault}", 1
     except NoClothError as missing:
@@ -207,6 +255,8 @@ def run_trial(kind: str, seed: int) -> TrialResult:
         faults,
         run.penetration_m,
         time.perf_counter() - start,
+        stray,
+        lost,
     )
 
 
@@ -214,9 +264,11 @@ def _trial_job(job: tuple[str, int]) -> TrialResult:
     return run_trial(*job)
 
 
-def run_trials(trials: int, workers: int | None = None) -> list[TrialResult]:
-    """``trials`` of every kind, each in a fresh process, in job order."""
-    jobs = [(kind, FIRST_SEED + k) for kind in KINDS for k in range(trials)]
+def run_trials(
+    trials: int, workers: int | None = None, kinds: Sequence[str] = tuple(KINDS)
+) -> list[TrialResult]:
+    """``trials`` of every kind in ``kinds``, each in a fresh process, in job order."""
+    jobs = [(kind, FIRST_SEED + k) for kind in kinds for k in range(trials)]
     ctx = multiprocessing.get_context("spawn")
     with ctx.Pool(workers, maxtasksperchild=1) as pool:
         return pool.map(_trial_job, jobs, chunksize=1)
@@ -227,6 +279,8 @@ def summarise(results: list[TrialResult]) -> dict[str, Any]:
     figures: dict[str, Any] = {}
     for kind, meaning in KINDS.items():
         mine = [r for r in results if r.kind == kind]
+        if not mine:
+            continue
         ok = sum(r.success for r in mine)
         low, high = wilson(ok, len(mine))
         figures[kind] = f"{ok}/{len(mine)} = {ok / max(1, len(mine)):.0%} [{low:.0%}, {high:.0%}]"
@@ -235,15 +289,24 @@ def summarise(results: list[TrialResult]) -> dict[str, Any]:
     faults = sum(r.faults for r in results)
     figures["faults_per_1000_actions"] = 1000.0 * faults / max(1, actions)
     figures["faults"] = f"{faults} in {actions} actions"
+    figures["garments_stray_at_end"] = sum(r.stray for r in results)
+    figures["garments_lost_at_end"] = sum(r.lost for r in results)
     figures["max_penetration_m"] = max((r.penetration_m for r in results), default=0.0)
     figures["trial_wall_s_median"] = float(np.median([r.wall_s for r in results]))
     figures["failures"] = [f"{r.kind} seed {r.seed}: {r.detail}" for r in results if not r.success]
     return figures
 
 
-def run(repeats: int) -> dict[str, Any]:
-    """``clothsep bench separation``: ``repeats`` trials of each kind (the bench's entry)."""
-    return summarise(run_trials(repeats))
+def run(repeats: int, only: Sequence[str] = ()) -> dict[str, Any]:
+    """``clothsep bench separation``: ``repeats`` trials of each kind (the bench's entry);
+    ``only``: just these kinds."""
+    unknown = [k for k in only if k not in KINDS]
+    if unknown:
+        raise TwinInputError(
+            f"bench separation: --only: expected kinds among {', '.join(KINDS)}, "
+            f"found {', '.join(unknown)}"
+        )
+    return summarise(run_trials(repeats, kinds=tuple(only) or tuple(KINDS)))
 
 
 def results_as_dicts(results: list[TrialResult]) -> list[dict[str, Any]]:

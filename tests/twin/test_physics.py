@@ -123,3 +123,25 @@ def test_a_lone_garment_left_on_an_area_lies_wholly_inside_it() -> None:
     result = run_trial("move_lone", 1000)
     assert result.faults == 0, result.detail
     assert result.success, result.detail  # every node inside the left area
+
+
+def test_a_small_crumpled_garment_stays_where_it_was_dropped() -> None:
+    # with self-collision on, this garment crept 0.59 m across the table within 5 s
+    import dataclasses
+
+    from twin.config import GarmentSpec
+    from twin.separation import highest_in
+
+    config = make_config(1, 2, Occlusion.PARTIAL)
+    spec = config.garments[0]
+    small = GarmentSpec(0.12, 0.10, spec.mass_kg, spec.color)
+    with Twin(dataclasses.replace(config, garments=(small,))) as twin:
+        twin.make_pile()
+        point = highest_in(twin, "right").tolist()
+        assert twin.run(twin.remove_grasp(point)) and twin.run(twin.lift())
+        assert twin.run(twin.leave(Target.LEFT))
+        before = twin.node_positions()[0].mean(axis=0)
+        for _ in range(1200):  # 5 s
+            twin.step()
+        drift = np.linalg.norm((twin.node_positions()[0].mean(axis=0) - before)[:2])
+    assert drift < 0.03, f"the garment moved {drift:.3f} m by itself"

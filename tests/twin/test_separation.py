@@ -2,22 +2,33 @@
 
 from __future__ import annotations
 
-from twin.separation import KINDS, TrialResult, summarise
+import pytest
+
+from twin.errors import TwinInputError
+from twin.separation import TrialResult, run, summarise
 
 
-def _trial(kind: str, seed: int, success: bool, faults: int = 0, depth: float = 0.0) -> TrialResult:
-    return TrialResult(kind, seed, success, "detail", 2, faults, depth, 1.0)
+def _trial(
+    kind: str, seed: int, success: bool, faults: int = 0, depth: float = 0.0, lost: int = 0
+) -> TrialResult:
+    return TrialResult(kind, seed, success, "detail", 2, faults, depth, 1.0, stray=1, lost=lost)
 
 
 def test_summary_gives_each_rate_with_its_count_and_interval() -> None:
     results = [_trial("remove_lone", s, s != 3) for s in range(4)]
-    results += [_trial("deep_3", 9, False, faults=1, depth=0.012)]
+    results += [_trial("deep_3", 9, False, faults=1, depth=0.012, lost=2)]
     figures = summarise(results)
     assert figures["remove_lone"] == "3/4 = 75% [30%, 95%]"
     assert figures["deep_3"] == "0/1 = 0% [0%, 79%]"
-    assert figures["move_lone"].startswith("0/0")
+    assert "move_lone" not in figures  # kinds not run are not shown
     assert figures["faults"] == "1 in 10 actions"
     assert figures["faults_per_1000_actions"] == 100.0
     assert figures["max_penetration_m"] == 0.012
     assert figures["failures"] == ["remove_lone seed 3: detail", "deep_3 seed 9: detail"]
-    assert all(f"{kind}_means" in figures for kind in KINDS)
+    assert figures["remove_lone_means"].startswith("lone garment removed")
+    assert (figures["garments_stray_at_end"], figures["garments_lost_at_end"]) == (5, 2)
+
+
+def test_an_unknown_trial_kind_is_named() -> None:
+    with pytest.raises(TwinInputError, match="--only: expected kinds among .* found shake_3"):
+        run(1, only=["deep_3", "shake_3"])
