@@ -30,5 +30,5 @@ def test_summary_gives_each_rate_with_its_count_and_interval() -> None:
 
 
 def test_an_unknown_trial_kind_is_named() -> None:
-    with pytest.raises(TwinInputError, match="--only: expected kinds among .* found shake_3"):
+    with pytest.raises(TwinInputError, match=r"--only: expected kinds among .* found shake_3"):
         run(1, only=["deep_3", "shake_3"])
