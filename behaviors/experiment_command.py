@@ -5,13 +5,20 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import statistics
 from pathlib import Path
 from typing import Any
 
 from behaviors.batch import add_batch_options, run_batch
 from behaviors.episode_log import EpisodeLogWriter, package_version
 from behaviors.errors import ExecutiveInputError
-from behaviors.experiments import EpisodeJob, render_table, run_episode_job, table_iii
+from behaviors.experiments import (
+    WALL_KEY,
+    EpisodeJob,
+    render_table,
+    run_episode_job,
+    table_iii,
+)
 from behaviors.progress import Progress
 from behaviors.resume import finished_row
 from behaviors.scenario import load_scenario
@@ -62,6 +69,7 @@ def _experiment(args: argparse.Namespace) -> int:
     progress = Progress(len(jobs), quiet=args.quiet or args.json)
     progress.resumed(rows.values())
     written = 0
+    walls: list[float] = []
     with (args.out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
         log = EpisodeLogWriter(stream)
         log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
@@ -73,6 +81,7 @@ def _experiment(args: argparse.Namespace) -> int:
                 written += 1
 
         def on_result(position: int, row: dict[str, Any]) -> None:
+            walls.append(float(row.pop(WALL_KEY)))
             rows[todo[position]] = row
             if not (args.json or args.quiet):
                 print(
@@ -97,5 +106,10 @@ def _experiment(args: argparse.Namespace) -> int:
         print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))
     else:
         print(render_table(table))
+        if walls:
+            print(
+                f"wall time per episode run here: median {statistics.median(walls):.1f} s "
+                f"over {len(walls)} (workers side by side)"
+            )
         print(f"episode logs and episodes.jsonl in {args.out}")
     return 0

@@ -49,4 +49,4 @@ def finished_row(job: EpisodeJob) -> dict[str, Any] | None:
             f"as this batch would write it, found a different {', '.join(differing)} "
             "(move the folder away or use another --out)"
         )
-    return episode_row(scenario.name, scenario.planner, job, summary_from_line(lines[-1]))
+    return episode_row(job, summary_from_line(lines[-1]), lines)

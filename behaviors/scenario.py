@@ -14,6 +14,7 @@ Example (``scenarios/default.yaml``)::
     goal_threshold: 0.95            # P(table empty) that ends the episode as goal
     camera_noise: {depth_std_m: 0.002}
     motion_timeout_s: 20.0          # simulated seconds per motion
+    paper_row: pomdp-3-partial      # optional: the paper's Table III row it reproduces
 
 Every field is checked; a bad one raises :class:`ExecutiveInputError`
 "FILE: field: expected ..., found ...".
@@ -30,6 +31,7 @@ from typing import Any
 import yaml
 
 from behaviors.errors import ExecutiveInputError
+from behaviors.paper import PAPER_TABLE_III
 
 #: The repository root: scenario paths are stored relative to it in episode logs.
 PROJECT_ROOT = Path(__file__).resolve().parents[1]
@@ -52,6 +54,7 @@ FIELDS = (
     "goal_threshold",
     "camera_noise",
     "motion_timeout_s",
+    "paper_row",
 )
 REQUIRED = ("seed", "garments", "occlusion", "model", "policy", "planner", "step_budget")
 
@@ -100,6 +103,8 @@ class Scenario:
         camera_noise: frame noise.
         motion_timeout_s: simulated seconds a motion may run.
         source: where it was read from (for messages).
+        paper_row: the key of the paper's Table III row it reproduces
+            (:data:`behaviors.paper.PAPER_TABLE_III`), "" for none.
     """
 
     name: str
@@ -115,6 +120,7 @@ class Scenario:
     camera_noise: CameraNoise
     motion_timeout_s: float
     source: str
+    paper_row: str = ""
 
     def to_dict(self) -> dict[str, Any]:
         """The scenario as plain data (for the log header): paths relative to the project root.
@@ -137,6 +143,7 @@ class Scenario:
             "goal_threshold": self.goal_threshold,
             "camera_noise": {"depth_std_m": self.camera_noise.depth_std_m},
             "motion_timeout_s": self.motion_timeout_s,
+            "paper_row": self.paper_row,
         }
 
 
@@ -250,7 +257,15 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
             data.get("motion_timeout_s", 20.0), "motion_timeout_s", 0.0, 3600.0, low_open=True
         ),
         source=source,
+        paper_row=_paper_row(check, data),
     )
+
+
+def _paper_row(check: _Checker, data: Mapping[str, Any]) -> str:
+    value = data.get("paper_row", "")
+    if value != "" and value not in PAPER_TABLE_III:
+        raise check.fail("paper_row", "one of " + ", ".join(PAPER_TABLE_III), value)
+    return str(value)
 
 
 def load_scenario(

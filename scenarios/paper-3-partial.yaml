@@ -14,3 +14,4 @@ step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
 camera_noise: {depth_std_m: 0.002}
 motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
+paper_row: pomdp-3-partial          # the paper's Table III row it reproduces

@@ -26,7 +26,10 @@ def _row(
         "distinct_actions": distinct,
         "first_removal_action": first,
         "garments_removed": removed,
+        "garments_total": 3,
         "separated": separated,
+        "model_actions": 22,
+        "discounted_return": float(removed),
     }
 
 
@@ -37,6 +40,7 @@ def test_table_iii_per_scenario() -> None:
         _row("a", "failed", 2, 2, 1, 2, False),
         _row("a", "goal", 6, 3, 3, 2, False),  # the planner's goal, one garment lost
     ]
+    rows[0]["paper_row"] = rows[2]["paper_row"] = rows[3]["paper_row"] = "pomdp-3-partial"
     a, b = table_iii(rows)
     assert (a.scenario, a.episodes, b.scenario, b.episodes) == ("a", 3, "b", 1)
     assert a.goal_percent == pytest.approx(100 / 3)
@@ -44,11 +48,18 @@ def test_table_iii_per_scenario() -> None:
     assert a.first_removal_mean == pytest.approx(2.0) and b.first_removal_mean is None
     assert a.outcomes == {"goal": 2, "truncated": 0, "aborted": 0, "failed": 1}
     assert a.removed_mean == pytest.approx(7 / 3)
+    assert a.diversity_percent == pytest.approx(100 * (7 / 3) / 22)
+    assert a.return_mean == pytest.approx(7 / 3)
+    assert a.actions_interval[0] < 4.0 < a.actions_interval[1]
+    assert a.goal_with_garments_left == 1  # the planner's goal with a garment out of the basket
     text = render_table([a, b]).splitlines()
-    assert text[0].split()[:3] == ["scenario", "episodes", "goal"]
-    assert text[1].split()[:3] == ["a", "3", "33"] and text[1].endswith("2/0/0/1")
-    assert text[2].split()[6] == "-"  # no first removal
-    assert text[1].split()[3] == "6-79"  # Wilson 95 % interval of 1 in 3
+    assert text[0].split()[:3] == ["scenario", "n", "goal"]
+    cells = text[1].split()
+    assert cells[:3] == ["a", "3", "33"] and cells[3] == "6-79"  # Wilson interval of 1 in 3
+    assert cells[5] == "-1.0-9.0"  # mean 4, sd 2, n 3: 4 +- t(0.975, 2) 4.303 * 2 / sqrt(3)
+    assert cells[-2:] == ["2/0/0/1", "1"]
+    assert text[2].split()[:5] == ["paper:", "pomdp-3-partial", "90", "12.10", "36%"]
+    assert text[3].split()[8] == "-"  # no first removal in b
     assert a.lost == 0 and a.stray == 0 and a.goal_interval[0] < 33 < a.goal_interval[1]
 
 

@@ -29,8 +29,14 @@ def _log(path: Path, *lines: dict[str, object]) -> None:
     path.write_text("".join(dumps(line) + "\n" for line in lines), encoding="utf-8")
 
 
+MODELS = {
+    "model": str(PROJECT_ROOT / "models" / "twin.yaml"),
+    "policy": str(PROJECT_ROOT / "models" / "twin.policy"),
+}
+
+
 def test_a_complete_log_gives_its_row_and_a_torn_one_runs_again(tmp_path: Path) -> None:
-    scenario = write_scenario(tmp_path)
+    scenario = write_scenario(tmp_path, **MODELS)
     job = EpisodeJob(str(scenario), 5, str(tmp_path / "fake-three-seed5.jsonl"))
     assert finished_row(job) is None  # no log yet
     head = header(load_scenario(scenario, {"seed": 5}))
@@ -48,6 +54,7 @@ def test_a_complete_log_gives_its_row_and_a_torn_one_runs_again(tmp_path: Path) 
         job.log,
     )
     assert (row["outcome"], row["actions"], row["separated"]) == ("goal", 3, True)
+    assert row["model_actions"] == 22 and row["discounted_return"] == 0.0  # no step rewards
 
 
 def test_a_complete_log_of_another_experiment_is_refused(tmp_path: Path) -> None:
@@ -89,6 +96,12 @@ def _experiment(cwd: Path, scenario: Path, *extra: str) -> list[str]:
     ]  # fmt: skip
 
 
+def _table(stdout: str) -> list[str]:
+    lines = stdout.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("scenario "))
+    return lines[start : start + 2]  # the head and the one scenario's row
+
+
 def _episode_rows(path: Path) -> list[dict[str, object]]:
     if not path.is_file():
         return []
@@ -128,6 +141,6 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_pat
     )  # fmt: skip
     assert resumed.returncode == 0, resumed.stderr[-2000:]
     assert "resumed:" in resumed.stderr and "[3/3]" in resumed.stderr
-    assert resumed.stdout.splitlines()[-3:] == reference.stdout.splitlines()[-3:]  # the table
+    assert _table(resumed.stdout) == _table(reference.stdout)
     for name in ["episodes.jsonl"] + [f"resume-1-seed{s}.jsonl" for s in (21, 22, 23)]:
         assert (cut / "out" / name).read_bytes() == (whole / "out" / name).read_bytes(), name
