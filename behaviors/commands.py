@@ -88,15 +88,34 @@ def _run(args: argparse.Namespace) -> int:
     unicode = _unicode(args)
     verbose = not (args.quiet or args.json)
 
+    build = _real_builder()
+    recorder: Any = None
+    if args.frames:
+        from behaviors.frames import FrameRecorder
+
+        real = build
+
+        def build(scenario: Any, seeds: Any) -> Any:  # the real parts, perception recorded
+            nonlocal recorder
+            parts = real(scenario, seeds)
+            recorder = FrameRecorder(parts.perception, Path(args.frames))
+            return dataclasses.replace(parts, perception=recorder)
+
     def on_step(record: StepRecord) -> None:
         records.append(record)
+        if recorder is not None:
+            recorder.on_step(record)
         if verbose:
             print(render_step(record, unicode=unicode), flush=True)
             print(flush=True)
 
     log_path.parent.mkdir(parents=True, exist_ok=True)
     with log_path.open("w", encoding="utf-8") as log:
-        summary = run_scenario(scenario, _real_builder(), log=log, on_step=on_step)
+        summary = run_scenario(scenario, build, log=log, on_step=on_step)
+    if recorder is not None:
+        sheet = recorder.finish(summary)
+        if not args.json:
+            print(f"frames: {len(recorder.pictures)} steps and {sheet}")
     if args.belief_png:
         from behaviors.belief_png import write_belief_png
 
@@ -161,6 +180,11 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     run.add_argument("--quiet", action="store_true", help="print only the summary")
     run.add_argument("--json", action="store_true", help="print the summary as JSON")
     run.add_argument("--belief-png", metavar="PATH", help="write the belief evolution as PNG")
+    run.add_argument(
+        "--frames",
+        metavar="DIR",
+        help="write the annotated camera picture of every planning step and a contact sheet",
+    )
     run.add_argument(
         "--log", metavar="PATH", help="episode log (default runs/<scenario>-seed<seed>.jsonl)"
     )
