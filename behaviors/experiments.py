@@ -112,7 +112,7 @@ class TableRow:
     """Table III figures for one scenario.
 
     Attributes:
-        scenario: scenario name (with " (diagnostic)" for the oracle).
+        scenario: scenario name (with " (diagnostic)" for the oracle and random planners).
         episodes: episodes run.
         goal_percent: episodes that separated every garment (ground truth), %.
         goal_interval: Wilson 95 % interval of the goal rate, percent (low, high).
@@ -149,6 +149,8 @@ class TableRow:
 
 
 OUTCOME_ORDER = ("goal", "truncated", "aborted", "failed")
+#: Planners whose rows are labelled "(diagnostic)": they are not planners of the paper.
+DIAGNOSTIC_PLANNERS = ("oracle", "random")
 
 
 def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
@@ -160,7 +162,7 @@ def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
 
 
 def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
-    if any(r.get("planner") == "oracle" for r in group):
+    if any(r.get("planner") in DIAGNOSTIC_PLANNERS for r in group):
         name = f"{name} (diagnostic)"
     n = len(group)
     firsts = [r["first_removal_action"] for r in group if r["first_removal_action"]]

@@ -11,6 +11,11 @@ they differ in how they treat perception:
   baseline, section IV-A): the belief is one-hot on the observed state and
   the action is the MDP policy's action for that state.
 
+- :class:`RandomPlanner` is a *diagnostic* too: it keeps the POMDP
+  planner's belief (so an episode still ends when the table is believed
+  empty) but picks each action uniformly at random from the model's actions
+  (seeded: the episode's planner stream).  Random episodes exercise every
+  motion on every kind of pile: they are how physics faults are counted.
 - :class:`OraclePlanner` is a *diagnostic*, not a planner of the paper: it
   reads the twin's ground truth (the one planner allowed to), believes the
   true state, removes from an area that holds exactly one garment and
@@ -124,6 +129,33 @@ ORACLE_NAME = "oracle (diagnostic: reads ground truth)"
 
 def _bucket(count: int) -> int:
     return min(count, 4)
+
+
+RANDOM_NAME = "random (diagnostic: uniform over the model's actions)"
+
+
+class RandomPlanner(PomdpPlanner):
+    """The POMDP planner's belief update; each action uniform over the model's actions.
+
+    Args:
+        pomdp: the model.
+        rng: the episode's planner stream (the only randomness the planner has).
+    """
+
+    name = RANDOM_NAME
+
+    def __init__(self, pomdp: POMDP, rng: np.random.Generator) -> None:
+        super().__init__(pomdp, policy=_NoPolicy())
+        self.rng = rng
+
+    def action(self, belief: FloatArray) -> int:
+        """A uniformly random action index."""
+        return int(self.rng.integers(self.pomdp.n_actions))
+
+
+class _NoPolicy:
+    def action(self, belief: FloatArray) -> int:
+        raise AssertionError("the random planner consults no policy")
 
 
 class OraclePlanner:

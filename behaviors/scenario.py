@@ -39,8 +39,9 @@ SCENARIO_DIR = PROJECT_ROOT / "scenarios"
 DEFAULT_SCENARIO = SCENARIO_DIR / "default.yaml"
 
 OCCLUSIONS = ("partial", "total")
-#: ``oracle`` is a diagnostic that reads ground truth (behaviors/planners.py).
-PLANNERS = ("pomdp", "mdp", "oracle")
+#: ``oracle`` (reads ground truth) and ``random`` (uniform actions) are diagnostics
+#: (behaviors/planners.py).
+PLANNERS = ("pomdp", "mdp", "oracle", "random")
 FIELDS = (
     "name",
     "description",

@@ -26,7 +26,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from behaviors.planners import MdpPlanner, OraclePlanner, PomdpPlanner
+from behaviors.planners import MdpPlanner, OraclePlanner, PomdpPlanner, RandomPlanner
 from behaviors.ports import (
     Area,
     BeliefStep,
@@ -96,12 +96,19 @@ class _Planner:
 
 
 def load_planner(
-    scenario: Scenario, truth: Callable[[], GroundTruth] | None = None
+    scenario: Scenario,
+    truth: Callable[[], GroundTruth] | None = None,
+    rng: np.random.Generator | None = None,
 ) -> tuple[TaskModel, PlannerPort]:
-    """The model and the scenario's planner (POMDP policy file, the MDP baseline, or the
-    diagnostic oracle, which needs ``truth``: the twin's ground truth)."""
+    """The model and the scenario's planner (POMDP policy file, the MDP baseline, or a
+    diagnostic: the oracle, which needs ``truth`` (the twin's ground truth), or the
+    random planner, which needs ``rng`` (the episode's planner stream))."""
     clothes = load_clothes_model(scenario.model)
     model = task_model(clothes)
+    if scenario.planner == "random":
+        if rng is None:
+            raise ValueError("the random planner needs the episode's planner stream")
+        return model, _Planner(RandomPlanner(clothes.pomdp, rng))
     if scenario.planner == "oracle":
         if truth is None:
             raise ValueError("the oracle planner needs the twin's ground truth")
@@ -247,7 +254,7 @@ def build_real(scenario: Scenario, seeds: SeedStreams) -> Components:
     twin_seed = int(seeds.twin.integers(0, 2**62))
     twin = TwinAdapter(twin_config(scenario, twin_seed))
     try:
-        model, planner = load_planner(scenario, twin.ground_truth)
+        model, planner = load_planner(scenario, twin.ground_truth, seeds.planner)
     except BaseException:
         twin.close()
         raise

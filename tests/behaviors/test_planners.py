@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from behaviors.planners import MdpPlanner, PomdpPlanner
+from behaviors.planners import MdpPlanner, PomdpPlanner, RandomPlanner
 from planning.model import POMDP
 
 
@@ -93,3 +93,14 @@ def test_oracle_removes_a_lone_garment_and_otherwise_moves_from_the_fuller_area(
     state["truth"] = GroundTruth(left=0, right=1, basket=2, elsewhere=0)
     pick = actions[oracle.action(belief)]
     assert pick.kind == "remove" and pick.source == "right"
+
+
+def test_random_planner_keeps_the_belief_and_draws_seeded_uniform_actions() -> None:
+    model = _model()
+    planner = RandomPlanner(model, np.random.default_rng(5))
+    step = planner.update(planner.initial_belief(), 0, 1)
+    assert np.allclose(step.belief, [0.2, 0.8])  # the POMDP planner's Bayes update
+    drawn = [planner.action(step.belief) for _ in range(400)]
+    again = RandomPlanner(model, np.random.default_rng(5))
+    assert drawn == [again.action(step.belief) for _ in range(400)]  # same seed, same actions
+    assert 150 < drawn.count(0) < 250  # both actions, about equally often
