@@ -29,6 +29,7 @@ COMMAND_MODULES = (
     "behaviors.commands",
     "behaviors.calibrate_command",
     "behaviors.experiment_command",
+    "behaviors.report_command",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.

@@ -89,22 +89,16 @@ def _run(args: argparse.Namespace) -> int:
     verbose = not (args.quiet or args.json)
 
     build = _real_builder()
-    recorder: Any = None
+    recording = None
     if args.frames:
-        from behaviors.frames import FrameRecorder
+        from behaviors.frames import RecordingBuilder
 
-        real = build
-
-        def build(scenario: Any, seeds: Any) -> Any:  # the real parts, perception recorded
-            nonlocal recorder
-            parts = real(scenario, seeds)
-            recorder = FrameRecorder(parts.perception, Path(args.frames))
-            return dataclasses.replace(parts, perception=recorder)
+        build = recording = RecordingBuilder(build, Path(args.frames))
 
     def on_step(record: StepRecord) -> None:
         records.append(record)
-        if recorder is not None:
-            recorder.on_step(record)
+        if recording is not None and recording.recorder is not None:
+            recording.recorder.on_step(record)
         if verbose:
             print(render_step(record, unicode=unicode), flush=True)
             print(flush=True)
@@ -112,10 +106,10 @@ def _run(args: argparse.Namespace) -> int:
     log_path.parent.mkdir(parents=True, exist_ok=True)
     with log_path.open("w", encoding="utf-8") as log:
         summary = run_scenario(scenario, build, log=log, on_step=on_step)
-    if recorder is not None:
-        sheet = recorder.finish(summary)
+    if recording is not None and recording.recorder is not None:
+        sheet = recording.recorder.finish(summary)
         if not args.json:
-            print(f"frames: {len(recorder.pictures)} steps and {sheet}")
+            print(f"frames: {len(recording.recorder.pictures)} steps and {sheet}")
     if args.belief_png:
         from behaviors.belief_png import write_belief_png
 

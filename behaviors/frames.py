@@ -12,6 +12,7 @@ PNGs are written atomically (twin/images.py).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from pathlib import Path
@@ -22,6 +23,8 @@ from numpy.typing import NDArray
 
 from behaviors.episode import StepRecord, Summary
 from behaviors.ports import Percept, PerceptionPort
+from behaviors.scenario import Scenario
+from behaviors.session import Builder, Components, SeedStreams
 from perception.frame import Frame
 from planning.clothes import STATE_NAMES
 from twin.images import write_png
@@ -121,3 +124,18 @@ class FrameRecorder:
         path = self.directory / "contact-sheet.png"
         write_png(path, contact_sheet(self.pictures))
         return path
+
+
+class RecordingBuilder:
+    """A builder that builds with ``build`` and records the perception's frames to ``directory``."""
+
+    def __init__(self, build: Builder, directory: Path) -> None:
+        self.build = build
+        self.directory = directory
+        self.recorder: FrameRecorder | None = None
+
+    def __call__(self, scenario: Scenario, seeds: SeedStreams) -> Components:
+        """The parts ``build`` makes, with their perception wrapped in a FrameRecorder."""
+        parts = self.build(scenario, seeds)
+        self.recorder = FrameRecorder(parts.perception, self.directory)
+        return dataclasses.replace(parts, perception=self.recorder)
