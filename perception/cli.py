@@ -7,17 +7,18 @@ import json
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from perception.errors import PerceptionInputError
-from perception.frame import load_frame, save_frame
-from perception.perceive import perceive
-from perception.pictures import write_pictures
-from perception.report import as_dict, as_lines
-from perception.synthetic import demo_frame
+
+# The handlers import what they use (open3d, through perception.perceive, takes
+# half a second): building the command line imports none of it.
 
 
 def _perceive(args: argparse.Namespace) -> int:
+    from perception.frame import load_frame
+    from perception.perceive import perceive
+    from perception.pictures import write_pictures
+    from perception.report import as_dict, as_lines
+
     path = Path(args.frame)
     frame = load_frame(path)
     result = perceive(frame)
@@ -40,6 +41,11 @@ def _perceive(args: argparse.Namespace) -> int:
 
 
 def _synth(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from perception.frame import save_frame
+    from perception.synthetic import demo_frame
+
     for name in ("left", "right"):
         n = getattr(args, name)
         if not 0 <= n <= 6:

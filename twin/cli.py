@@ -15,19 +15,18 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from perception.frame import save_frame
-from twin import layout
-from twin.camera import RgbdCapture, side_view
+from twin.actions import GraspDepth, Target
 from twin.config import MAX_GARMENTS, Occlusion, SoftWorld, TwinConfig, make_config
 from twin.errors import TwinFault, TwinInputError
 from twin.hand import CONFIGURATIONS
-from twin.images import write_png
-from twin.motions import GraspDepth, Target
-from twin.scene import Twin
+
+if TYPE_CHECKING:  # the simulator is imported only when a scene is built
+    from twin.camera import RgbdCapture
+    from twin.scene import Twin
 
 
 def _depth_picture(capture: RgbdCapture) -> np.ndarray:
@@ -42,6 +41,11 @@ def _depth_picture(capture: RgbdCapture) -> np.ndarray:
 
 
 def _write_pictures(twin: Twin, out: Path, prefix: str) -> None:
+    from perception.frame import save_frame
+    from twin import layout
+    from twin.camera import side_view
+    from twin.images import write_png
+
     capture = twin.capture_rgbd()
     write_png(out / f"{prefix}camera.png", capture.color)
     write_png(out / f"{prefix}depth.png", _depth_picture(capture))
@@ -93,6 +97,8 @@ def run_scene(args: argparse.Namespace, config: TwinConfig) -> int:
 def _build_and_write(
     args: argparse.Namespace, config: TwinConfig, grasp: tuple[GraspDepth, str] | None
 ) -> int:
+    from twin.scene import Twin
+
     out = Path(args.out)
     with Twin(config) as twin:
         report = twin.make_pile()

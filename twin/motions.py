@@ -28,6 +28,7 @@ import pybullet as pb
 from numpy.typing import NDArray
 
 from twin import layout, pile
+from twin.actions import GraspDepth, Target
 from twin.arm import DOWN, REACH_TOLERANCE_M
 from twin.errors import TwinInputError
 from twin.hand import (
@@ -101,21 +102,6 @@ class MotionStatus:
     def succeeded(self) -> bool:
         """Did it end in success?"""
         return self.state is Status.SUCCESS
-
-
-class GraspDepth(enum.Enum):
-    """The grasp's height modifier (paper Fig. 2d)."""
-
-    DEEP = "deep"  # fingertips just above the table
-    SHALLOW = "shallow"  # fingertips just below the surface at the grasp point
-
-
-class Target(enum.Enum):
-    """Where ``leave`` puts what the hand holds."""
-
-    LEFT = "left"
-    RIGHT = "right"
-    BASKET = "basket"
 
 
 # A motion body yields after every physics step and returns (succeeded, reason).
