@@ -46,7 +46,7 @@ from behaviors.task import TaskAction, TaskModel
 from perception.frame import Frame
 from perception.perceive import AreaView, perceive
 from planning.clothes import STATE_NAMES, ClothesModel, load_clothes_model
-from planning.policy import load_policy
+from planning.policy_files import read_policy
 from planning.solver.baselines import mdp_baseline
 from twin.config import GarmentSpec, Occlusion, TwinConfig
 from twin.errors import TwinFault
@@ -115,7 +115,7 @@ def load_planner(
         return model, _Planner(OraclePlanner(clothes.pomdp, model.actions, clothes.grasp, truth))
     if scenario.planner == "mdp":
         return model, _Planner(MdpPlanner(clothes.pomdp, mdp_baseline(clothes.pomdp).q))
-    policy = load_policy(scenario.policy, clothes.pomdp)
+    policy = read_policy(scenario.policy, clothes.pomdp)
     return model, _Planner(PomdpPlanner(clothes.pomdp, policy))
 
 

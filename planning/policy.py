@@ -157,19 +157,15 @@ def save_policy(policy: AlphaVectorPolicy, path: str | Path) -> None:
 def load_policy(path: str | Path, model: POMDP | None = None) -> AlphaVectorPolicy:
     """Read a ``clothsep-policy/1`` file; with ``model``, refuse one solved for another model.
 
-    A SARSOP ``.policy`` XML file (first character ``<``) is read too when
-    ``model`` is given (see :mod:`planning.sarsop_policy`: no digest, so its
-    shape is checked against ``model`` instead).
+    Either format, ours or SARSOP's XML: :func:`planning.policy_files.read_policy`.
     """
     source = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8")
         if text.lstrip().startswith("<"):
-            if model is None:
-                raise PlanningInputError(f"{source}: a SARSOP policy needs its model to be read")
-            from planning.sarsop_policy import read_sarsop_policy
-
-            return read_sarsop_policy(path, model)
+            raise PlanningInputError(
+                f"{source}: a SARSOP XML policy, not {FORMAT} (planning.policy_files reads both)"
+            )
         document = json.loads(text)
     except OSError as error:
         raise PlanningInputError(

@@ -13,7 +13,8 @@ import numpy as np
 from planning.errors import PlanningInputError
 from planning.loading import load_clothes_or_none, load_model
 from planning.model import POMDP
-from planning.policy import AlphaVectorPolicy, load_policy, save_policy
+from planning.policy import AlphaVectorPolicy, save_policy
+from planning.policy_files import read_policy
 from planning.sarsop_policy import write_sarsop_policy
 from planning.simulate import Agent, BeliefAgent, compact_vectors, simulate, simulate_clothes
 from planning.solver import SolverSettings, solve
@@ -159,16 +160,7 @@ def _solve(args: argparse.Namespace) -> int:
 
 def _load_any_policy(path: str, model: POMDP) -> AlphaVectorPolicy:
     """A clothsep JSON policy (digest checked) or a SARSOP XML policy (shape checked)."""
-    try:
-        with open(path, "rb") as stream:
-            head = stream.read(64).lstrip()
-    except OSError as error:
-        raise PlanningInputError(f"{path}: cannot read the policy file: {error.strerror}") from None
-    if head.startswith(b"<"):
-        from planning.sarsop_policy import read_sarsop_policy
-
-        return read_sarsop_policy(path, model)
-    return load_policy(path, model)
+    return read_policy(path, model)
 
 
 def _simulate(args: argparse.Namespace) -> int:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import enum
 from collections.abc import Generator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 import pybullet as pb
@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 
 from twin import layout, pile
 from twin.actions import GraspDepth, Target
-from twin.arm import DOWN, REACH_TOLERANCE_M
+from twin.arm import DOWN, REACH_TOLERANCE_M, Arm
 from twin.errors import TwinInputError
 from twin.hand import (
     CLOSED_FLEX_RAD,
@@ -38,10 +38,37 @@ from twin.hand import (
     REMOVE_CONFIGURATION,
     HandConfiguration,
 )
-from twin.watchdog import check_budget
+from twin.watchdog import Watchdog, check_budget
 
-if TYPE_CHECKING:
-    from twin.scene import Twin
+
+class Twin(Protocol):
+    """What a motion needs of the world it moves in (``twin.scene.Twin`` is one).
+
+    A protocol, not an import of twin/scene.py, which imports this module.
+    """
+
+    arm: Arm | None
+    dt: float
+    steps: int
+    watchdog: Watchdog
+    carried: tuple[int, ...]
+    held_configuration: HandConfiguration
+
+    def step(self) -> None:
+        """Advance the world one physics step."""
+
+    def grip(
+        self, configuration: HandConfiguration, below_m: float = ..., top_layer_only: bool = ...
+    ) -> tuple[int, ...]:
+        """Anchor the cloth in the grip volume; the garments held."""
+        ...
+
+    def release(self) -> None:
+        """Let go of every held node."""
+
+    def record_carried(self) -> None:
+        """Note what the hand carries now."""
+
 
 TRANSIT_SPEED_M_S = 1.6
 APPROACH_SPEED_M_S = 0.5

@@ -12,6 +12,7 @@ import pytest
 
 from planning.errors import PlanningInputError
 from planning.policy import AlphaVectorPolicy, load_policy, save_policy
+from planning.policy_files import read_policy
 from planning.sarsop_policy import read_sarsop_policy, write_sarsop_policy
 from planning.solver import SolverSettings, solve
 from tests.planning.test_solver import TIGER_VALUE, random_model, tiger
@@ -130,9 +131,11 @@ def test_sarsop_reader_checks_the_vector_length(tmp_path: Path) -> None:
         read_sarsop_policy(path, tiger())
 
 
-def test_load_policy_reads_sarsop_xml_given_the_model(tmp_path: Path) -> None:
+def test_read_policy_reads_sarsop_xml_given_the_model(tmp_path: Path) -> None:
     path = tmp_path / "out.policy"
     path.write_text(SARSOP_TIGER)
-    assert load_policy(path, tiger()).vector_actions.tolist() == [0, 1, 2]
+    assert read_policy(path, tiger()).vector_actions.tolist() == [0, 1, 2]
     with pytest.raises(PlanningInputError, match="needs its model"):
-        load_policy(path)
+        read_policy(path)
+    with pytest.raises(PlanningInputError, match="a SARSOP XML policy, not clothsep-policy/1"):
+        load_policy(path, tiger())
