@@ -24,6 +24,7 @@ from behaviors.calibration import (
 from behaviors.calibration_tables import count, statistics_document, write_statistics
 from behaviors.episode_log import EpisodeLogWriter, file_sha256, package_version
 from behaviors.errors import ExecutiveInputError
+from behaviors.progress import Progress
 from behaviors.scenario import PROJECT_ROOT, SCENARIO_DIR, load_scenario
 from planning.clothes import load_clothes_model
 
@@ -81,8 +82,42 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         metavar="LOG",
         help="trial logs of earlier calibrations whose trials count too (same base actions)",
     )
-    p.add_argument("--quiet", action="store_true", help="no line per trial")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the trials already in --log (same seed and settings) and run the rest",
+    )
+    p.add_argument("--quiet", action="store_true", help="no line per trial, no progress")
     p.set_defaults(func=_calibrate)
+
+
+def _resumable(path: Path, header: dict[str, Any]) -> list[TrialResult]:
+    """The trials already in ``path`` (in trial order) if it was written with ``header``.
+
+    Raises:
+        ExecutiveInputError: the log belongs to another calibration.
+    """
+    import json
+
+    first = path.read_text(encoding="utf-8").split("\n", 1)[0]
+    try:
+        found = json.loads(first)
+    except json.JSONDecodeError:
+        found = None
+    if found != header:
+        raise ExecutiveInputError(
+            f"{path}: header: expected this calibration's (seed, trials, kinds, garments, "
+            "base, version); found another's (use another --log, or drop --resume)"
+        )
+    try:
+        trials = read_trial_log(path)
+    except ExecutiveInputError:  # a torn last line: keep the whole lines before it
+        text = path.read_text(encoding="utf-8")
+        path.write_text(text[: text.rstrip("\n").rfind("\n") + 1], encoding="utf-8")
+        trials = read_trial_log(path)
+    if any(t.index != i for i, t in enumerate(trials)):
+        raise ExecutiveInputError(f"{path}: trials: expected them in trial order")
+    return trials
 
 
 def read_trial_log(path: Path) -> list[TrialResult]:
@@ -109,6 +144,13 @@ def read_trial_log(path: Path) -> list[TrialResult]:
         if obj.get("type") == "trial":
             results.append(TrialResult(**{k: v for k, v in obj.items() if k in fields}))
     return results
+
+
+def _ends_with_summary(path: Path) -> bool:
+    import json
+
+    last = path.read_text(encoding="utf-8").rstrip("\n").rsplit("\n", 1)[-1]
+    return bool(json.loads(last).get("type") == "summary")
 
 
 def _trial_line(result: TrialResult) -> str:
@@ -147,37 +189,52 @@ def _calibrate(args: argparse.Namespace) -> int:
     specs = plan_trials(kinds, args.trials, pool, args.seed, scenario.camera_noise.depth_std_m)
     log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
     log_path.parent.mkdir(parents=True, exist_ok=True)
-    results: dict[int, TrialResult] = {}
-    next_to_write = 0
-    with log_path.open("w", encoding="utf-8") as stream:
+    header = {
+        "type": "header",
+        "format": LOG_FORMAT,
+        "package_version": package_version(),
+        "seed": args.seed,
+        "trials_per_cell": args.trials,
+        "kinds": [k.name for k in kinds],
+        "garments": [[g.width_m, g.length_m, list(g.colour)] for g in pool],
+        "base_sha256": file_sha256(args.base),
+    }
+    kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
+    results: dict[int, TrialResult] = dict(enumerate(kept))
+    next_to_write = len(kept)  # a resumed log holds these already: append the rest
+    progress = Progress(len(specs), quiet=args.quiet, counted="", unit="trials")
+    progress.resumed(True for _ in kept)
+    summary_written = bool(kept) and _ends_with_summary(log_path)
+    with log_path.open("a" if kept else "w", encoding="utf-8") as stream:
         log = EpisodeLogWriter(stream)
-        log.write(
-            {
-                "type": "header",
-                "format": LOG_FORMAT,
-                "package_version": package_version(),
-                "seed": args.seed,
-                "trials_per_cell": args.trials,
-                "kinds": [k.name for k in kinds],
-                "garments": [[g.width_m, g.length_m, list(g.colour)] for g in pool],
-                "base_sha256": file_sha256(args.base),
-            }
-        )
+        if not kept:
+            log.write(header)
 
-        def on_result(index: int, result: TrialResult) -> None:
+        def write_ready() -> None:
             nonlocal next_to_write
-            results[index] = result
-            if not args.quiet:
-                print(_trial_line(result), flush=True)
             while next_to_write in results:  # the log keeps trial order, whatever finishes first
                 log.write({"type": "trial", **results[next_to_write].to_dict()})
                 next_to_write += 1
 
-        ordered = run_batch(
-            run_trial, specs, workers=args.workers, on_result=on_result, cluster=args.cluster
+        def on_result(position: int, result: TrialResult) -> None:
+            results[len(kept) + position] = result
+            if not args.quiet:
+                print(_trial_line(result), flush=True)
+            progress.finished()
+            write_ready()
+
+        write_ready()
+        run_batch(
+            run_trial,
+            specs[len(kept) :],
+            workers=args.workers,
+            on_result=on_result,
+            cluster=args.cluster,
         )
+        ordered = [results[i] for i in range(len(specs))]
         own = count(ordered, [k.name for k in kinds])
-        log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
+        if not summary_written:
+            log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
     earlier = [r for path in args.add for r in read_trial_log(path)]
     tables = count([*earlier, *ordered], [k.name for k in kinds])
     if args.kinds:

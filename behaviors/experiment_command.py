@@ -67,7 +67,7 @@ def _experiment(args: argparse.Namespace) -> int:
                 rows[index] = row
     todo = [i for i in range(len(jobs)) if i not in rows]
     progress = Progress(len(jobs), quiet=args.quiet or args.json)
-    progress.resumed(rows.values())
+    progress.resumed(bool(row["separated"]) for row in rows.values())
     written = 0
     walls: list[float] = []
     with (args.out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
@@ -90,7 +90,7 @@ def _experiment(args: argparse.Namespace) -> int:
                     f"{row['garments_total']} removed",
                     flush=True,
                 )
-            progress.finished(row)
+            progress.finished(bool(row["separated"]))
             write_ready()
 
         write_ready()

@@ -146,3 +146,25 @@ def test_an_earlier_trial_log_reads_back_and_a_bad_one_gets_one_line(tmp_path: P
     bad.write_text(json.dumps({"type": "header", "format": "other"}) + "\n")
     with pytest.raises(ExecutiveInputError, match=r"bad\.jsonl: format: expected"):
         read_trial_log(bad)
+
+
+def test_a_resumed_calibration_keeps_whole_trials_and_refuses_another_ones_log(
+    tmp_path: Path,
+) -> None:
+    import json
+
+    from behaviors.calibrate_command import LOG_FORMAT, _resumable
+    from behaviors.errors import ExecutiveInputError
+
+    header = {"type": "header", "format": LOG_FORMAT, "seed": 4, "trials_per_cell": 2}
+    trials = [
+        TrialResult(i, REMOVE_KIND, 1, "partial", 4, 1, 1, 1, "", "left", 0, False)
+        for i in range(3)
+    ]
+    log = tmp_path / "calibration-seed4.jsonl"
+    lines = [json.dumps(header)] + [json.dumps({"type": "trial", **t.to_dict()}) for t in trials]
+    log.write_text("\n".join(lines) + '\n{"type": "tri')  # killed while writing trial 3
+    assert _resumable(log, header) == trials
+    assert log.read_text().endswith("\n") and log.read_text().count("\n") == 4  # torn line gone
+    with pytest.raises(ExecutiveInputError, match="header: expected this calibration's"):
+        _resumable(log, {**header, "seed": 5})
