@@ -12,6 +12,7 @@ without crossing have depth 0, whatever their distance.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -37,8 +38,37 @@ def grid_topology(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     return np.array(edges, dtype=np.int64), np.array(triangles, dtype=np.int64)
 
 
-def crossing_depth(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n: int) -> float:
-    """Deepest crossing of garment A's edges through garment B's triangles, metres (0: none).
+@dataclass(frozen=True)
+class Crossings:
+    """Edges of garment A that pass through triangles of garment B.
+
+    Attributes:
+        node0, node1: (K,) A's node ids at each crossing edge's ends.
+        dist0, dist1: (K,) their signed distances to the pierced triangle's plane,
+            metres (opposite signs).
+        normal: (K, 3) the pierced triangle's unit normal.
+    """
+
+    node0: NDArray[np.int64]
+    node1: NDArray[np.int64]
+    dist0: NDArray[np.float64]
+    dist1: NDArray[np.float64]
+    normal: NDArray[np.float64]
+
+    @property
+    def depth(self) -> NDArray[np.float64]:
+        """(K,) each crossing's depth: the end node nearer the plane's distance to it, metres."""
+        return np.minimum(np.abs(self.dist0), np.abs(self.dist1))
+
+
+def _none() -> Crossings:
+    empty_i = np.zeros(0, dtype=np.int64)
+    empty_f = np.zeros(0, dtype=np.float64)
+    return Crossings(empty_i, empty_i, empty_f, empty_f, np.zeros((0, 3)))
+
+
+def crossings(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n: int) -> Crossings:
+    """Every crossing of garment A's edges through garment B's triangles.
 
     ``nodes_a``, ``nodes_b``: (n*n, 3) node positions, metres.
     """
@@ -56,7 +86,7 @@ def crossing_depth(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n
     )
     ei, ti = np.nonzero(overlap)
     if ei.size == 0:
-        return 0.0
+        return _none()
     a0, a1 = p0[ei], p1[ei]
     t0, t1, t2 = v0[ti], v1[ti], v2[ti]
     normal = np.cross(t1 - t0, t2 - t0)
@@ -67,7 +97,8 @@ def crossing_depth(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n
     d1 = np.einsum("ij,ij->i", a1 - t0, normal)
     crosses = ok & (d0 * d1 < 0)
     if not np.any(crosses):
-        return 0.0
+        return _none()
+    ei = ei[crosses]
     a0, a1, t0, t1, t2 = a0[crosses], a1[crosses], t0[crosses], t1[crosses], t2[crosses]
     d0, d1, normal = d0[crosses], d1[crosses], normal[crosses]
     s = d0 / (d0 - d1)
@@ -84,10 +115,17 @@ def crossing_depth(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n
     v = (d11 * d20 - d01 * d21) / denom
     w = (d00 * d21 - d01 * d20) / denom
     inside = (v >= 0) & (w >= 0) & (v + w <= 1)
-    if not np.any(inside):
-        return 0.0
-    depth = np.minimum(np.abs(d0[inside]), np.abs(d1[inside]))
-    return float(depth.max())
+    ids = edges[ei[inside]]
+    return Crossings(ids[:, 0], ids[:, 1], d0[inside], d1[inside], normal[inside])
+
+
+def crossing_depth(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n: int) -> float:
+    """Deepest crossing of garment A's edges through garment B's triangles, metres (0: none).
+
+    ``nodes_a``, ``nodes_b``: (n*n, 3) node positions, metres.
+    """
+    found = crossings(nodes_a, nodes_b, n)
+    return float(found.depth.max()) if found.depth.size else 0.0
 
 
 def max_penetration(nodes: Sequence[NDArray[np.float64]], n: int) -> float:
