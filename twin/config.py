@@ -100,9 +100,6 @@ class TwinConfig:
         spring_stiffness: cloth mass-spring elastic stiffness (N/m, deformable world only).
         time_step_s: physics step, seconds.  1/240 s is stable; 1/100 s explodes.
         gui: open PyBullet's GUI instead of DIRECT (needs a display).
-        untangle: undo cloth-through-cloth crossings whenever the cloth has come
-            to rest (twin/untangle.py).  Off by default: not yet measured over
-            whole batches.
         source: where these values came from, for error messages.
     """
 
@@ -115,7 +112,6 @@ class TwinConfig:
     spring_stiffness: float = 30.0
     time_step_s: float = 1.0 / 240.0
     gui: bool = False
-    untangle: bool = False
     source: str = field(default="options", compare=False)
 
     def __post_init__(self) -> None:

@@ -66,10 +66,6 @@ class Garment:
         )
         return np.asarray(positions, dtype=np.float64)
 
-    def set_nodes(self, positions: NDArray[np.float64]) -> None:
-        """Put the (N, 3) simulated nodes at ``positions``, world metres."""
-        pb.resetMeshData(self.body, vertices=positions.tolist(), physicsClientId=self.client)
-
     def wake(self) -> None:
         """Wake the soft body up if the solver put it to sleep.
 

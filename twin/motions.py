@@ -69,9 +69,6 @@ class Twin(Protocol):
     def record_carried(self) -> None:
         """Note what the hand carries now."""
 
-    def at_rest(self) -> None:
-        """The cloth has come to rest (or a settle gave up waiting)."""
-
 
 TRANSIT_SPEED_M_S = 1.6
 APPROACH_SPEED_M_S = 0.5
@@ -366,9 +363,7 @@ def _settle_body(twin: Twin, budget: int) -> Body:
         still = dog.p95_speed_m_s < pile.REST_SPEED_M_S
         calm = calm + 1 if still and dog.centroid_speed_m_s < pile.REST_CENTROID_SPEED_M_S else 0
         if calm >= pile.REST_STEPS:
-            twin.at_rest()
             return True, "at rest"
-    twin.at_rest()
     return False, (
         f"not at rest within {budget} steps "
         f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s, "

@@ -53,7 +53,6 @@ from twin.hand import (
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
 from twin.penetration import max_penetration
 from twin.truth import GroundTruth, ground_truth
-from twin.untangle import untangle
 from twin.watchdog import Watchdog
 
 #: A shallow or remove grasp closes on the garments whose cloth in the grip volume
@@ -107,8 +106,6 @@ class Twin:
         self.held: tuple[int, ...] = ()
         self.held_configuration: HandConfiguration = CONFIGURATIONS[REMOVE_CONFIGURATION]
         self.watchdog = Watchdog(self.dt)
-        #: Node moves made undoing crossings (``config.untangle``).
-        self.untangle_moves = 0
         self.arm: Arm | None = None
         self._build_static()
 
@@ -326,20 +323,6 @@ class Twin:
             self.garments[index].anchor(ids, self.arm.body, EE_LINK)
         self.held = tuple(sorted(inside))
         return self.held
-
-    def at_rest(self) -> None:
-        """Called when a settle ends: with ``config.untangle``, undo the crossings
-        between garments (twin/untangle.py) and count the node moves."""
-        if not self.config.untangle:
-            return
-        before = self.node_positions()
-        after, moves = untangle(before, self.config.nodes_per_side)
-        if moves == 0:
-            return
-        self.untangle_moves += moves
-        for garment, old, new in zip(self.garments, before, after, strict=True):
-            if not np.array_equal(old, new):
-                garment.set_nodes(new)
 
     def release(self) -> None:
         """Let go of every held node."""
