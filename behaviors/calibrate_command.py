@@ -10,23 +10,15 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import yaml
-
-from behaviors.batch import add_batch_options, run_batch
-from behaviors.calibration import (
-    TrialResult,
-    grasp_kinds,
-    plan_trials,
-    run_trial,
-)
-from behaviors.calibration_tables import count, statistics_document, write_statistics
-from behaviors.episode_log import EpisodeLogWriter, file_sha256, package_version
+from behaviors.batch import add_batch_options
 from behaviors.errors import ExecutiveInputError
-from behaviors.progress import Progress
-from behaviors.scenario import PROJECT_ROOT, SCENARIO_DIR, load_scenario
-from planning.clothes import load_clothes_model
+from behaviors.scenario import PROJECT_ROOT, SCENARIO_DIR
+
+if TYPE_CHECKING:  # the handler imports the twin-facing parts when it runs
+    from behaviors.calibration import TrialResult
+
 
 LOG_FORMAT = "clothsep-calibration/1"
 
@@ -128,6 +120,8 @@ def read_trial_log(path: Path) -> list[TrialResult]:
     """
     import json
 
+    from behaviors.calibration import TrialResult
+
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except OSError as error:
@@ -166,6 +160,16 @@ def _trial_line(result: TrialResult) -> str:
 
 
 def _calibrate(args: argparse.Namespace) -> int:
+    import yaml
+
+    from behaviors.batch import run_batch
+    from behaviors.calibration import grasp_kinds, plan_trials, run_trial
+    from behaviors.calibration_tables import count, statistics_document, write_statistics
+    from behaviors.episode_log import EpisodeLogWriter, file_sha256, package_version
+    from behaviors.progress import Progress
+    from behaviors.scenario import load_scenario
+    from planning.clothes import load_clothes_model
+
     if args.trials < 1:
         raise ExecutiveInputError(f"calibrate: --trials: expected >= 1, found {args.trials}")
     if args.workers < 1:

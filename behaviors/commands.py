@@ -7,18 +7,19 @@ import dataclasses
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from behaviors.episode import StepRecord, tree_statuses
-from behaviors.episode_log import read_log, step_from_line, summary_from_line
 from behaviors.errors import ExecutiveInputError
-from behaviors.render import render_step, render_summary, render_tree, terminal_has_unicode
 from behaviors.scenario import DEFAULT_SCENARIO, PLANNERS, load_scenario
-from behaviors.session import Builder, run_scenario, tree_config
-from behaviors.tree import TreeConfig, build_tree
+
+if TYPE_CHECKING:  # the handlers import the tree, the runner and the parts when they run
+    from behaviors.episode import StepRecord
+    from behaviors.session import Builder
 
 
 def _unicode(args: argparse.Namespace) -> bool:
+    from behaviors.render import terminal_has_unicode
+
     if args.ascii:
         return False
     return terminal_has_unicode()
@@ -65,6 +66,11 @@ def _add_scenario_to_scene(subparsers: argparse._SubParsersAction[Any]) -> None:
 
 
 def _tree(args: argparse.Namespace) -> int:
+    from behaviors.episode import tree_statuses
+    from behaviors.render import render_tree
+    from behaviors.session import tree_config
+    from behaviors.tree import TreeConfig, build_tree
+
     config = tree_config(load_scenario(args.scenario)) if args.scenario else TreeConfig()
     nodes = tree_statuses(build_tree(config))
     print(render_tree(nodes, show_status=False, unicode=_unicode(args)))
@@ -77,6 +83,9 @@ def default_log_path(name: str, seed: int) -> Path:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from behaviors.render import render_step, render_summary
+    from behaviors.session import run_scenario
+
     overrides: dict[str, Any] = {}
     if args.planner:
         overrides["planner"] = args.planner
@@ -126,6 +135,9 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _replay(args: argparse.Namespace) -> int:
+    from behaviors.episode_log import read_log, step_from_line, summary_from_line
+    from behaviors.render import render_step, render_summary
+
     path = Path(args.log)
     if args.show:
         lines = read_log(path)

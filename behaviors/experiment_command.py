@@ -9,19 +9,8 @@ import statistics
 from pathlib import Path
 from typing import Any
 
-from behaviors.batch import add_batch_options, run_batch
-from behaviors.episode_log import EpisodeLogWriter, package_version
+from behaviors.batch import add_batch_options
 from behaviors.errors import ExecutiveInputError
-from behaviors.experiments import (
-    WALL_KEY,
-    EpisodeJob,
-    render_table,
-    run_episode_job,
-    table_iii,
-)
-from behaviors.progress import Progress
-from behaviors.resume import finished_row
-from behaviors.scenario import load_scenario
 
 
 def register(subparsers: argparse._SubParsersAction[Any]) -> None:
@@ -48,6 +37,19 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
 
 
 def _experiment(args: argparse.Namespace) -> int:
+    from behaviors.batch import run_batch
+    from behaviors.episode_log import EpisodeLogWriter, package_version
+    from behaviors.experiments import (
+        WALL_KEY,
+        EpisodeJob,
+        render_table,
+        run_episode_job,
+        table_iii,
+    )
+    from behaviors.progress import Progress
+    from behaviors.resume import finished_row
+    from behaviors.scenario import load_scenario
+
     if args.episodes < 1:
         raise ExecutiveInputError(f"experiment: --episodes: expected >= 1, found {args.episodes}")
     if args.workers < 1:

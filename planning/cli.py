@@ -4,17 +4,16 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
-from planning.cassandra import write_pomdp
-from planning.loading import load_clothes_or_none, load_model
-from planning.model import POMDP
+if TYPE_CHECKING:  # the handlers import the models when they run
+    from planning.model import POMDP
 
 
 def summary(model: POMDP, source: str) -> dict[str, Any]:
     """What ``model check`` reports: sizes, discount, start belief (non-zero entries)."""
+    import numpy as np
+
     start = {
         model.states[s]: float(model.initial_belief[s])
         for s in np.flatnonzero(model.initial_belief)
@@ -32,6 +31,8 @@ def summary(model: POMDP, source: str) -> dict[str, Any]:
 
 
 def _check(args: argparse.Namespace) -> int:
+    from planning.loading import load_clothes_or_none, load_model
+
     clothes = load_clothes_or_none(args.file)
     model = clothes.pomdp if clothes is not None else load_model(args.file)
     info = summary(model, args.file)
@@ -56,6 +57,9 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _export(args: argparse.Namespace) -> int:
+    from planning.cassandra import write_pomdp
+    from planning.loading import load_model
+
     model = load_model(args.file)
     write_pomdp(model, args.output)
     print(f"{args.file}: wrote {args.output} ({model.n_states} states, {model.n_actions} actions)")

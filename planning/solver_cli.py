@@ -6,20 +6,13 @@ import argparse
 import json
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from planning.errors import PlanningInputError
-from planning.loading import load_clothes_or_none, load_model
-from planning.model import POMDP
-from planning.policy import AlphaVectorPolicy, save_policy
-from planning.policy_files import read_policy
-from planning.sarsop_policy import write_sarsop_policy
-from planning.simulate import Agent, BeliefAgent, compact_vectors, simulate, simulate_clothes
-from planning.solver import SolverSettings, solve
-from planning.solver.baselines import mdp_baseline
-from planning.solver.threads import single_threaded_blas
+
+if TYPE_CHECKING:  # the handlers import the solver and the models when they run
+    from planning.model import POMDP
+    from planning.policy import AlphaVectorPolicy
 
 #: The model ``analyze`` uses when none is given.
 DEFAULT_MODEL = "models/paper.yaml"
@@ -95,6 +88,8 @@ def _single_threaded(
     """``command`` run with numpy's BLAS on one thread (small products: much faster)."""
 
     def run(args: argparse.Namespace) -> int:
+        from planning.solver.threads import single_threaded_blas
+
         with single_threaded_blas():
             return command(args)
 
@@ -107,6 +102,14 @@ def _positive(value: float, name: str) -> None:
 
 
 def _solve(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from planning.loading import load_model
+    from planning.policy import AlphaVectorPolicy, save_policy
+    from planning.sarsop_policy import write_sarsop_policy
+    from planning.simulate import compact_vectors
+    from planning.solver import SolverSettings, solve
+
     _positive(args.precision, "--precision")
     _positive(args.timeout, "--timeout")
     model = load_model(args.model)
@@ -160,10 +163,16 @@ def _solve(args: argparse.Namespace) -> int:
 
 def _load_any_policy(path: str, model: POMDP) -> AlphaVectorPolicy:
     """A clothsep JSON policy (digest checked) or a SARSOP XML policy (shape checked)."""
+    from planning.policy_files import read_policy
+
     return read_policy(path, model)
 
 
 def _simulate(args: argparse.Namespace) -> int:
+    from planning.loading import load_clothes_or_none, load_model
+    from planning.simulate import Agent, BeliefAgent, simulate, simulate_clothes
+    from planning.solver.baselines import mdp_baseline
+
     if args.episodes < 1:
         raise PlanningInputError(f"--episodes: expected at least 1, found {args.episodes}")
     clothes = load_clothes_or_none(args.model)
@@ -198,7 +207,10 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _analyze(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from planning.dominance import analyze, plot_action_values, reachable_beliefs
+    from planning.loading import load_model
 
     model = load_model(args.model)
     policy = _load_any_policy(args.policy, model)
