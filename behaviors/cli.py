@@ -26,10 +26,10 @@ COMMAND_MODULES = (
     "planning.solver_cli",
     "perception.cli",
     "twin.cli",
-    "behaviors.commands",
-    "behaviors.calibrate_command",
-    "behaviors.experiment_command",
-    "behaviors.report_command",
+    "behaviors.commands.episodes",
+    "behaviors.commands.calibrate",
+    "behaviors.commands.experiment",
+    "behaviors.commands.report",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
@@ -37,7 +37,7 @@ BENCH_MODULES = {
     "planning": "planning.bench",
     "solver": "planning.solver_bench",
     "perception": "perception.bench",
-    "episode": "behaviors.bench",
+    "episode": "behaviors.lab.bench",
     "twin": "twin.bench",
     "separation": "twin.separation",
 }
@@ -101,7 +101,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     except BrokenPipeError:
         return 0
-    except KeyboardInterrupt:  # Ctrl-C, or SIGTERM during a batch (behaviors/batch.py)
+    except KeyboardInterrupt:  # Ctrl-C, or SIGTERM during a batch (behaviors/lab/batch.py)
         print("clothsep: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
     return status

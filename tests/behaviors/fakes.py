@@ -12,7 +12,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from behaviors.ports import (
+from behaviors.episodes.scenario import Scenario
+from behaviors.episodes.session import Components, SeedStreams
+from behaviors.executive.ports import (
     Area,
     BeliefStep,
     FloatArray,
@@ -24,9 +26,7 @@ from behaviors.ports import (
     PhysicsFault,
     PointKind,
 )
-from behaviors.scenario import Scenario
-from behaviors.session import Components, SeedStreams
-from behaviors.task import TaskAction, TaskModel
+from behaviors.executive.task import TaskAction, TaskModel
 
 #: A grasp's scripted result: how many garments it catches, or a failure reason.
 GraspScript = int | str

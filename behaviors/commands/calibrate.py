@@ -1,0 +1,271 @@
+"""``clothsep calibrate``: measure the grasp and observation tables in the twin.
+
+Writes a statistics file (``models/twin.yaml`` by default) that ``clothsep
+model check`` and ``clothsep solve`` read like ``models/paper.yaml``, and a
+trial log (JSON lines, one per trial in trial order, flushed as it goes).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from behaviors.episodes.scenario import PROJECT_ROOT, SCENARIO_DIR
+from behaviors.errors import ExecutiveInputError
+from behaviors.lab.batch import add_batch_options
+
+if TYPE_CHECKING:  # the handler imports the twin-facing parts when it runs
+    from behaviors.lab.calibration import TrialResult
+
+
+LOG_FORMAT = "clothsep-calibration/1"
+
+MODELLING_CHOICES = """\
+Grasp and observation tables measured in the twin by `clothsep calibrate`
+(behaviors/lab/calibration.py): per trial a pile, one frame through the real
+perception, one action of the trial's kind (grasp, lift, leave on the other
+area or in the basket, settle); garments taken = garments that left the
+grasped area (ground truth).  Half the trials
+grasp a fresh pile on the right area, half a pile the robot has made (carried
+to the left area by deep grasps first; its row is the garments the left area
+then holds).  A failed or refused grasp takes 0.  Modelling choices:
+- a grasp kind's table is used for both directions (the scene is
+  mirror-symmetric about the border between the areas);
+- the observation table is shared by both areas: every trial adds one sample
+  per area (garments there, ground truth, against garments seen there);
+- >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
+  and total occlusion.
+Counts (units: counts) are smoothed by the planning package (alpha below)."""
+
+
+def register(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Add ``calibrate``."""
+    p = subparsers.add_parser(
+        "calibrate",
+        help="measure the grasp and observation tables in the twin (writes a statistics file)",
+    )
+    p.add_argument("--trials", type=int, default=10, help="trials per (grasp kind, present) cell")
+    add_batch_options(p)
+    p.add_argument("--seed", type=int, default=1, help="the calibration's one seed")
+    p.add_argument(
+        "--base",
+        type=Path,
+        default=PROJECT_ROOT / "models" / "paper.yaml",
+        help="statistics file whose actions and settings the result keeps",
+    )
+    p.add_argument(
+        "--garments",
+        type=Path,
+        default=SCENARIO_DIR / "paper-5-partial.yaml",
+        help="scenario whose garments (and camera noise) the piles are drawn from",
+    )
+    p.add_argument("--kinds", nargs="+", metavar="KIND", help="only these grasp kinds")
+    p.add_argument(
+        "--out", type=Path, default=PROJECT_ROOT / "models" / "twin.yaml", help="statistics file"
+    )
+    p.add_argument("--log", type=Path, help="trial log (default runs/calibration-seed<seed>.jsonl)")
+    p.add_argument(
+        "--add",
+        type=Path,
+        nargs="+",
+        default=[],
+        metavar="LOG",
+        help="trial logs of earlier calibrations whose trials count too (same base actions)",
+    )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the trials already in --log (same seed and settings) and run the rest",
+    )
+    p.add_argument("--quiet", action="store_true", help="no line per trial, no progress")
+    p.set_defaults(func=_calibrate)
+
+
+def _resumable(path: Path, header: dict[str, Any]) -> list[TrialResult]:
+    """The trials already in ``path`` (in trial order) if it was written with ``header``.
+
+    Raises:
+        ExecutiveInputError: the log belongs to another calibration.
+    """
+    import json
+
+    first = path.read_text(encoding="utf-8").split("\n", 1)[0]
+    try:
+        found = json.loads(first)
+    except json.JSONDecodeError:
+        found = None
+    if found != header:
+        raise ExecutiveInputError(
+            f"{path}: header: expected this calibration's (seed, trials, kinds, garments, "
+            "base, version); found another's (use another --log, or drop --resume)"
+        )
+    try:
+        trials = read_trial_log(path)
+    except ExecutiveInputError:  # a torn last line: keep the whole lines before it
+        text = path.read_text(encoding="utf-8")
+        path.write_text(text[: text.rstrip("\n").rfind("\n") + 1], encoding="utf-8")
+        trials = read_trial_log(path)
+    if any(t.index != i for i, t in enumerate(trials)):
+        raise ExecutiveInputError(f"{path}: trials: expected them in trial order")
+    return trials
+
+
+def read_trial_log(path: Path) -> list[TrialResult]:
+    """The trials of a calibration trial log (``--log`` of an earlier run).
+
+    Raises:
+        ExecutiveInputError: the file is missing or is not a calibration trial log.
+    """
+    import json
+
+    from behaviors.lab.calibration import TrialResult
+
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except OSError as error:
+        raise ExecutiveInputError(f"{path}: expected a calibration trial log: {error}") from error
+    fields = set(TrialResult.__dataclass_fields__)
+    results = []
+    for number, line in enumerate(lines, start=1):
+        try:
+            obj = json.loads(line)
+        except json.JSONDecodeError as error:
+            raise ExecutiveInputError(f"{path}: line {number}: expected JSON: {error}") from error
+        if number == 1 and obj.get("format") != LOG_FORMAT:
+            raise ExecutiveInputError(f"{path}: format: expected {LOG_FORMAT!r}")
+        if obj.get("type") == "trial":
+            results.append(TrialResult(**{k: v for k, v in obj.items() if k in fields}))
+    return results
+
+
+def _ends_with_summary(path: Path) -> bool:
+    import json
+
+    last = path.read_text(encoding="utf-8").rstrip("\n").rsplit("\n", 1)[-1]
+    return bool(json.loads(last).get("type") == "summary")
+
+
+def _trial_line(result: TrialResult) -> str:
+    taken = "discarded" if result.taken is None else f"took {result.taken}"
+    seen = f"seen L={result.seen_left} R={result.seen_right}"
+    note = f" ({result.note})" if result.note else ""
+    pile = "handled" if result.handled else "fresh"
+    head = (
+        f"trial {result.index:4d} {result.kind:<24} {pile:<7} {result.area:<5} "
+        f"present {result.present}"
+    )
+    return f"{head}: {seen}, {taken}{note}"
+
+
+def _calibrate(args: argparse.Namespace) -> int:
+    import yaml
+
+    from behaviors.episodes.episode_log import EpisodeLogWriter, file_sha256, package_version
+    from behaviors.episodes.scenario import load_scenario
+    from behaviors.lab.batch import run_batch
+    from behaviors.lab.calibration import grasp_kinds, plan_trials, run_trial
+    from behaviors.lab.calibration_tables import count, statistics_document, write_statistics
+    from behaviors.lab.progress import Progress
+    from planning.clothes import load_clothes_model
+
+    if args.trials < 1:
+        raise ExecutiveInputError(f"calibrate: --trials: expected >= 1, found {args.trials}")
+    if args.workers < 1:
+        raise ExecutiveInputError(f"calibrate: --workers: expected >= 1, found {args.workers}")
+    model = load_clothes_model(args.base)
+    kinds = grasp_kinds(model.actions)
+    if args.kinds:
+        known = {k.name for k in kinds}
+        unknown = [k for k in args.kinds if k not in known]
+        if unknown:
+            raise ExecutiveInputError(
+                f"calibrate: --kinds: expected some of {sorted(known)}, found {unknown}"
+            )
+        kinds = tuple(k for k in kinds if k.name in args.kinds)
+    scenario = load_scenario(args.garments)
+    pool = scenario.garments
+    if len(pool) < 4:
+        raise ExecutiveInputError(
+            f"{args.garments}: garments: expected at least 4 for the >3 rows, found {len(pool)}"
+        )
+    specs = plan_trials(kinds, args.trials, pool, args.seed, scenario.camera_noise.depth_std_m)
+    log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    header = {
+        "type": "header",
+        "format": LOG_FORMAT,
+        "package_version": package_version(),
+        "seed": args.seed,
+        "trials_per_cell": args.trials,
+        "kinds": [k.name for k in kinds],
+        "garments": [[g.width_m, g.length_m, list(g.colour)] for g in pool],
+        "base_sha256": file_sha256(args.base),
+    }
+    kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
+    results: dict[int, TrialResult] = dict(enumerate(kept))
+    next_to_write = len(kept)  # a resumed log holds these already: append the rest
+    progress = Progress(len(specs), quiet=args.quiet, counted="", unit="trials")
+    progress.resumed(True for _ in kept)
+    summary_written = bool(kept) and _ends_with_summary(log_path)
+    with log_path.open("a" if kept else "w", encoding="utf-8") as stream:
+        log = EpisodeLogWriter(stream)
+        if not kept:
+            log.write(header)
+
+        def write_ready() -> None:
+            nonlocal next_to_write
+            while next_to_write in results:  # the log keeps trial order, whatever finishes first
+                log.write({"type": "trial", **results[next_to_write].to_dict()})
+                next_to_write += 1
+
+        def on_result(position: int, result: TrialResult) -> None:
+            results[len(kept) + position] = result
+            if not args.quiet:
+                print(_trial_line(result), flush=True)
+            progress.finished()
+            write_ready()
+
+        write_ready()
+        run_batch(
+            run_trial,
+            specs[len(kept) :],
+            workers=args.workers,
+            on_result=on_result,
+            cluster=args.cluster,
+        )
+        ordered = [results[i] for i in range(len(specs))]
+        own = count(ordered, [k.name for k in kinds])
+        if not summary_written:
+            log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
+    earlier = [r for path in args.add for r in read_trial_log(path)]
+    tables = count([*earlier, *ordered], [k.name for k in kinds])
+    if args.kinds:
+        print(
+            f"measured {len(kinds)} of {len(grasp_kinds(model.actions))} grasp kinds: "
+            f"no statistics file written (it needs every kind); trials in {log_path}"
+        )
+        return 0
+    base = yaml.safe_load(Path(args.base).read_text(encoding="utf-8"))
+    added = "".join(
+        f"; plus the {sum(1 for _ in read_trial_log(p))} trials of {p.name} "
+        f"(sha256 {(file_sha256(p) or '')[:16]})"
+        for p in args.add
+    )
+    provenance = (
+        f"Measured in the twin (clothsep {package_version()}): {tables.used} trials used, "
+        f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}{added}, "
+        f"garments from {args.garments.name}; actions and settings from {Path(args.base).name}."
+    )
+    doc = statistics_document(
+        tables, model.actions, base, name=f"twin-seed{args.seed}", provenance=provenance
+    )
+    write_statistics(args.out, doc, MODELLING_CHOICES)
+    load_clothes_model(args.out)  # the planning package's own checks
+    print(
+        f"{tables.used} trials used, {tables.discarded} discarded; wrote {args.out} "
+        f"(trials in {log_path})",
+        file=sys.stdout,
+    )
+    return 0

@@ -1,0 +1,117 @@
+"""``clothsep experiment``: episode batches over scenarios × seeds, and Table III from them."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import statistics
+from pathlib import Path
+from typing import Any
+
+from behaviors.errors import ExecutiveInputError
+from behaviors.lab.batch import add_batch_options
+
+
+def register(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Add ``experiment``."""
+    p = subparsers.add_parser(
+        "experiment",
+        help="run episode batches (scenarios x seeds, one process each) and print Table III",
+    )
+    p.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario YAML files")
+    p.add_argument("--episodes", type=int, default=5, help="episodes per scenario")
+    p.add_argument("--first-seed", type=int, default=1, help="seeds first-seed, first-seed+1, ...")
+    add_batch_options(p)
+    p.add_argument(
+        "--out", type=Path, default=Path("runs") / "experiment", help="folder for the logs"
+    )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the episodes whose complete log is already in --out; run the others",
+    )
+    p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.add_argument("--quiet", action="store_true", help="no per-episode lines, no progress")
+    p.set_defaults(func=_experiment)
+
+
+def _experiment(args: argparse.Namespace) -> int:
+    from behaviors.episodes.episode_log import EpisodeLogWriter, package_version
+    from behaviors.episodes.scenario import load_scenario
+    from behaviors.lab.batch import run_batch
+    from behaviors.lab.experiments import (
+        WALL_KEY,
+        EpisodeJob,
+        render_table,
+        run_episode_job,
+        table_iii,
+    )
+    from behaviors.lab.progress import Progress
+    from behaviors.lab.resume import finished_row
+
+    if args.episodes < 1:
+        raise ExecutiveInputError(f"experiment: --episodes: expected >= 1, found {args.episodes}")
+    if args.workers < 1:
+        raise ExecutiveInputError(f"experiment: --workers: expected >= 1, found {args.workers}")
+    names = [load_scenario(path).name for path in args.scenarios]  # bad files fail here, first
+    jobs = [
+        EpisodeJob(str(path), seed, str(args.out / f"{name}-seed{seed}.jsonl"))
+        for path, name in zip(args.scenarios, names, strict=True)
+        for seed in range(args.first_seed, args.first_seed + args.episodes)
+    ]
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows: dict[int, dict[str, Any]] = {}
+    if args.resume:
+        for index, job in enumerate(jobs):
+            row = finished_row(job)
+            if row is not None:
+                rows[index] = row
+    todo = [i for i in range(len(jobs)) if i not in rows]
+    progress = Progress(len(jobs), quiet=args.quiet or args.json)
+    progress.resumed(bool(row["separated"]) for row in rows.values())
+    written = 0
+    walls: list[float] = []
+    with (args.out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
+        log = EpisodeLogWriter(stream)
+        log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
+
+        def write_ready() -> None:
+            nonlocal written
+            while written in rows:  # episodes.jsonl keeps job order
+                log.write({"type": "episode", **rows[written]})
+                written += 1
+
+        def on_result(position: int, row: dict[str, Any]) -> None:
+            walls.append(float(row.pop(WALL_KEY)))
+            rows[todo[position]] = row
+            if not (args.json or args.quiet):
+                print(
+                    f"{row['scenario']} seed {row['seed']}: {row['outcome']}, "
+                    f"{row['actions']} actions, {row['garments_removed']} of "
+                    f"{row['garments_total']} removed",
+                    flush=True,
+                )
+            progress.finished(bool(row["separated"]))
+            write_ready()
+
+        write_ready()
+        run_batch(
+            run_episode_job,
+            [jobs[i] for i in todo],
+            workers=args.workers,
+            on_result=on_result,
+            cluster=args.cluster,
+        )
+    table = table_iii([rows[i] for i in range(len(jobs))])
+    if args.json:
+        print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))
+    else:
+        print(render_table(table))
+        if walls:
+            print(
+                f"wall time per episode run here: median {statistics.median(walls):.1f} s "
+                f"over {len(walls)} (workers side by side)"
+            )
+        print(f"episode logs and episodes.jsonl in {args.out}")
+    return 0

@@ -1,0 +1,1 @@
+"""One episode: scenarios, wiring the real parts, running, logging, replaying and showing it."""

@@ -1,0 +1,141 @@
+"""An episode a person can watch: the camera picture of every planning step, annotated.
+
+``clothsep run --frames DIR`` wraps the episode's perception in a
+:class:`FrameRecorder`, which keeps the frame each planning step was decided
+on; after the step it writes ``DIR/step-NN.png``: the camera's picture with
+the two areas outlined (as perception sees them), the chosen grasp point
+(a cross), and a caption — the action, the garments seen per area, the
+belief's most probable state and its probability, and the ground truth
+after the action.  At the end, ``DIR/contact-sheet.png`` tiles every step.
+PNGs are written atomically (twin/images.py).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from behaviors.episodes.episode import StepRecord, Summary
+from behaviors.episodes.scenario import Scenario
+from behaviors.episodes.session import Builder, Components, SeedStreams
+from behaviors.executive.ports import Percept, PerceptionPort
+from perception.frame import Frame
+from planning.clothes import STATE_NAMES
+from twin.images import write_png
+
+AREA_COLOURS = {"left": (40, 140, 255), "right": (255, 140, 40)}  # RGB
+GRASP_COLOUR = (255, 0, 255)
+SHEET_TILE = (320, 240)  # width, height of one step on the contact sheet, pixels
+SHEET_COLUMNS = 4
+
+
+def project(frame: Frame, points: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(N, 2) pixel coordinates (u, v) of (N, 3) world points, metres, in ``frame``."""
+    pose = frame.camera_pose
+    camera = (points - pose[:3, 3]) @ pose[:3, :3]  # world → camera (OpenCV axes)
+    k = frame.intrinsics
+    u = k.fx * camera[:, 0] / camera[:, 2] + k.cx
+    v = k.fy * camera[:, 1] / camera[:, 2] + k.cy
+    return np.stack([u, v], axis=1)
+
+
+def annotate(frame: Frame, record: StepRecord) -> NDArray[np.uint8]:
+    """The frame's (H, W, 3) RGB picture with areas, grasp point and a caption drawn on."""
+    image = np.ascontiguousarray(frame.color.copy())
+    z = frame.table.top_z
+    for name, area in (("left", frame.table.left), ("right", frame.table.right)):
+        corners = np.array(
+            [
+                [area.x_min, area.y_min, z],
+                [area.x_max, area.y_min, z],
+                [area.x_max, area.y_max, z],
+                [area.x_min, area.y_max, z],
+            ]
+        )
+        pixels = np.round(project(frame, corners)).astype(np.int32)
+        cv2.polylines(image, [pixels.reshape(-1, 1, 2)], True, AREA_COLOURS[name], 2)
+    if record.grasp_point is not None:
+        ((u, v),) = np.round(project(frame, np.array([record.grasp_point]))).astype(int)
+        cv2.drawMarker(image, (int(u), int(v)), GRASP_COLOUR, cv2.MARKER_CROSS, 24, 3)
+    for row, text in enumerate(caption(record)):
+        y = 22 + 22 * row
+        cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 3)
+        cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1)
+    return image
+
+
+def caption(record: StepRecord) -> list[str]:
+    """The caption's lines for one planning step."""
+    best = int(np.argmax(record.belief))
+    action = record.action_name or f"no action ({record.outcome}: {record.reason})"
+    t = record.truth
+    return [
+        f"step {record.step}: {action}",
+        f"seen L={record.seen[0]} R={record.seen[1]}; "
+        f"belief {STATE_NAMES[best]} p={record.belief[best]:.2f}",
+        f"after: truth L={t.left} R={t.right} basket={t.basket} stray={t.stray} lost={t.elsewhere}",
+    ]
+
+
+def contact_sheet(images: Sequence[NDArray[np.uint8]]) -> NDArray[np.uint8]:
+    """The images scaled to ``SHEET_TILE`` and tiled ``SHEET_COLUMNS`` wide, (H, W, 3) RGB."""
+    w, h = SHEET_TILE
+    rows = max(1, math.ceil(len(images) / SHEET_COLUMNS))
+    sheet = np.full((rows * h, SHEET_COLUMNS * w, 3), 255, dtype=np.uint8)
+    for i, image in enumerate(images):
+        r, c = divmod(i, SHEET_COLUMNS)
+        sheet[r * h : (r + 1) * h, c * w : (c + 1) * w] = cv2.resize(
+            image, (w, h), interpolation=cv2.INTER_AREA
+        )
+    return sheet
+
+
+class FrameRecorder:
+    """Perception that remembers its last frame, and writes one PNG per planning step."""
+
+    def __init__(self, inner: PerceptionPort, directory: Path) -> None:
+        self.inner = inner
+        self.directory = directory
+        self.last: Frame | None = None
+        self.pictures: list[NDArray[np.uint8]] = []
+
+    def perceive(self, frame: object) -> Percept:
+        """Keep the frame, then perceive it with the wrapped perception."""
+        if isinstance(frame, Frame):
+            self.last = frame
+        return self.inner.perceive(frame)
+
+    def on_step(self, record: StepRecord) -> None:
+        """Write ``step-NN.png`` for the planning step just recorded."""
+        if self.last is None:
+            return
+        picture = annotate(self.last, record)
+        self.pictures.append(picture)
+        write_png(self.directory / f"step-{record.step:02d}.png", picture)
+
+    def finish(self, summary: Summary) -> Path:
+        """Write ``contact-sheet.png`` of every step; its path."""
+        path = self.directory / "contact-sheet.png"
+        write_png(path, contact_sheet(self.pictures))
+        return path
+
+
+class RecordingBuilder:
+    """A builder that builds with ``build`` and records the perception's frames to ``directory``."""
+
+    def __init__(self, build: Builder, directory: Path) -> None:
+        self.build = build
+        self.directory = directory
+        self.recorder: FrameRecorder | None = None
+
+    def __call__(self, scenario: Scenario, seeds: SeedStreams) -> Components:
+        """The parts ``build`` makes, with their perception wrapped in a FrameRecorder."""
+        parts = self.build(scenario, seeds)
+        self.recorder = FrameRecorder(parts.perception, self.directory)
+        return dataclasses.replace(parts, perception=self.recorder)

@@ -1,0 +1,291 @@
+"""Scenario files (YAML): what one episode is set up with.
+
+Example (``scenarios/default.yaml``)::
+
+    name: default
+    seed: 7
+    garments:                       # one entry per garment, all start on the right
+      - {size_m: [0.30, 0.25], colour: [200, 40, 40]}
+    occlusion: partial              # partial | total
+    model: ../models/paper.yaml     # relative to this file
+    policy: ../models/paper.policy
+    planner: pomdp                  # pomdp | mdp
+    step_budget: 40                 # actions before the episode is truncated
+    goal_threshold: 0.95            # P(table empty) that ends the episode as goal
+    camera_noise: {depth_std_m: 0.002}
+    motion_timeout_s: 20.0          # simulated seconds per motion
+    paper_row: pomdp-3-partial      # optional: the paper's Table III row it reproduces
+
+Every field is checked; a bad one raises :class:`ExecutiveInputError`
+"FILE: field: expected ..., found ...".
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from behaviors.episodes.paper import PAPER_TABLE_III
+from behaviors.errors import ExecutiveInputError
+
+#: The repository root: scenario paths are stored relative to it in episode logs.
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
+SCENARIO_DIR = PROJECT_ROOT / "scenarios"
+DEFAULT_SCENARIO = SCENARIO_DIR / "default.yaml"
+
+OCCLUSIONS = ("partial", "total")
+#: ``oracle`` (reads ground truth) and ``random`` (uniform actions) are diagnostics
+#: (behaviors/executive/planners.py).
+PLANNERS = ("pomdp", "mdp", "oracle", "random")
+FIELDS = (
+    "name",
+    "description",
+    "seed",
+    "garments",
+    "occlusion",
+    "model",
+    "policy",
+    "planner",
+    "step_budget",
+    "goal_threshold",
+    "camera_noise",
+    "motion_timeout_s",
+    "paper_row",
+)
+REQUIRED = ("seed", "garments", "occlusion", "model", "policy", "planner", "step_budget")
+
+
+@dataclass(frozen=True)
+class Garment:
+    """One garment: flat size and colour.
+
+    Attributes:
+        width_m: metres.
+        length_m: metres.
+        colour: ``(r, g, b)``, 0–255.
+    """
+
+    width_m: float
+    length_m: float
+    colour: tuple[int, int, int]
+
+
+@dataclass(frozen=True)
+class CameraNoise:
+    """Noise added to the camera's frames.
+
+    Attributes:
+        depth_std_m: standard deviation of Gaussian depth noise, metres.
+    """
+
+    depth_std_m: float = 0.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario.
+
+    Attributes:
+        name: short name.
+        description: free text.
+        seed: the run's one seed (``numpy.random.SeedSequence``).
+        garments: the garments, all starting in the right area.
+        occlusion: ``partial`` (garments overlap) or ``total`` (some hidden under others).
+        model: statistics file (planning's clothes model), absolute path.
+        policy: policy file, absolute path (need not exist for the ``mdp`` planner).
+        planner: ``pomdp`` (alpha-vector policy) or ``mdp`` (baseline, perceptions as truth).
+        step_budget: actions before truncation.
+        goal_threshold: P(table empty) ending the episode as *goal*, in (0, 1].
+        camera_noise: frame noise.
+        motion_timeout_s: simulated seconds a motion may run.
+        source: where it was read from (for messages).
+        paper_row: the key of the paper's Table III row it reproduces
+            (:data:`behaviors.episodes.paper.PAPER_TABLE_III`), "" for none.
+    """
+
+    name: str
+    description: str
+    seed: int
+    garments: tuple[Garment, ...]
+    occlusion: str
+    model: Path
+    policy: Path
+    planner: str
+    step_budget: int
+    goal_threshold: float
+    camera_noise: CameraNoise
+    motion_timeout_s: float
+    source: str
+    paper_row: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The scenario as plain data (for the log header): paths relative to the project root.
+
+        Loading it back with :func:`scenario_from_dict` (``base=PROJECT_ROOT``)
+        gives an equal scenario.
+        """
+        return {
+            "name": self.name,
+            "description": self.description,
+            "seed": self.seed,
+            "garments": [
+                {"size_m": [g.width_m, g.length_m], "colour": list(g.colour)} for g in self.garments
+            ],
+            "occlusion": self.occlusion,
+            "model": portable_path(self.model),
+            "policy": portable_path(self.policy),
+            "planner": self.planner,
+            "step_budget": self.step_budget,
+            "goal_threshold": self.goal_threshold,
+            "camera_noise": {"depth_std_m": self.camera_noise.depth_std_m},
+            "motion_timeout_s": self.motion_timeout_s,
+            "paper_row": self.paper_row,
+        }
+
+
+def portable_path(path: Path) -> str:
+    """``path`` relative to the project root if inside it (POSIX form), else absolute."""
+    try:
+        return path.resolve().relative_to(PROJECT_ROOT).as_posix()
+    except ValueError:
+        return str(path.resolve())
+
+
+class _Checker:
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, field: str, expected: str, found: Any) -> ExecutiveInputError:
+        return ExecutiveInputError(f"{self.source}: {field}: expected {expected}, found {found!r}")
+
+    def integer(self, data: Mapping[str, Any], field: str, low: int, high: int) -> int:
+        value = data[field]
+        if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+            raise self.fail(field, f"an integer in [{low}, {high}]", value)
+        return value
+
+    def number(
+        self, value: Any, field: str, low: float, high: float, low_open: bool = False
+    ) -> float:
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        if ok:
+            ok = (low < value if low_open else low <= value) and value <= high
+        if not ok:
+            bracket = "(" if low_open else "["
+            raise self.fail(field, f"a number in {bracket}{low:g}, {high:g}]", value)
+        return float(value)
+
+    def choice(self, data: Mapping[str, Any], field: str, options: tuple[str, ...]) -> str:
+        value = data[field]
+        if value not in options:
+            raise self.fail(field, " or ".join(options), value)
+        return str(value)
+
+    def garment(self, index: int, item: Any) -> Garment:
+        field = f"garments[{index}]"
+        if not isinstance(item, Mapping) or set(item) != {"size_m", "colour"}:
+            raise self.fail(field, "a mapping with size_m and colour", item)
+        size = item["size_m"]
+        if not isinstance(size, list) or len(size) != 2:
+            raise self.fail(f"{field}.size_m", "[width, length] in metres", size)
+        width, length = (self.number(v, f"{field}.size_m", 0.05, 2.0) for v in size)
+        colour = item["colour"]
+        if (
+            not isinstance(colour, list)
+            or len(colour) != 3
+            or not all(isinstance(c, int) and not isinstance(c, bool) for c in colour)
+            or not all(0 <= c <= 255 for c in colour)
+        ):
+            raise self.fail(f"{field}.colour", "[r, g, b] integers 0-255", colour)
+        return Garment(width, length, (colour[0], colour[1], colour[2]))
+
+    def path(self, data: Mapping[str, Any], field: str, base: Path, must_exist: bool) -> Path:
+        value = data[field]
+        if not isinstance(value, str) or not value:
+            raise self.fail(field, "a file path", value)
+        path = Path(value) if os.path.isabs(value) else base / value
+        if must_exist and not path.is_file():
+            raise self.fail(field, "an existing file", value)
+        return path.resolve()
+
+
+def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
+    """Validate plain data as a scenario; relative paths are resolved against ``base``."""
+    check = _Checker(source)
+    if not isinstance(data, Mapping):
+        raise ExecutiveInputError(f"{source}: (top level): expected a mapping of fields")
+    for name in data:
+        if name not in FIELDS:
+            raise check.fail(str(name), f"one of the fields {', '.join(FIELDS)}", name)
+    for name in REQUIRED:
+        if name not in data:
+            raise ExecutiveInputError(f"{source}: {name}: missing (required)")
+    garments = data["garments"]
+    if not isinstance(garments, list) or not 1 <= len(garments) <= 8:
+        raise check.fail("garments", "a list of 1 to 8 garments", garments)
+    noise = data.get("camera_noise", {"depth_std_m": 0.0})
+    if not isinstance(noise, Mapping) or set(noise) - {"depth_std_m"}:
+        raise check.fail("camera_noise", "a mapping with depth_std_m", noise)
+    planner = check.choice(data, "planner", PLANNERS)
+    name = data.get("name", Path(source).stem)
+    description = data.get("description", "")
+    if not isinstance(name, str) or not name:
+        raise check.fail("name", "a non-empty text", name)
+    if not isinstance(description, str):
+        raise check.fail("description", "text", description)
+    return Scenario(
+        name=name,
+        description=description,
+        seed=check.integer(data, "seed", 0, 2**63 - 1),
+        garments=tuple(check.garment(i, g) for i, g in enumerate(garments)),
+        occlusion=check.choice(data, "occlusion", OCCLUSIONS),
+        model=check.path(data, "model", base, must_exist=True),
+        policy=check.path(data, "policy", base, must_exist=planner == "pomdp"),
+        planner=planner,
+        step_budget=check.integer(data, "step_budget", 1, 10_000),
+        goal_threshold=check.number(
+            data.get("goal_threshold", 0.95), "goal_threshold", 0.0, 1.0, low_open=True
+        ),
+        camera_noise=CameraNoise(
+            check.number(noise.get("depth_std_m", 0.0), "camera_noise.depth_std_m", 0.0, 0.1)
+        ),
+        motion_timeout_s=check.number(
+            data.get("motion_timeout_s", 20.0), "motion_timeout_s", 0.0, 3600.0, low_open=True
+        ),
+        source=source,
+        paper_row=_paper_row(check, data),
+    )
+
+
+def _paper_row(check: _Checker, data: Mapping[str, Any]) -> str:
+    value = data.get("paper_row", "")
+    if value != "" and value not in PAPER_TABLE_III:
+        raise check.fail("paper_row", "one of " + ", ".join(PAPER_TABLE_III), value)
+    return str(value)
+
+
+def load_scenario(
+    path: str | os.PathLike[str], overrides: Mapping[str, Any] | None = None
+) -> Scenario:
+    """Read and validate a scenario file, with ``overrides`` (field → value) applied first."""
+    source = Path(path)
+    try:
+        text = source.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ExecutiveInputError(f"{source}: no such scenario file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise ExecutiveInputError(f"{source}: cannot read the scenario ({error})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        where = getattr(error, "problem_mark", None)
+        line = f"line {where.line + 1}" if where is not None else "(parse)"
+        raise ExecutiveInputError(f"{source}: {line}: not valid YAML") from None
+    if overrides and isinstance(data, dict):
+        data = {**data, **overrides}
+    return scenario_from_dict(data, source=str(source), base=source.resolve().parent)

@@ -1,0 +1,266 @@
+"""The composition root: the real twin, perception and planner behind the executive's ports.
+
+``build_real(scenario, seeds)`` is the :data:`behaviors.episodes.session.Builder` that
+``clothsep run`` and ``clothsep replay`` use.
+
+Modelling choices made here (the places where two packages meet):
+
+- Hand configurations: the clothes model names the paper's finger
+  configurations ``config-1`` … ``config-4`` (Fig. 3); the twin names its
+  hand's preshapes.  :data:`HAND_FOR_CONFIG` maps one to the other, ordered
+  by how much each grips (the model's note: config-4 takes most, then
+  config-2, then config-1): config-4 → ``tripod-wide``, config-2 →
+  ``parallel-wide``, config-1 → ``parallel-narrow``, config-3 →
+  ``tripod-narrow``; ``pinch`` (the remove grasp) is the same in both.
+- Garment mass is not a scenario field: every garment weighs
+  :data:`GARMENT_MASS_KG` (the twin's note: 0.05–0.2 kg is stable).
+- Camera noise: the scenario's ``depth_std_m`` is the twin's
+  ``depth_noise_m`` (standard deviation at 1 m range).
+- Seeds: the twin gets one integer seed drawn from the executive's ``twin``
+  stream; perception gets the ``perception`` stream (RANSAC draws).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from behaviors.episodes.scenario import Garment, Scenario
+from behaviors.episodes.session import Components, SeedStreams
+from behaviors.executive.planners import MdpPlanner, OraclePlanner, PomdpPlanner, RandomPlanner
+from behaviors.executive.ports import (
+    Area,
+    BeliefStep,
+    FloatArray,
+    GraspPoint,
+    GroundTruth,
+    MotionRequest,
+    MotionStatus,
+    Percept,
+    PhysicsFault,
+    PlannerPort,
+    PointKind,
+)
+from behaviors.executive.task import TaskAction, TaskModel
+from perception.frame import Frame
+from perception.perceive import AreaView, perceive
+from planning.clothes import STATE_NAMES, ClothesModel, load_clothes_model
+from planning.policy_files import read_policy
+from planning.solver.baselines import mdp_baseline
+from twin.config import GarmentSpec, Occlusion, TwinConfig
+from twin.errors import TwinFault
+from twin.motions import GraspDepth, Motion, Status, Target
+from twin.scene import Twin
+
+HAND_FOR_CONFIG = {
+    "config-1": "parallel-narrow",
+    "config-2": "parallel-wide",
+    "config-3": "tripod-narrow",
+    "config-4": "tripod-wide",
+    "pinch": "pinch",
+}
+GARMENT_MASS_KG = 0.08
+
+
+# -- planning ----------------------------------------------------------------------------
+
+
+def task_model(clothes: ClothesModel) -> TaskModel:
+    """The executive's view of a clothes model (checks the state indexing agrees)."""
+    if tuple(clothes.pomdp.states) != STATE_NAMES or len(STATE_NAMES) != 25:
+        raise ValueError("the clothes model's states are not the 5x5 (left, right) grid")
+    return TaskModel(
+        actions=tuple(
+            TaskAction(a.name, a.kind, a.source, a.grasp_point, a.depth, a.hand)
+            for a in clothes.actions
+        )
+    )
+
+
+class _Planner:
+    """Either planner, behind the port (keeps the concrete class's name)."""
+
+    def __init__(self, inner: PomdpPlanner | MdpPlanner | OraclePlanner) -> None:
+        self.inner = inner
+        self.name = inner.name
+
+    def initial_belief(self) -> FloatArray:
+        return self.inner.initial_belief()
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        return self.inner.update(belief, action, observation)
+
+    def action(self, belief: FloatArray) -> int:
+        return self.inner.action(belief)
+
+
+def load_planner(
+    scenario: Scenario,
+    truth: Callable[[], GroundTruth] | None = None,
+    rng: np.random.Generator | None = None,
+) -> tuple[TaskModel, PlannerPort]:
+    """The model and the scenario's planner (POMDP policy file, the MDP baseline, or a
+    diagnostic: the oracle, which needs ``truth`` (the twin's ground truth), or the
+    random planner, which needs ``rng`` (the episode's planner stream))."""
+    clothes = load_clothes_model(scenario.model)
+    model = task_model(clothes)
+    if scenario.planner == "random":
+        if rng is None:
+            raise ValueError("the random planner needs the episode's planner stream")
+        return model, _Planner(RandomPlanner(clothes.pomdp, rng))
+    if scenario.planner == "oracle":
+        if truth is None:
+            raise ValueError("the oracle planner needs the twin's ground truth")
+        return model, _Planner(OraclePlanner(clothes.pomdp, model.actions, clothes.grasp, truth))
+    if scenario.planner == "mdp":
+        return model, _Planner(MdpPlanner(clothes.pomdp, mdp_baseline(clothes.pomdp).q))
+    policy = read_policy(scenario.policy, clothes.pomdp)
+    return model, _Planner(PomdpPlanner(clothes.pomdp, policy))
+
+
+# -- twin ----------------------------------------------------------------------------------
+
+
+def _fault(fault: TwinFault) -> PhysicsFault:
+    return PhysicsFault(type(fault).__name__, str(fault))
+
+
+class _TwinMotion:
+    def __init__(self, motion: Motion) -> None:
+        self.motion = motion
+
+    def step(self) -> MotionStatus:
+        try:
+            status = self.motion.step()
+        except TwinFault as fault:
+            raise _fault(fault) from fault
+        if status.state is Status.RUNNING:
+            return MotionStatus("running")
+        if status.state is Status.SUCCESS:
+            return MotionStatus("success")
+        return MotionStatus("failure", status.reason)
+
+    def cancel(self) -> None:
+        """Nothing to do: a twin motion moves the arm only when stepped."""
+
+
+class TwinAdapter:
+    """The PyBullet twin behind :class:`behaviors.executive.ports.TwinPort`.
+
+    The pile is built in the constructor (its settling steps are not part of
+    the episode's simulated time).
+    """
+
+    def __init__(self, config: TwinConfig) -> None:
+        self.twin = Twin(config)
+        try:
+            self.twin.make_pile()
+        except TwinFault as fault:
+            self.twin.close()
+            raise _fault(fault) from fault
+        self._start = self.twin.steps
+
+    @property
+    def time_step_s(self) -> float:
+        return float(self.twin.dt)
+
+    @property
+    def steps(self) -> int:
+        return int(self.twin.steps - self._start)
+
+    def capture(self) -> Frame:
+        return self.twin.capture()
+
+    def start(self, request: MotionRequest) -> _TwinMotion:
+        twin = self.twin
+        if request.kind in ("grasp", "remove_grasp"):
+            assert request.point is not None
+            point = (request.point.x, request.point.y, request.point.z)
+            if request.kind == "remove_grasp":
+                return _TwinMotion(twin.remove_grasp(point))
+            hand = HAND_FOR_CONFIG.get(request.hand, request.hand)
+            return _TwinMotion(twin.grasp(point, GraspDepth(request.depth), hand))
+        if request.kind == "lift":
+            return _TwinMotion(twin.lift())
+        if request.kind == "leave":
+            return _TwinMotion(twin.leave(Target(request.place)))
+        return _TwinMotion(twin.settle())
+
+    def step_idle(self) -> None:
+        try:
+            self.twin.step()
+        except TwinFault as fault:
+            raise _fault(fault) from fault
+
+    def ground_truth(self) -> GroundTruth:
+        truth = self.twin.ground_truth()
+        return GroundTruth(
+            left=len(truth.left),
+            right=len(truth.right),
+            basket=len(truth.basket),
+            elsewhere=len(truth.elsewhere),
+            stray=len(truth.stray),
+        )
+
+    def close(self) -> None:
+        self.twin.close()
+
+
+def garment_specs(garments: Sequence[Garment]) -> tuple[GarmentSpec, ...]:
+    """The twin's garment specs for scenario garments (mass :data:`GARMENT_MASS_KG`, opaque)."""
+    specs = []
+    for g in garments:
+        r, gr, b = (c / 255.0 for c in g.colour)
+        specs.append(GarmentSpec(g.width_m, g.length_m, GARMENT_MASS_KG, (r, gr, b, 1.0)))
+    return tuple(specs)
+
+
+def twin_config(scenario: Scenario, seed: int) -> TwinConfig:
+    """The twin's configuration for a scenario."""
+    return TwinConfig(
+        garments=garment_specs(scenario.garments),
+        occlusion=Occlusion(scenario.occlusion),
+        seed=seed,
+        depth_noise_m=scenario.camera_noise.depth_std_m,
+        source=scenario.source,
+    )
+
+
+# -- perception ----------------------------------------------------------------------------
+
+
+class PerceptionAdapter:
+    """``perception.perceive`` behind :class:`behaviors.executive.ports.PerceptionPort`."""
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+
+    def perceive(self, frame: object) -> Percept:
+        assert isinstance(frame, Frame)
+        seen = perceive(frame, rng=self.rng)
+        points: dict[tuple[Area, PointKind], GraspPoint] = {}
+        views: list[tuple[Area, AreaView]] = [("left", seen.left), ("right", seen.right)]
+        for area, view in views:
+            if view.highest is not None:
+                points[(area, "highest")] = GraspPoint(*view.highest.world)
+            if view.wrinkled is not None:
+                points[(area, "wrinkle")] = GraspPoint(*view.wrinkled.world)
+        return Percept(seen.left.raw_count, seen.right.raw_count, points)
+
+
+def build_real(scenario: Scenario, seeds: SeedStreams) -> Components:
+    """The real parts for a scenario."""
+    twin_seed = int(seeds.twin.integers(0, 2**62))
+    twin = TwinAdapter(twin_config(scenario, twin_seed))
+    try:
+        model, planner = load_planner(scenario, twin.ground_truth, seeds.planner)
+    except BaseException:
+        twin.close()
+        raise
+    return Components(
+        twin=twin,
+        perception=PerceptionAdapter(seeds.perception),
+        planner=planner,
+        model=model,
+    )

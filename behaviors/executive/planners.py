@@ -1,0 +1,220 @@
+"""Planner adapters: the POMDP alpha-vector policy and the paper's MDP baseline.
+
+Both use the same model (states ``(n_left, n_right)``, the same actions);
+they differ in how they treat perception:
+
+- :class:`PomdpPlanner` keeps a belief, updated by Bayes' rule
+  (``planning.belief.update_with_floor``: an observation the model deems
+  impossible is handled by the planning package's documented floor recovery,
+  and the step's ``belief_note`` says so), and asks an alpha-vector policy.
+- :class:`MdpPlanner` takes each perception as the truth (the paper's
+  baseline, section IV-A): the belief is one-hot on the observed state and
+  the action is the MDP policy's action for that state.
+
+- :class:`RandomPlanner` is a *diagnostic* too: it keeps the POMDP
+  planner's belief (so an episode still ends when the table is believed
+  empty) but picks each action uniformly at random from the model's actions
+  (seeded: the episode's planner stream).  Random episodes exercise every
+  motion on every kind of pile: they are how physics faults are counted.
+- :class:`OraclePlanner` is a *diagnostic*, not a planner of the paper: it
+  reads the twin's ground truth (the one planner allowed to), believes the
+  true state, removes from an area that holds exactly one garment and
+  otherwise moves from the fuller area with the move most likely, by the
+  model's grasp tables, to take exactly one garment.  What it reaches is the
+  physics ceiling of the twin: what any planner could reach there.
+
+The first perception of an episode comes before any action; the POMDP
+planner keeps its prior ``b0`` then (the paper's Fig. 6 starts from ``b0``),
+the MDP planner takes it as the state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from behaviors.executive.ports import BeliefStep, FloatArray, GroundTruth
+from behaviors.executive.task import TaskAction
+from planning.belief import update_with_floor
+from planning.model import POMDP
+from planning.simulate import observed_states
+
+
+class PolicyLike(Protocol):
+    """Anything with ``action(belief) -> int`` (``planning.policy.AlphaVectorPolicy``)."""
+
+    def action(self, belief: FloatArray) -> int:
+        """Index of the action for ``belief``."""
+        ...
+
+
+class PomdpPlanner:
+    """Belief update on the POMDP, action from an alpha-vector policy.
+
+    Args:
+        pomdp: the model (its observation indices must be the executive's,
+            ``5 * left_bucket + right_bucket``; see ``behaviors.adapters``).
+        policy: the solved policy.
+        floor: the recovery floor passed to ``update_with_floor``.
+    """
+
+    name = "pomdp"
+
+    def __init__(self, pomdp: POMDP, policy: PolicyLike, floor: float = 1e-3) -> None:
+        self.pomdp = pomdp
+        self.policy = policy
+        self.floor = floor
+
+    def initial_belief(self) -> FloatArray:
+        """The model's ``b0``."""
+        return np.array(self.pomdp.initial_belief, dtype=np.float64)
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        """Bayes' rule; before the first action the prior is kept."""
+        if action is None:
+            return BeliefStep(np.array(belief, dtype=np.float64))
+        posterior, recovered = update_with_floor(
+            self.pomdp, belief, action, observation, floor=self.floor
+        )
+        note = f"zero-likelihood observation: floor {self.floor:g} recovery" if recovered else ""
+        return BeliefStep(posterior, note)
+
+    def action(self, belief: FloatArray) -> int:
+        """The policy's action."""
+        return int(self.policy.action(belief))
+
+
+class MdpPlanner:
+    """The fully observable baseline: perception taken as the state.
+
+    Args:
+        pomdp: the model (for ``b0`` and the observation → state naming).
+        q: ``(A, S)`` Q-values of the underlying MDP
+            (``planning.solver.baselines.mdp_baseline(model).q``).
+    """
+
+    name = "mdp"
+
+    def __init__(self, pomdp: POMDP, q: FloatArray) -> None:
+        if q.shape != (pomdp.n_actions, pomdp.n_states):
+            raise ValueError(
+                f"q has shape {q.shape}, expected ({pomdp.n_actions}, {pomdp.n_states})"
+            )
+        self.pomdp = pomdp
+        self.state_actions: NDArray[np.int64] = np.asarray(q.argmax(axis=0), dtype=np.int64)
+        self.named = observed_states(pomdp)  # (A, O): the state each observation names
+
+    def initial_belief(self) -> FloatArray:
+        """The model's ``b0`` (replaced by the first perception)."""
+        return np.array(self.pomdp.initial_belief, dtype=np.float64)
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        """One-hot on the state the observation names (``planning.simulate.observed_states``)."""
+        state = int(self.named[0 if action is None else action, observation])
+        out = np.zeros(self.pomdp.n_states, dtype=np.float64)
+        out[state] = 1.0
+        return BeliefStep(out)
+
+    def action(self, belief: FloatArray) -> int:
+        """The MDP policy's action in the (believed) state."""
+        return int(self.state_actions[int(np.argmax(belief))])
+
+
+#: The oracle's name wherever it appears (logs, tables): it is a diagnostic.
+ORACLE_NAME = "oracle (diagnostic: reads ground truth)"
+
+
+def _bucket(count: int) -> int:
+    return min(count, 4)
+
+
+RANDOM_NAME = "random (diagnostic: uniform over the model's actions)"
+
+
+class RandomPlanner(PomdpPlanner):
+    """The POMDP planner's belief update; each action uniform over the model's actions.
+
+    Args:
+        pomdp: the model.
+        rng: the episode's planner stream (the only randomness the planner has).
+    """
+
+    name = RANDOM_NAME
+
+    def __init__(self, pomdp: POMDP, rng: np.random.Generator) -> None:
+        super().__init__(pomdp, policy=_NoPolicy())
+        self.rng = rng
+
+    def action(self, belief: FloatArray) -> int:
+        """A uniformly random action index."""
+        return int(self.rng.integers(self.pomdp.n_actions))
+
+
+class _NoPolicy:
+    def action(self, belief: FloatArray) -> int:
+        raise AssertionError("the random planner consults no policy")
+
+
+class OraclePlanner:
+    """The diagnostic planner that reads ground truth (see the module docstring).
+
+    Args:
+        pomdp: the model (states ``5 * bucket(n_left) + bucket(n_right)``).
+        actions: the model's actions as the executive executes them.
+        grasp: per action, ``(5, 5)`` P(k taken | n present) (the model's tables).
+        truth: returns the twin's ground truth now.
+    """
+
+    name = ORACLE_NAME
+
+    def __init__(
+        self,
+        pomdp: POMDP,
+        actions: Sequence[TaskAction],
+        grasp: Sequence[FloatArray],
+        truth: Callable[[], GroundTruth],
+    ) -> None:
+        self.pomdp = pomdp
+        self.actions = tuple(actions)
+        self.grasp = tuple(np.asarray(g, dtype=np.float64) for g in grasp)
+        self.truth = truth
+
+    def _state(self) -> tuple[int, int]:
+        truth = self.truth()
+        return truth.left, truth.right
+
+    def initial_belief(self) -> FloatArray:
+        """One-hot on the true state."""
+        return self._one_hot()
+
+    def _one_hot(self) -> FloatArray:
+        left, right = self._state()
+        out = np.zeros(self.pomdp.n_states, dtype=np.float64)
+        out[5 * _bucket(left) + _bucket(right)] = 1.0
+        return out
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        """One-hot on the true state (the observation is ignored)."""
+        return BeliefStep(self._one_hot(), "oracle: the true state")
+
+    def action(self, belief: FloatArray) -> int:
+        """Remove a lone garment, else move from the fuller area, most likely taking one."""
+        left, right = self._state()
+        for area, count in (("left", left), ("right", right)):
+            if count == 1:
+                return self._remove_from(area)
+        source = "left" if left > right else "right"
+        n = _bucket(max(left, right))
+        moves = [i for i, a in enumerate(self.actions) if a.kind == "move" and a.source == source]
+        if not moves:
+            raise ValueError(f"the model has no move from the {source} area")
+        return max(moves, key=lambda i: (float(self.grasp[i][n, 1]), -i))
+
+    def _remove_from(self, area: str) -> int:
+        for i, a in enumerate(self.actions):
+            if a.kind == "remove" and a.source == area:
+                return i
+        raise ValueError(f"the model has no remove from the {area} area")

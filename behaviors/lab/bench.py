@@ -1,0 +1,176 @@
+"""``clothsep bench episode``: wall time of whole episodes and where a tick's time goes.
+
+Each repeat runs the bundled 3-garment default scenario with the real twin,
+perception and planner, timing every call through the ports
+(``time.perf_counter``; measuring only — the loop itself runs on simulated
+time).  The twin's time is split: *physics steps* (motion steps and idle
+steps, one per tick) and its other calls (camera captures, motion starts,
+ground truth).  The tree's share is what remains of the episode's wall time
+after every port call (it includes the runner, the blackboard and the
+timing wrappers' own overhead); the goal compares tree + planner with the
+physics step.  Figures are medians over the repeats.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+from behaviors.episodes.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
+from behaviors.episodes.session import Builder, Components, SeedStreams, run_scenario, seed_streams
+from behaviors.executive.ports import (
+    BeliefStep,
+    FloatArray,
+    GroundTruth,
+    MotionRequest,
+    MotionStatus,
+    Percept,
+    PerceptionPort,
+    PlannerPort,
+    TwinPort,
+)
+
+T = TypeVar("T")
+
+
+class _Stopwatch:
+    def __init__(self) -> None:
+        self.seconds = {"physics": 0.0, "twin": 0.0, "perception": 0.0, "planner": 0.0}
+
+    def time(self, part: str, call: Callable[[], T]) -> T:
+        start = time.perf_counter()
+        try:
+            return call()
+        finally:
+            self.seconds[part] += time.perf_counter() - start
+
+
+class _TimedMotion:
+    def __init__(self, inner: Any, watch: _Stopwatch) -> None:
+        self.inner = inner
+        self.watch = watch
+
+    def step(self) -> MotionStatus:
+        # inlined (no lambda, no helper call): this runs once per tick, and what
+        # the timing itself costs outside the timed span is booked to the tree
+        seconds = self.watch.seconds
+        start = time.perf_counter()
+        try:
+            result: MotionStatus = self.inner.step()
+        finally:
+            seconds["physics"] += time.perf_counter() - start
+        return result
+
+    def cancel(self) -> None:
+        self.inner.cancel()
+
+
+class _TimedTwin:
+    def __init__(self, inner: TwinPort, watch: _Stopwatch) -> None:
+        self.inner = inner
+        self.watch = watch
+
+    @property
+    def time_step_s(self) -> float:
+        return self.inner.time_step_s
+
+    @property
+    def steps(self) -> int:
+        return self.inner.steps
+
+    def capture(self) -> object:
+        return self.watch.time("twin", self.inner.capture)
+
+    def start(self, request: MotionRequest) -> _TimedMotion:
+        motion = self.watch.time("twin", lambda: self.inner.start(request))
+        return _TimedMotion(motion, self.watch)
+
+    def step_idle(self) -> None:
+        self.watch.time("physics", self.inner.step_idle)
+
+    def ground_truth(self) -> GroundTruth:
+        return self.watch.time("twin", self.inner.ground_truth)
+
+    def close(self) -> None:
+        self.inner.close()
+
+
+class _TimedPerception:
+    def __init__(self, inner: PerceptionPort, watch: _Stopwatch) -> None:
+        self.inner = inner
+        self.watch = watch
+
+    def perceive(self, frame: object) -> Percept:
+        return self.watch.time("perception", lambda: self.inner.perceive(frame))
+
+
+class _TimedPlanner:
+    def __init__(self, inner: PlannerPort, watch: _Stopwatch) -> None:
+        self.inner = inner
+        self.watch = watch
+        self.name = inner.name
+
+    def initial_belief(self) -> FloatArray:
+        return self.inner.initial_belief()
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        return self.watch.time("planner", lambda: self.inner.update(belief, action, observation))
+
+    def action(self, belief: FloatArray) -> int:
+        return self.watch.time("planner", lambda: self.inner.action(belief))
+
+
+def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
+    """One episode's wall time (s) and per-part times (µs per tick, perception also ms per step)."""
+    watch = _Stopwatch()
+    # the build (the twin's pile settling) is not part of the episode: built first, untimed
+    parts = build(scenario, seed_streams(scenario.seed))
+    timed = Components(
+        twin=_TimedTwin(parts.twin, watch),
+        perception=_TimedPerception(parts.perception, watch),
+        planner=_TimedPlanner(parts.planner, watch),
+        model=parts.model,
+    )
+
+    def prebuilt(s: Scenario, seeds: SeedStreams) -> Components:
+        return timed
+
+    start = time.perf_counter()
+    summary = run_scenario(scenario, prebuilt)
+    wall = time.perf_counter() - start
+    ticks = max(summary.sim_steps, 1)
+    tree = wall - sum(watch.seconds.values())
+    return {
+        "episode_wall_s": wall,
+        "ticks": float(summary.sim_steps),
+        "planning_steps": float(summary.planning_steps),
+        "tree_us_per_tick": 1e6 * tree / ticks,
+        "planner_us_per_tick": 1e6 * watch.seconds["planner"] / ticks,
+        "perception_us_per_tick": 1e6 * watch.seconds["perception"] / ticks,
+        "perception_ms_per_planning_step": 1e3
+        * watch.seconds["perception"]
+        / max(summary.planning_steps, 1),
+        "physics_step_us_per_tick": 1e6 * watch.seconds["physics"] / ticks,
+        "twin_other_us_per_tick": 1e6 * watch.seconds["twin"] / ticks,
+        "tree_and_planner_percent_of_step": 100.0
+        * (tree + watch.seconds["planner"])
+        / max(watch.seconds["physics"], 1e-12),
+    }
+
+
+def run_with(repeats: int, scenario: Scenario, build: Builder) -> dict[str, Any]:
+    """Medians of :func:`measure_episode` over ``repeats`` episodes."""
+    runs = [measure_episode(scenario, build) for _ in range(max(repeats, 1))]
+    figures: dict[str, Any] = {"repeats": len(runs), "scenario": scenario.name}
+    for key in runs[0]:
+        figures[f"{key}_median"] = statistics.median(r[key] for r in runs)
+    return figures
+
+
+def run(repeats: int) -> dict[str, Any]:
+    """Benchmark whole episodes of the default scenario with the real parts."""
+    from behaviors.episodes.wiring import build_real
+
+    return run_with(repeats, load_scenario(DEFAULT_SCENARIO), build_real)

@@ -1,0 +1,333 @@
+"""Calibration: measure the clothes model's grasp and observation tables in the twin.
+
+The paper measured its tables on the real robot; here a *trial* does the
+same in the twin: a pile of ``present`` garments, one camera frame through
+the real perception (garments seen per area, against the garments there:
+the observation samples), then one action of the trial's kind at its grasp
+point — grasp, lift, leave on the other area (the basket for the remove
+grasp), settle — and the garments that left the grasped area (ground
+truth) are the garments *taken*, as the model's transition counts them (a
+garment dragged along under the one gripped is taken; one that ends stray
+or lost is taken too, and the trial's note names it).  Half the trials measure a fresh
+pile on the right area; the other half (*handled*) a pile the robot has
+made: the fresh pile is first carried to the left area by deep grasps
+(``HANDLING_GRASP``, at most ``HANDLING_MOVES`` of them, each
+grasp → lift → leave → settle, until the right area is empty), and the
+trial grasps there; its row is the number of garments the left area then
+holds (ground truth), which a grasp that dropped one may make smaller than
+planned.  A grasp that fails or is refused (no grasp
+point, unreachable) takes 0 — in an episode nothing would move either.
+A trial whose physics faults measures nothing and is counted as discarded.
+
+Grasp kinds are the model's grasps without their direction: the paper's 20
+moves are 2 directions × 10 kinds (grasp point × depth × hand), plus the
+remove grasp.  Modelling choices, written into the statistics file:
+
+- the pile is always built on the right; a kind's table measured there is
+  used for both directions (the scene is mirror-symmetric about the border);
+- the observation table is the same for both areas: its row 0 comes from the
+  (empty) left area, rows 1..>3 from the right area;
+- ``>3`` rows alternate 4 and 5 garments (the model's ``more_than_three``:
+  4 or 5, equally likely); trials with 2 or more garments alternate partial
+  and total occlusion.
+
+Trials are independent and run one per fresh process
+(:func:`behaviors.lab.batch.run_batch`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from behaviors.episodes.scenario import Garment
+from behaviors.executive.ports import (
+    Area,
+    MotionKind,
+    MotionRequest,
+    PhysicsFault,
+    Place,
+    PointKind,
+)
+from planning.clothes_actions import ActionSpec
+
+#: The remove grasp's kind name (its point, depth and hand are fixed by the model).
+REMOVE_KIND = "remove"
+
+#: The grasp that carries a fresh pile to the left area before a handled trial:
+#: (point, depth, the model's hand name).
+HANDLING_GRASP: tuple[PointKind, str, str] = ("highest", "deep", "config-4")
+#: At most this many moves carry the pile over.
+HANDLING_MOVES = 2
+
+#: Bucket of a garment count: 0, 1, 2, 3, >3.
+N_BUCKETS = 5
+
+
+def bucket(count: int) -> int:
+    """0, 1, 2, 3 as themselves; 4 or more → 4 (``>3``)."""
+    return min(int(count), N_BUCKETS - 1)
+
+
+@dataclass(frozen=True)
+class GraspKind:
+    """A grasp without its direction.
+
+    Attributes:
+        name: ``"highest deep/config-1"`` …, or ``"remove"``.
+        point: grasp point kind, ``highest`` or ``wrinkle``.
+        depth: ``deep`` or ``shallow``.
+        hand: the model's hand configuration name (``config-1`` …, ``pinch``).
+        remove: the specialised single-garment grasp of the remove actions.
+    """
+
+    name: str
+    point: PointKind
+    depth: str
+    hand: str
+    remove: bool
+
+
+def grasp_kind(action: ActionSpec) -> GraspKind:
+    """The kind of an action's grasp."""
+    if action.kind == "remove":
+        return GraspKind(REMOVE_KIND, "highest", action.depth, action.hand, True)
+    name = f"{action.grasp_point} {action.depth}/{action.hand}"
+    return GraspKind(name, action.grasp_point, action.depth, action.hand, False)
+
+
+def grasp_kinds(actions: Sequence[ActionSpec]) -> tuple[GraspKind, ...]:
+    """The distinct grasp kinds of an action set, in first-seen order."""
+    seen: dict[str, GraspKind] = {}
+    for action in actions:
+        kind = grasp_kind(action)
+        seen.setdefault(kind.name, kind)
+    return tuple(seen.values())
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """One calibration trial (picklable: it crosses into a worker process).
+
+    Attributes:
+        index: position in the batch.
+        kind: the grasp to try.
+        present: garments in the pile (1..len(garments pool)).
+        occlusion: ``partial`` or ``total``.
+        garments: the pile's garments, in drop order.
+        seed: the trial's seed (twin and perception streams spawn from it).
+        depth_noise_m: camera depth noise (standard deviation at 1 m).
+        handled: the pile is first carried to the left area by the robot (see the
+            module docstring), and the trial grasps there.
+    """
+
+    index: int
+    kind: GraspKind
+    present: int
+    occlusion: str
+    garments: tuple[Garment, ...]
+    seed: int
+    depth_noise_m: float
+    handled: bool = False
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    """What one trial measured.
+
+    Attributes:
+        index, kind, occlusion, seed: from the spec (``kind`` by name).
+        present: garments in the grasped area at the frame (ground truth; the
+            spec's count for a fresh pile).
+        seen_left, seen_right: garments perception saw per area before the grasp
+            (-1 if the trial was discarded before the frame).
+        taken: garments carried at the end of the lift, ``None`` if discarded.
+        note: what happened (the grasp's failure reason, "" if it succeeded) or
+            why the trial was discarded.
+        area: the area grasped (``right``; ``left`` for a handled pile).
+        present_other: garments in the other area at the frame (ground truth).
+        handled: the pile was made by the robot's moves.
+    """
+
+    index: int
+    kind: str
+    present: int
+    occlusion: str
+    seed: int
+    seen_left: int
+    seen_right: int
+    taken: int | None
+    note: str
+    area: str = "right"
+    present_other: int = 0
+    handled: bool = False
+
+    def observation_samples(self) -> tuple[tuple[int, int], tuple[int, int]]:
+        """((present, seen), (present, seen)): the grasped area's and the other area's."""
+        seen_here = self.seen_right if self.area == "right" else self.seen_left
+        seen_other = self.seen_left if self.area == "right" else self.seen_right
+        return (self.present, seen_here), (self.present_other, seen_other)
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready fields."""
+        return asdict(self)
+
+
+def plan_trials(
+    kinds: Sequence[GraspKind],
+    trials_per_cell: int,
+    pool: Sequence[Garment],
+    seed: int,
+    depth_noise_m: float,
+    handled: bool = True,
+) -> list[TrialSpec]:
+    """Trials for every grasp kind × present bucket 1, 2, 3, >3, ``trials_per_cell`` each.
+
+    ``>3`` alternates 4 and 5 garments (only 4 if the pool has 4); the pile's
+    garments and their order are drawn from the pool per trial; trials with
+    2 or more garments alternate partial and total occlusion (a total pile
+    always holds the pool's smallest garment: the one the others can hide); with
+    ``handled``, every second trial of a cell is a handled one (fresh and
+    handled each meet both occlusion modes).
+
+    Raises:
+        ValueError: ``trials_per_cell < 1`` or a pool of fewer than 4 garments.
+    """
+    if trials_per_cell < 1:
+        raise ValueError(f"trials per cell must be >= 1, got {trials_per_cell}")
+    if len(pool) < 4:
+        raise ValueError(f"the garment pool needs at least 4 garments, has {len(pool)}")
+    cells = [(kind, row) for kind in kinds for row in (1, 2, 3, 4)]
+    smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
+    seeds = np.random.SeedSequence(seed).spawn(len(cells) * trials_per_cell)
+    specs: list[TrialSpec] = []
+    for kind, row in cells:
+        for t in range(trials_per_cell):
+            child = seeds[len(specs)]
+            rng = np.random.default_rng(child)
+            present = row if row < 4 else (4 if t % 2 == 0 or len(pool) < 5 else 5)
+            occlusion = "partial" if present < 2 or (t // 2) % 2 == 0 else "total"
+            picked = rng.permutation(len(pool))[:present]
+            if occlusion == "total" and smallest not in picked:
+                picked[0] = smallest  # a total pile hides its smallest garment
+            specs.append(
+                TrialSpec(
+                    index=len(specs),
+                    kind=kind,
+                    present=present,
+                    occlusion=occlusion,
+                    garments=tuple(pool[int(i)] for i in picked),
+                    seed=int(child.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+                    depth_noise_m=depth_noise_m,
+                    handled=handled and t % 2 == 1,
+                )
+            )
+    return specs
+
+
+def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
+    from behaviors.episodes.wiring import TwinAdapter
+
+    assert isinstance(adapter, TwinAdapter)
+    motion = adapter.start(request)
+    while True:
+        status = motion.step()
+        if status.state != "running":
+            return status.state == "success", status.reason
+
+
+def run_trial(spec: TrialSpec) -> TrialResult:
+    """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, garment_specs
+    from twin.config import Occlusion, TwinConfig
+
+    twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
+    config = TwinConfig(
+        garments=garment_specs(spec.garments),
+        occlusion=Occlusion(spec.occlusion),
+        seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+        depth_noise_m=spec.depth_noise_m,
+        source=f"calibration trial {spec.index}",
+    )
+
+    area: Area = "left" if spec.handled else "right"
+    counts = {"present": spec.present, "other": 0}
+
+    def result(seen: tuple[int, int], taken: int | None, note: str) -> TrialResult:
+        return TrialResult(
+            spec.index,
+            spec.kind.name,
+            counts["present"],
+            spec.occlusion,
+            spec.seed,
+            *seen,
+            taken,
+            note,
+            area=area,
+            present_other=counts["other"],
+            handled=spec.handled,
+        )
+
+    try:
+        adapter = TwinAdapter(config)
+    except PhysicsFault as fault:
+        return result((-1, -1), None, f"discarded: pile: {fault}")
+    try:
+        perception = PerceptionAdapter(np.random.default_rng(perception_seq))
+        if spec.handled:
+            _carry_pile_left(adapter, perception)
+            truth = adapter.ground_truth()
+            counts["present"], counts["other"] = truth.left, truth.right
+            if truth.left == 0:
+                return result((-1, -1), None, "discarded: handling left no garment on the left")
+        percept = perception.perceive(adapter.capture())
+        seen = (percept.seen_left, percept.seen_right)
+        point = percept.grasp_points.get((area, spec.kind.point))
+        if point is None:
+            return result(seen, 0, f"no {spec.kind.point} grasp point in the {area} area")
+        request = MotionRequest(
+            kind="remove_grasp" if spec.kind.remove else "grasp",
+            place=area,
+            point=point,
+            depth=spec.kind.depth,
+            hand=spec.kind.hand,
+        )
+        before = adapter.twin.ground_truth()
+        source = set(before.right if area == "right" else before.left)
+        gripped, reason = _run_motion(adapter, request)
+        if not gripped:
+            return result(seen, 0, reason or "grasp failed")
+        target: Place = "basket" if spec.kind.remove else ("left" if area == "right" else "right")
+        for kind in ("lift", "leave", "settle"):
+            _run_motion(adapter, MotionRequest(kind=kind, place=target))
+        after = adapter.twin.ground_truth()
+        still = set(after.right if area == "right" else after.left)
+        astray = sorted((source - still) & set(after.stray + after.elsewhere))
+        note = f"ended stray or lost: {astray}" if astray else ""
+        return result(seen, len(source - still), note)
+    except PhysicsFault as fault:
+        return result((-1, -1), None, f"discarded: {fault}")
+    finally:
+        adapter.close()
+
+
+def _carry_pile_left(adapter: object, perception: object) -> None:
+    """Carry the right area's pile to the left area by deep grasps (a handled trial)."""
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter
+
+    assert isinstance(adapter, TwinAdapter) and isinstance(perception, PerceptionAdapter)
+    point_kind, depth, hand = HANDLING_GRASP
+    for _ in range(HANDLING_MOVES):
+        if adapter.ground_truth().right == 0:
+            return
+        point = perception.perceive(adapter.capture()).grasp_points.get(("right", point_kind))
+        if point is None:
+            return
+        grasp = MotionRequest(kind="grasp", place="right", point=point, depth=depth, hand=hand)
+        if not _run_motion(adapter, grasp)[0]:
+            return
+        kinds: tuple[MotionKind, ...] = ("lift", "leave", "settle")
+        for kind in kinds:
+            _run_motion(adapter, MotionRequest(kind=kind, place="left"))

@@ -1,0 +1,117 @@
+"""Calibration trials → count tables → a statistics file the planning package reads.
+
+The file has the format of ``planning/statistics.py`` with ``units: counts``
+tables (the planning package smooths them when it builds the model); the
+action set, discount, rewards, initial belief and ``more_than_three`` are
+copied from a base statistics file (``models/paper.yaml`` by default), so the
+calibrated model differs from the base only in what was measured.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+
+from behaviors.lab.calibration import N_BUCKETS, TrialResult, bucket, grasp_kind
+from perception.files import write_text_atomic
+from planning.clothes_actions import ActionSpec
+
+IntTable = NDArray[np.int64]
+
+
+@dataclass(frozen=True)
+class CountTables:
+    """Counts of what the trials measured.
+
+    Attributes:
+        grasp: per grasp kind name, ``(5, 5)`` counts ``[present bucket, taken bucket]``.
+        observe: ``(5, 5)`` counts ``[present bucket, seen bucket]`` (both areas).
+        used: trials counted.
+        discarded: trials that measured nothing (physics faults).
+    """
+
+    grasp: Mapping[str, IntTable]
+    observe: IntTable
+    used: int
+    discarded: int
+
+
+def count(results: Sequence[TrialResult], kind_names: Sequence[str]) -> CountTables:
+    """Tally the trials into count tables (discarded trials are left out)."""
+    grasp = {name: np.zeros((N_BUCKETS, N_BUCKETS), dtype=np.int64) for name in kind_names}
+    observe = np.zeros((N_BUCKETS, N_BUCKETS), dtype=np.int64)
+    used = discarded = 0
+    for r in results:
+        if r.taken is None:
+            discarded += 1
+            continue
+        used += 1
+        grasp[r.kind][bucket(r.present), bucket(r.taken)] += 1
+        for present, seen in r.observation_samples():
+            observe[bucket(present), bucket(seen)] += 1
+    return CountTables(grasp, observe, used, discarded)
+
+
+def _table(counts: IntTable, source: str) -> dict[str, Any]:
+    return {
+        "units": "counts",
+        "source": source,
+        "trials": int(counts.sum()),
+        "table": [[int(c) for c in row] for row in counts],
+    }
+
+
+def statistics_document(
+    tables: CountTables,
+    actions: Sequence[ActionSpec],
+    base: Mapping[str, Any],
+    *,
+    name: str,
+    provenance: str,
+) -> dict[str, Any]:
+    """The statistics file as data: ``base``'s settings with the measured tables."""
+    doc: dict[str, Any] = {"format": "clothsep-statistics/1", "name": name}
+    doc["provenance"] = provenance
+    for key in ("discount", "rewards", "initial_belief", "more_than_three", "actions"):
+        if key in base:
+            doc[key] = base[key]
+    doc["smoothing"] = {"alpha": 1.0}
+    observe = _table(
+        tables.observe,
+        "twin calibration: one sample per area and trial (garments there against seen there)",
+    )
+    doc["observe"] = {"left": observe, "right": observe}
+    grasp: dict[str, Any] = {}
+    for action in actions:
+        kind = grasp_kind(action).name
+        grasp[action.name] = _table(
+            tables.grasp[kind],
+            f"twin calibration: grasp kind {kind!r}, fresh piles (right) and robot-made (left)",
+        )
+    doc["grasp"] = grasp
+    return doc
+
+
+class _FlowRowsDumper(yaml.SafeDumper):
+    """Lists of numbers in flow style (one table row per line), everything else block style."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
+    flow = all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+_FlowRowsDumper.add_representer(list, _represent_list)
+
+
+def write_statistics(path: str | Path, doc: Mapping[str, Any], comment: str) -> None:
+    """Write the statistics file atomically, ``comment`` as its header (``# `` lines)."""
+    header = "".join(f"# {line}".rstrip() + "\n" for line in comment.splitlines())
+    body = yaml.dump(dict(doc), Dumper=_FlowRowsDumper, sort_keys=False, width=100)
+    write_text_atomic(path, header + body, make_parents=True)

@@ -1,0 +1,232 @@
+"""Experiment batches: many episodes (scenarios × seeds) and the paper's Table III from them.
+
+Each episode runs in its own fresh process (:func:`behaviors.lab.batch.run_batch`)
+with the real parts and writes its own episode log, which ``clothsep
+replay`` checks like any other.  Table III's columns, per scenario:
+
+- *goal reached*: episodes in which every garment went into the basket, each
+  alone (the summary's ``separated``, scored from ground truth), in percent,
+  with its Wilson 95 % interval;
+- *actions*: mean actions per episode, with its Student-t 95 % interval;
+- *action diversity*: mean distinct actions per episode, and as % of the
+  model's actions (the paper's "% of the 22 actions used");
+- *first removal*: mean 1-based action number of the first removal (over the
+  episodes with one);
+- what the paper could not show: garments removed, lost off the table and
+  stray (on the table, in no area) at the end; the mean discounted return
+  (the step rewards discounted by the model's discount, as the POMDP scores
+  an episode); outcome counts (goal / truncated / aborted / failed) and how
+  many *goal* episodes the planner ended with garments still out of the
+  basket.
+
+A scenario that names a paper row (``paper_row``) gets the paper's figures
+printed under its own.  Wall time is not part of the table (it would make
+two runs of the same batch differ); the experiment command prints it apart.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from behaviors.episodes.episode import Summary
+from behaviors.episodes.paper import PAPER_TABLE_III
+from twin.intervals import mean_interval, wilson
+
+
+@dataclass(frozen=True)
+class EpisodeJob:
+    """One episode of a batch (picklable).
+
+    Attributes:
+        scenario: scenario file.
+        seed: the episode's seed (overrides the scenario's).
+        log: where its episode log goes.
+    """
+
+    scenario: str
+    seed: int
+    log: str
+
+
+#: Key of the wall time (s) in a row fresh from a job; not written to episodes.jsonl.
+WALL_KEY = "wall_s"
+
+
+def run_episode_job(job: EpisodeJob) -> dict[str, Any]:
+    """Run one episode with the real parts; its batch row (:func:`episode_row`) with
+    the episode's wall time under ``WALL_KEY``."""
+    from behaviors.episodes.episode_log import read_log
+    from behaviors.episodes.scenario import load_scenario
+    from behaviors.episodes.session import run_scenario
+    from behaviors.episodes.wiring import build_real
+
+    scenario = load_scenario(job.scenario, {"seed": job.seed})
+    path = Path(job.log)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    with path.open("w", encoding="utf-8") as log:
+        summary = run_scenario(scenario, build_real, log=log)
+    row = episode_row(job, summary, read_log(path))
+    row[WALL_KEY] = time.perf_counter() - start
+    return row
+
+
+def episode_row(job: EpisodeJob, summary: Summary, log: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """A batch's row for one episode, from its summary and its log's lines.
+
+    The summary's fields, with ``scenario`` (name), ``planner``, ``paper_row``,
+    ``seed``, ``log``, ``model_actions`` (the model's action count) and
+    ``discounted_return`` (sum of ``discount**t * reward_t`` over the steps).
+    """
+    from behaviors.episodes.scenario import load_scenario
+    from planning.clothes import load_clothes_model
+
+    scenario = load_scenario(job.scenario, {"seed": job.seed})
+    model = load_clothes_model(scenario.model).pomdp
+    rewards = [
+        float(line["reward"])
+        for line in log
+        if line["type"] == "step" and line.get("reward") is not None
+    ]
+    row: dict[str, Any] = {
+        "scenario": scenario.name,
+        "planner": scenario.planner,
+        "paper_row": scenario.paper_row,
+        "seed": job.seed,
+        "log": job.log,
+        "model_actions": len(model.actions),
+        "discounted_return": sum(r * model.discount**t for t, r in enumerate(rewards)),
+    }
+    row.update(dataclasses.asdict(summary))
+    return row
+
+
+@dataclass(frozen=True)
+class TableRow:
+    """Table III figures for one scenario.
+
+    Attributes:
+        scenario: scenario name (with " (diagnostic)" for the oracle and random planners).
+        episodes: episodes run.
+        goal_percent: episodes that separated every garment (ground truth), %.
+        goal_interval: Wilson 95 % interval of the goal rate, percent (low, high).
+        actions_mean: mean actions per episode.
+        actions_interval: Student-t 95 % interval of that mean.
+        diversity_mean: mean distinct actions per episode.
+        diversity_percent: that as % of the model's actions (None if unknown).
+        first_removal_mean: mean first-removal action number, ``None`` if no episode removed.
+        removed_mean: mean garments in the basket at the end.
+        lost: garments off the table at the end, summed over the episodes.
+        stray: garments on the table but in neither area at the end, summed.
+        return_mean: mean discounted return (None if the rows do not carry it).
+        outcomes: episodes per outcome (goal, truncated, aborted, failed).
+        goal_with_garments_left: *goal* episodes that ended with garments out of the basket.
+        paper_row: the paper's row this scenario reproduces ("" for none).
+    """
+
+    scenario: str
+    episodes: int
+    goal_percent: float
+    goal_interval: tuple[float, float]
+    actions_mean: float
+    actions_interval: tuple[float, float]
+    diversity_mean: float
+    diversity_percent: float | None
+    first_removal_mean: float | None
+    removed_mean: float
+    lost: int
+    stray: int
+    return_mean: float | None
+    outcomes: dict[str, int]
+    goal_with_garments_left: int
+    paper_row: str = ""
+
+
+OUTCOME_ORDER = ("goal", "truncated", "aborted", "failed")
+#: Planners whose rows are labelled "(diagnostic)": they are not planners of the paper.
+DIAGNOSTIC_PLANNERS = ("oracle", "random")
+
+
+def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
+    """Group episode rows by scenario (first-seen order) into Table III rows."""
+    groups: dict[str, list[dict[str, Any]]] = {}
+    for row in rows:
+        groups.setdefault(str(row["scenario"]), []).append(row)
+    return [_table_row(name, group) for name, group in groups.items()]
+
+
+def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
+    if any(r.get("planner") in DIAGNOSTIC_PLANNERS for r in group):
+        name = f"{name} (diagnostic)"
+    n = len(group)
+    firsts = [r["first_removal_action"] for r in group if r["first_removal_action"]]
+    separated = sum(bool(r["separated"]) for r in group)
+    actions = [float(r["actions"]) for r in group]
+    diversity = statistics.fmean(r["distinct_actions"] for r in group)
+    sizes = {r.get("model_actions") for r in group}
+    size = sizes.pop() if len(sizes) == 1 else None
+    returns = [r["discounted_return"] for r in group if "discounted_return" in r]
+    return TableRow(
+        scenario=name,
+        episodes=n,
+        goal_percent=100.0 * separated / n,
+        goal_interval=_percent(wilson(separated, n)),
+        actions_mean=statistics.fmean(actions),
+        actions_interval=mean_interval(actions),
+        diversity_mean=diversity,
+        diversity_percent=None if not size else 100.0 * diversity / float(size),
+        first_removal_mean=statistics.fmean(firsts) if firsts else None,
+        removed_mean=statistics.fmean(r["garments_removed"] for r in group),
+        lost=sum(int(r.get("garments_lost", 0)) for r in group),
+        stray=sum(int(r.get("garments_stray", 0)) for r in group),
+        return_mean=statistics.fmean(returns) if len(returns) == n else None,
+        outcomes={k: sum(r["outcome"] == k for r in group) for k in OUTCOME_ORDER},
+        goal_with_garments_left=sum(
+            r["outcome"] == "goal" and r["garments_removed"] < r["garments_total"] for r in group
+        ),
+        paper_row=str(group[0].get("paper_row", "")),
+    )
+
+
+def _percent(interval: tuple[float, float]) -> tuple[float, float]:
+    return 100.0 * interval[0], 100.0 * interval[1]
+
+
+HEAD = (
+    f"{'scenario':<32} {'n':>4} {'goal %':>6} {'(95%)':>7} {'actions':>7} {'(95%)':>11} "
+    f"{'diversity':>9} {'(% of A)':>8} {'1st rem.':>8} {'removed':>7} {'lost':>4} "
+    f"{'stray':>5} {'return':>6}  outcomes g/t/a/f  goal, left"
+)
+
+
+def render_table(table: Sequence[TableRow]) -> str:
+    """Table III as aligned text, each scenario's paper row (if it names one) under it."""
+    lines = [HEAD]
+    for r in table:
+        first = "-" if r.first_removal_mean is None else f"{r.first_removal_mean:.1f}"
+        counts = "/".join(str(r.outcomes[k]) for k in OUTCOME_ORDER)
+        goal_ci = f"{r.goal_interval[0]:.0f}-{r.goal_interval[1]:.0f}"
+        low, high = r.actions_interval
+        actions_ci = "-" if r.episodes < 2 else f"{low:.1f}-{high:.1f}"
+        share = "-" if r.diversity_percent is None else f"{r.diversity_percent:.0f}%"
+        ret = "-" if r.return_mean is None else f"{r.return_mean:.2f}"
+        lines.append(
+            f"{r.scenario:<32} {r.episodes:>4} {r.goal_percent:>6.0f} {goal_ci:>7} "
+            f"{r.actions_mean:>7.1f} {actions_ci:>11} {r.diversity_mean:>9.1f} {share:>8} "
+            f"{first:>8} {r.removed_mean:>7.2f} {r.lost:>4} {r.stray:>5} {ret:>6}  "
+            f"{counts:<16}  {r.goal_with_garments_left}"
+        )
+        if r.paper_row:
+            p = PAPER_TABLE_III[r.paper_row]
+            lines.append(
+                f"{'  paper: ' + r.paper_row:<32} {'':>4} {p.goal_percent:>6.0f} {'':>7} "
+                f"{p.actions:>7.2f} {'':>11} {'':>9} {p.diversity_percent:>7.0f}% "
+                f"{p.first_removal:>8.2f}"
+            )
+    return "\n".join(lines)

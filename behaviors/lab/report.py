@@ -1,0 +1,199 @@
+"""``clothsep report RESULTS_DIR -o REPORT_DIR``: the page a person opens after a batch.
+
+From an experiment's folder (``episodes.jsonl`` and the episode logs) it writes:
+
+- ``table-iii.md``: Table III as Markdown, each scenario beside the paper's
+  row it reproduces (if it names one), with n and the intervals;
+- ``fig4-<scenario>.png``: the paper's Fig. 4 for each scenario — how often
+  each action was chosen, over all its episodes' planning steps;
+- ``contact-<scenario>-<outcome>.png``: for each scenario and each outcome
+  kind that occurred (goal and separated, goal with garments left,
+  truncated, aborted, failed), the first such episode replayed from its log
+  with the camera picture of every step (behaviors/episodes/frames.py) — each replay
+  in a fresh process, where the twin reproduces the run bit for bit;
+- ``index.md``: the table and links to every picture.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from behaviors.episodes.episode_log import read_log
+from behaviors.episodes.paper import PAPER_TABLE_III
+from behaviors.errors import ExecutiveInputError
+from behaviors.lab.batch import run_batch
+from behaviors.lab.experiments import OUTCOME_ORDER, TableRow, table_iii
+from perception.files import write_bytes_atomic, write_text_atomic
+
+
+def read_rows(results: Path) -> list[dict[str, Any]]:
+    """The episode rows of ``results/episodes.jsonl``."""
+    path = results / "episodes.jsonl"
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        message = f"{path}: no such file (is {results} an experiment's --out?)"
+        raise ExecutiveInputError(message) from None
+    rows = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        try:
+            obj = json.loads(line)
+        except json.JSONDecodeError:
+            raise ExecutiveInputError(f"{path}: line {number}: not a JSON object") from None
+        if isinstance(obj, dict) and obj.get("type") == "episode":
+            rows.append(obj)
+    if not rows:
+        raise ExecutiveInputError(f"{path}: episodes: expected at least one, found none")
+    return rows
+
+
+def log_path(results: Path, row: dict[str, Any]) -> Path:
+    """Where a row's episode log is: as recorded, else beside ``episodes.jsonl``."""
+    recorded = Path(str(row["log"]))
+    return recorded if recorded.is_file() else results / recorded.name
+
+
+def outcome_kind(row: dict[str, Any]) -> str:
+    """The outcome kind a contact sheet is made for."""
+    if row["outcome"] == "goal":
+        return "separated" if row["separated"] else "goal-with-garments-left"
+    return str(row["outcome"])
+
+
+def markdown_table(table: Sequence[TableRow]) -> str:
+    """Table III as a Markdown table, the paper's row under each scenario that names one."""
+    lines = [
+        "| scenario | n | goal % (95 %) | actions (95 %) | diversity (% of A) | 1st removal "
+        "| removed | lost | stray | return | goal / truncated / aborted / failed "
+        "| goal, garments left |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in table:
+        first = "–" if r.first_removal_mean is None else f"{r.first_removal_mean:.1f}"
+        share = "–" if r.diversity_percent is None else f"{r.diversity_percent:.0f} %"
+        ret = "–" if r.return_mean is None else f"{r.return_mean:.2f}"
+        low, high = r.actions_interval
+        actions = f"{r.actions_mean:.1f}" + ("" if r.episodes < 2 else f" ({low:.1f}–{high:.1f})")
+        counts = " / ".join(str(r.outcomes[k]) for k in OUTCOME_ORDER)
+        lines.append(
+            f"| {r.scenario} | {r.episodes} | {r.goal_percent:.0f} "
+            f"({r.goal_interval[0]:.0f}–{r.goal_interval[1]:.0f}) | {actions} "
+            f"| {r.diversity_mean:.1f} ({share}) | {first} | {r.removed_mean:.2f} | {r.lost} "
+            f"| {r.stray} | {ret} | {counts} | {r.goal_with_garments_left} |"
+        )
+        if r.paper_row:
+            p = PAPER_TABLE_III[r.paper_row]
+            lines.append(
+                f"| *paper: {p.label}* | | {p.goal_percent:.0f} | {p.actions:g} "
+                f"| ({p.diversity_percent:.0f} %) | {p.first_removal:g} | | | | | | |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def action_counts(results: Path, rows: Sequence[dict[str, Any]]) -> Counter[str]:
+    """How often each action name was chosen over the rows' episode logs."""
+    counts: Counter[str] = Counter()
+    for row in rows:
+        for line in read_log(log_path(results, row)):
+            if line["type"] == "step" and line.get("action_name"):
+                counts[str(line["action_name"])] += 1
+    return counts
+
+
+def write_action_histogram(counts: Counter[str], title: str, path: Path) -> None:
+    """The paper's Fig. 4 for one scenario: a horizontal bar per action used."""
+    names = sorted(counts, key=lambda n: (-counts[n], n))
+    fig, ax = plt.subplots(figsize=(8.0, 0.32 * len(names) + 1.4))
+    ax.barh(range(len(names)), [counts[n] for n in names], color="tab:blue")
+    ax.set_yticks(range(len(names)), names, fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel("times chosen (all planning steps)")
+    ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    buffer = io.BytesIO()
+    try:
+        fig.savefig(buffer, format="png", dpi=100)
+    finally:
+        plt.close(fig)
+    write_bytes_atomic(path, buffer.getvalue(), make_parents=True)
+
+
+@dataclass(frozen=True)
+class SheetJob:
+    """Replay one episode log with frames into ``directory`` (picklable)."""
+
+    log: str
+    directory: str
+
+
+def run_sheet_job(job: SheetJob) -> str:
+    """Replay ``job.log`` in this (fresh) process, recording frames; the contact sheet's path."""
+    from behaviors.episodes.frames import RecordingBuilder
+    from behaviors.episodes.replay import scenario_of_log
+    from behaviors.episodes.session import run_scenario
+    from behaviors.episodes.wiring import build_real
+
+    path = Path(job.log)
+    header = read_log(path)[0]
+    scenario = scenario_of_log(path, header)
+    recording = RecordingBuilder(build_real, Path(job.directory))
+
+    def on_step(record: Any) -> None:
+        if recording.recorder is not None:
+            recording.recorder.on_step(record)
+
+    summary = run_scenario(scenario, recording, on_step=on_step)
+    assert recording.recorder is not None
+    return str(recording.recorder.finish(summary))
+
+
+def write_report(results: Path, out: Path, workers: int, sheets: bool = True) -> list[Path]:
+    """Write the report of the experiment in ``results`` to ``out``; the files written."""
+    rows = read_rows(results)
+    table = table_iii(rows)
+    out.mkdir(parents=True, exist_ok=True)
+    written = [out / "table-iii.md"]
+    write_text_atomic(written[0], markdown_table(table))
+    by_scenario: dict[str, list[dict[str, Any]]] = {}
+    for row in rows:
+        by_scenario.setdefault(str(row["scenario"]), []).append(row)
+    figures = []
+    for name, group in by_scenario.items():
+        path = out / f"fig4-{name}.png"
+        title = f"{name}: actions chosen over {len(group)} episodes (paper Fig. 4)"
+        write_action_histogram(action_counts(results, group), title, path)
+        figures.append(path)
+    jobs: list[SheetJob] = []
+    if sheets:
+        for name, group in by_scenario.items():
+            firsts: dict[str, dict[str, Any]] = {}
+            for row in group:
+                firsts.setdefault(outcome_kind(row), row)
+            for kind, row in firsts.items():
+                directory = out / "frames" / f"{name}-{kind}-seed{row['seed']}"
+                jobs.append(SheetJob(str(log_path(results, row)), str(directory)))
+    made = run_batch(run_sheet_job, jobs, workers=workers) if jobs else []
+    sheet_links = []
+    for job, sheet in zip(jobs, made, strict=True):
+        target = out / (Path(job.directory).name + ".png")
+        write_bytes_atomic(target, Path(sheet).read_bytes())
+        sheet_links.append(target)
+    index = ["# Experiment report", "", f"From `{results}` ({len(rows)} episodes).", ""]
+    index += ["## Table III", "", markdown_table(table), "## Actions chosen (Fig. 4)", ""]
+    index += [f"![{p.stem}]({p.name})" for p in figures]
+    if sheet_links:
+        index += ["", "## One episode per outcome kind (replayed from its log)", ""]
+        index += [f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in sheet_links]
+    write_text_atomic(out / "index.md", "\n".join(index) + "\n")
+    return written + figures + sheet_links + [out / "index.md"]

@@ -1,0 +1,95 @@
+"""Scenario files: valid ones load; each invalid field gets one message naming file and field."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from behaviors.cli import main
+from behaviors.episodes.scenario import PROJECT_ROOT, load_scenario, scenario_from_dict
+from behaviors.errors import ExecutiveInputError
+from tests.behaviors.conftest import write_scenario
+
+
+def test_valid_scenario_loads(scenario_file: Path) -> None:
+    scenario = load_scenario(scenario_file)
+    assert scenario.seed == 11 and len(scenario.garments) == 3
+    assert scenario.garments[1].colour == (40, 200, 40)
+    assert scenario.model == (scenario_file.parent / "model.yaml").resolve()
+    assert scenario.camera_noise.depth_std_m == 0.001
+
+
+def test_round_trip_through_plain_data(scenario_file: Path) -> None:
+    scenario = load_scenario(scenario_file)
+    again = scenario_from_dict(scenario.to_dict(), source="x", base=PROJECT_ROOT)
+    assert again.to_dict() == scenario.to_dict()
+
+
+@pytest.mark.parametrize(
+    ("override", "field", "expected"),
+    [
+        ({"occlusion": "some"}, "occlusion", "partial or total"),
+        ({"planner": "qmdp"}, "planner", "pomdp or mdp"),
+        ({"seed": -1}, "seed", "an integer"),
+        ({"step_budget": 0}, "step_budget", "an integer in [1, 10000]"),
+        ({"goal_threshold": 1.5}, "goal_threshold", "a number in (0, 1]"),
+        ({"garments": []}, "garments", "a list of 1 to 8"),
+        ({"garments": [{"size_m": [0.3], "colour": [1, 2, 3]}]}, "garments[0].size_m", ""),
+        ({"garments": [{"size_m": [0.3, 0.2], "colour": [1, 2, 300]}]}, "garments[0].colour", ""),
+        ({"model": "nowhere.yaml"}, "model", "an existing file"),
+        ({"colour": "red"}, "colour", "one of the fields"),
+    ],
+)
+def test_invalid_field_is_named(
+    tmp_path: Path, override: dict[str, object], field: str, expected: str
+) -> None:
+    path = write_scenario(tmp_path, **override)
+    with pytest.raises(ExecutiveInputError) as raised:
+        load_scenario(path)
+    message = str(raised.value)
+    assert message.startswith(f"{path}: {field}: ")
+    assert expected in message
+
+
+def test_cli_reports_one_line_and_exits_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = write_scenario(tmp_path, occlusion="heavy")
+    assert main(["run", str(path), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"{path}: occlusion:" in err and "Traceback" not in err
+
+
+def test_not_yaml_is_reported(tmp_path: Path) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text("seed: [1,\n")
+    with pytest.raises(ExecutiveInputError, match="not valid YAML"):
+        load_scenario(path)
+
+
+def test_mdp_planner_needs_no_policy_file(tmp_path: Path) -> None:
+    path = write_scenario(tmp_path, policy="not-solved-yet.policy")
+    with pytest.raises(ExecutiveInputError, match="policy: expected an existing file"):
+        load_scenario(path)
+    scenario = load_scenario(path, {"planner": "mdp"})
+    assert scenario.planner == "mdp" and not scenario.policy.exists()
+
+
+def test_overrides_are_validated_too(tmp_path: Path) -> None:
+    with pytest.raises(ExecutiveInputError, match="seed: expected an integer"):
+        load_scenario(write_scenario(tmp_path), {"seed": -3})
+
+
+@pytest.mark.parametrize(
+    "path", sorted((PROJECT_ROOT / "scenarios").glob("*.yaml")), ids=lambda p: p.stem
+)
+def test_every_bundled_scenario_loads_with_a_policy_solved_for_its_model(path: Path) -> None:
+    from planning.clothes import load_clothes_model
+    from planning.policy import load_policy
+
+    scenario = load_scenario(path)
+    assert scenario.name == path.stem
+    model = load_clothes_model(scenario.model)
+    if scenario.planner == "pomdp":
+        load_policy(scenario.policy, model.pomdp)  # refuses a policy solved for another model

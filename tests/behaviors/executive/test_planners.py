@@ -1,0 +1,106 @@
+"""The planner adapters on a small real POMDP built here (two states, Tiger-like)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from behaviors.executive.planners import MdpPlanner, PomdpPlanner, RandomPlanner
+from planning.model import POMDP
+
+
+def _model() -> POMDP:
+    # states: garment under (0) or not (1); actions: look (0), act (1); observations name states
+    transition = np.array([np.eye(2), np.eye(2)])
+    observation = np.array([[[0.8, 0.2], [0.2, 0.8]], [[1.0, 0.0], [0.0, 1.0]]])
+    return POMDP(
+        states=("under", "clear"),
+        actions=("look", "act"),
+        observations=("under", "clear"),
+        transition=transition,
+        observation=observation,
+        reward=np.array([[-1.0, -1.0], [-10.0, 5.0]]),
+        discount=0.95,
+        initial_belief=np.array([0.5, 0.5]),
+    )
+
+
+class _Threshold:
+    """Act when P(clear) >= 0.9, else look."""
+
+    def action(self, belief: np.ndarray) -> int:
+        return 1 if belief[1] >= 0.9 else 0
+
+
+def test_pomdp_planner_applies_bayes_rule() -> None:
+    planner = PomdpPlanner(_model(), _Threshold())
+    b0 = planner.initial_belief()
+    assert planner.update(b0, None, 1).belief.tolist() == [0.5, 0.5]  # prior kept
+    b1 = planner.update(b0, 0, 1)
+    assert np.allclose(b1.belief, [0.2, 0.8]) and b1.note == ""
+    b2 = planner.update(b1.belief, 0, 1)
+    assert np.allclose(b2.belief, [0.04 / 0.68, 0.64 / 0.68])
+    assert planner.action(b1.belief) == 0 and planner.action(b2.belief) == 1
+
+
+def test_pomdp_planner_notes_the_floor_recovery() -> None:
+    planner = PomdpPlanner(_model(), _Threshold(), floor=0.01)
+    certain = np.array([1.0, 0.0])
+    step = planner.update(certain, 1, 1)  # 'act' observes exactly: 'clear' impossible from 'under'
+    assert step.note == "zero-likelihood observation: floor 0.01 recovery"
+    assert np.allclose(step.belief, [0.0, 1.0])
+
+
+def test_mdp_planner_takes_the_observation_as_the_state() -> None:
+    model = _model()
+    q = np.array([[0.0, 1.0], [2.0, 0.5]])  # best action: state 0 -> act, state 1 -> look
+    planner = MdpPlanner(model, q)
+    step = planner.update(planner.initial_belief(), 0, 1)
+    assert step.belief.tolist() == [0.0, 1.0]
+    assert planner.action(step.belief) == 0
+    assert planner.action(planner.update(step.belief, None, 0).belief) == 1
+
+
+def test_oracle_removes_a_lone_garment_and_otherwise_moves_from_the_fuller_area() -> None:
+    from behaviors.episodes.wiring import task_model
+    from behaviors.executive.planners import ORACLE_NAME, OraclePlanner
+    from behaviors.executive.ports import GroundTruth
+    from planning.clothes import load_clothes_model
+
+    clothes = load_clothes_model(Path(__file__).resolve().parents[3] / "models" / "paper.yaml")
+    actions = task_model(clothes).actions
+    state = {"truth": GroundTruth(left=0, right=3, basket=0, elsewhere=0)}
+    oracle = OraclePlanner(clothes.pomdp, actions, clothes.grasp, lambda: state["truth"])
+    assert "diagnostic" in oracle.name and oracle.name == ORACLE_NAME
+    b0 = oracle.initial_belief()
+    assert b0[5 * 0 + 3] == 1.0 and b0.sum() == 1.0
+
+    move = actions[oracle.action(b0)]
+    assert move.kind == "move" and move.source == "right"
+    from_right = [i for i, a in enumerate(actions) if a.kind == "move" and a.source == "right"]
+    best = max(clothes.grasp[i][3, 1] for i in from_right)
+    assert clothes.grasp[actions.index(move)][3, 1] == best
+
+    state["truth"] = GroundTruth(left=1, right=2, basket=0, elsewhere=0)
+    belief = oracle.update(b0, 0, 0).belief  # the observation is ignored
+    assert belief[5 * 1 + 2] == 1.0
+    remove = actions[oracle.action(belief)]
+    assert remove.kind == "remove" and remove.source == "left"
+
+    state["truth"] = GroundTruth(left=3, right=2, basket=0, elsewhere=0)
+    assert actions[oracle.action(belief)].source == "left"
+    state["truth"] = GroundTruth(left=0, right=1, basket=2, elsewhere=0)
+    pick = actions[oracle.action(belief)]
+    assert pick.kind == "remove" and pick.source == "right"
+
+
+def test_random_planner_keeps_the_belief_and_draws_seeded_uniform_actions() -> None:
+    model = _model()
+    planner = RandomPlanner(model, np.random.default_rng(5))
+    step = planner.update(planner.initial_belief(), 0, 1)
+    assert np.allclose(step.belief, [0.2, 0.8])  # the POMDP planner's Bayes update
+    drawn = [planner.action(step.belief) for _ in range(400)]
+    again = RandomPlanner(model, np.random.default_rng(5))
+    assert drawn == [again.action(step.belief) for _ in range(400)]  # same seed, same actions
+    assert 150 < drawn.count(0) < 250  # both actions, about equally often

@@ -1,0 +1,170 @@
+"""Calibration: the trial plan, the count tables, the statistics file, one real trial."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from behaviors.cli import main
+from behaviors.episodes.scenario import Garment
+from behaviors.lab.batch import run_batch
+from behaviors.lab.calibration import (
+    REMOVE_KIND,
+    TrialResult,
+    grasp_kinds,
+    plan_trials,
+    run_trial,
+)
+from behaviors.lab.calibration_tables import count, statistics_document, write_statistics
+from planning.clothes import load_clothes_model
+from planning.clothes_actions import PAPER_ACTIONS
+
+POOL = tuple(
+    Garment(0.3, 0.26, colour)
+    for colour in ((200, 40, 40), (40, 170, 60), (40, 70, 200), (220, 200, 40), (170, 50, 170))
+)
+PAPER_YAML = Path(__file__).resolve().parents[3] / "models" / "paper.yaml"
+
+
+def test_the_paper_actions_have_ten_move_grasps_and_the_remove_grasp() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)
+    assert len(kinds) == 11 and kinds[-1].name == REMOVE_KIND and kinds[-1].remove
+    assert "wrinkle shallow/config-3" in [k.name for k in kinds]
+
+
+def test_trial_plan_covers_every_cell_and_is_seeded() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)[:2]
+    specs = plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002)
+    assert len(specs) == 2 * 4 * 4 and [s.index for s in specs] == list(range(32))
+    first = specs[:16]
+    assert [s.present for s in first] == [1] * 4 + [2] * 4 + [3] * 4 + [4, 5, 4, 5]
+    assert {s.occlusion for s in first[4:8]} == {"partial", "total"}
+    assert all(s.occlusion == "partial" for s in first[:4])
+    assert [s.handled for s in first[4:8]] == [False, True, False, True]
+    assert {(s.handled, s.occlusion) for s in first[4:8]} == {
+        (False, "partial"),
+        (True, "partial"),
+        (False, "total"),
+        (True, "total"),
+    }
+    assert not any(s.handled for s in plan_trials(kinds, 4, POOL, 5, 0.002, handled=False))
+    assert all(len(s.garments) == s.present for s in specs)
+    assert len({s.seed for s in specs}) == len(specs)
+    assert plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002) == specs
+    assert plan_trials(kinds, 4, POOL, seed=6, depth_noise_m=0.002) != specs
+    with pytest.raises(ValueError, match="at least 4 garments"):
+        plan_trials(kinds, 1, POOL[:3], seed=5, depth_noise_m=0.0)
+
+
+def _result(i: int, kind: str, present: int, taken: int | None, seen: int) -> TrialResult:
+    return TrialResult(i, kind, present, "partial", i, 0, seen, taken, "")
+
+
+def test_counts_become_a_statistics_file_the_planning_package_accepts(tmp_path: Path) -> None:
+    kinds = [k.name for k in grasp_kinds(PAPER_ACTIONS)]
+    results = [
+        _result(0, REMOVE_KIND, 1, 1, 1),
+        _result(1, REMOVE_KIND, 1, 1, 1),
+        _result(2, REMOVE_KIND, 3, 1, 2),
+        _result(3, REMOVE_KIND, 5, 2, 3),
+        _result(4, kinds[0], 2, None, -1),  # discarded: not counted anywhere
+    ]
+    handled = TrialResult(
+        5, kinds[1], 2, "total", 5, 2, 1, 1, "", area="left", present_other=1, handled=True
+    )
+    assert handled.observation_samples() == ((2, 2), (1, 1))
+    assert count([handled], kinds).observe[2].tolist() == [0, 0, 1, 0, 0]
+    assert count([handled], kinds).observe[1].tolist() == [0, 1, 0, 0, 0]
+    tables = count(results, kinds)
+    assert tables.used == 4 and tables.discarded == 1
+    assert tables.grasp[REMOVE_KIND][1].tolist() == [0, 2, 0, 0, 0]
+    assert tables.grasp[REMOVE_KIND][4].tolist() == [0, 0, 1, 0, 0]  # 5 present -> >3 row
+    assert tables.observe[0].tolist() == [4, 0, 0, 0, 0]  # the empty left area, every trial
+    assert tables.observe[3].tolist() == [0, 0, 1, 0, 0]
+    assert int(tables.grasp[kinds[0]].sum()) == 0
+    base = yaml.safe_load(PAPER_YAML.read_text())
+    doc = statistics_document(tables, PAPER_ACTIONS, base, name="t", provenance="test")
+    out = tmp_path / "twin.yaml"
+    write_statistics(out, doc, "a test\nsecond line")
+    text = out.read_text()
+    assert text.startswith("# a test\n# second line\n")
+    model = load_clothes_model(out)
+    remove_right = [a.name for a in model.actions].index("remove R")
+    # smoothed counts (alpha 1 over the possible cells k <= n): row 1 = (2+1)/(2+2)
+    assert model.grasp[remove_right][1, 1] == pytest.approx(3 / 4)
+    assert model.grasp[remove_right][0, 0] == pytest.approx(1.0)
+    assert model.grasp[remove_right][4, 2] == pytest.approx(2 / 6)
+    assert np.allclose(model.grasp[0].sum(axis=1), 1.0)
+
+
+def test_one_real_trial_in_a_fresh_process() -> None:
+    kinds = {k.name: k for k in grasp_kinds(PAPER_ACTIONS)}
+    spec = plan_trials([kinds[REMOVE_KIND]], 1, POOL, seed=3, depth_noise_m=0.002)[0]
+    assert spec.present == 1
+    (result,) = run_batch(run_trial, [spec], workers=1)
+    assert result.kind == REMOVE_KIND and result.present == 1
+    assert result.taken in (0, 1), result
+    assert result.seen_left == 0 and result.seen_right == 1, result
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--trials", "0"], "calibrate: --trials: expected >= 1, found 0"),
+        (["--kinds", "sideways"], "calibrate: --kinds: expected some of"),
+    ],
+)
+def test_bad_calibrate_arguments_get_one_line(
+    argv: list[str], message: str, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    assert main(["calibrate", "--log", str(tmp_path / "c.jsonl"), *argv]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]
+
+
+def test_an_earlier_trial_log_reads_back_and_a_bad_one_gets_one_line(tmp_path: Path) -> None:
+    import json
+
+    from behaviors.commands.calibrate import LOG_FORMAT, read_trial_log
+    from behaviors.errors import ExecutiveInputError
+
+    trial = TrialResult(3, REMOVE_KIND, 2, "total", 9, 2, 0, 1, "", "left", 0, True)
+    log = tmp_path / "calibration-seed9.jsonl"
+    log.write_text(
+        json.dumps({"type": "header", "format": LOG_FORMAT})
+        + "\n"
+        + json.dumps({"type": "trial", **trial.to_dict()})
+        + "\n"
+        + json.dumps({"type": "summary", "used": 1, "discarded": 0})
+        + "\n"
+    )
+    assert read_trial_log(log) == [trial]
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(json.dumps({"type": "header", "format": "other"}) + "\n")
+    with pytest.raises(ExecutiveInputError, match=r"bad\.jsonl: format: expected"):
+        read_trial_log(bad)
+
+
+def test_a_resumed_calibration_keeps_whole_trials_and_refuses_another_ones_log(
+    tmp_path: Path,
+) -> None:
+    import json
+
+    from behaviors.commands.calibrate import LOG_FORMAT, _resumable
+    from behaviors.errors import ExecutiveInputError
+
+    header = {"type": "header", "format": LOG_FORMAT, "seed": 4, "trials_per_cell": 2}
+    trials = [
+        TrialResult(i, REMOVE_KIND, 1, "partial", 4, 1, 1, 1, "", "left", 0, False)
+        for i in range(3)
+    ]
+    log = tmp_path / "calibration-seed4.jsonl"
+    lines = [json.dumps(header)] + [json.dumps({"type": "trial", **t.to_dict()}) for t in trials]
+    log.write_text("\n".join(lines) + '\n{"type": "tri')  # killed while writing trial 3
+    assert _resumable(log, header) == trials
+    assert log.read_text().endswith("\n") and log.read_text().count("\n") == 4  # torn line gone
+    with pytest.raises(ExecutiveInputError, match="header: expected this calibration's"):
+        _resumable(log, {**header, "seed": 5})

@@ -1,0 +1,67 @@
+"""``clothsep report`` without the replays: Table III as Markdown, Fig. 4, bad folders."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from behaviors.cli import main
+from behaviors.episodes.episode_log import FORMAT, dumps
+from behaviors.lab.report import outcome_kind, write_report
+
+
+def _row(seed: int, outcome: str, separated: bool, removed: int) -> dict[str, object]:
+    return {
+        "type": "episode", "scenario": "twin-3", "planner": "pomdp",
+        "paper_row": "pomdp-3-partial", "seed": seed, "log": f"elsewhere/twin-3-seed{seed}.jsonl",
+        "outcome": outcome, "actions": 4, "distinct_actions": 2, "first_removal_action": 2,
+        "garments_removed": removed, "garments_total": 3, "separated": separated,
+        "model_actions": 22, "discounted_return": 1.5, "garments_lost": 0, "garments_stray": 0,
+    }  # fmt: skip
+
+
+def _results(tmp_path: Path) -> Path:
+    results = tmp_path / "batch"
+    results.mkdir()
+    rows = [_row(1, "goal", True, 3), _row(2, "goal", False, 2), _row(3, "truncated", False, 0)]
+    lines = [{"type": "header", "jobs": 3}, *rows]
+    (results / "episodes.jsonl").write_text("".join(dumps(r) + "\n" for r in lines))
+    header = {"type": "header", "format": FORMAT, "scenario": {}, "seed": 1}
+    header.update({"model_sha256": None, "policy_sha256": None})
+    for seed in (1, 2, 3):  # the logs lie beside episodes.jsonl, not where the rows say
+        steps = [{"type": "step", "action_name": name} for name in ("move R->L", "remove L")]
+        steps.append({"type": "step", "action_name": ""})  # the last step: no action
+        log = [header, *steps, {"type": "summary"}]
+        (results / f"twin-3-seed{seed}.jsonl").write_text("".join(dumps(x) + "\n" for x in log))
+    return results
+
+
+def test_report_writes_the_table_beside_the_paper_and_fig4(tmp_path: Path) -> None:
+    written = write_report(_results(tmp_path), tmp_path / "report", workers=1, sheets=False)
+    names = [p.name for p in written]
+    assert names == ["table-iii.md", "fig4-twin-3.png", "index.md"]
+    table = (tmp_path / "report" / "table-iii.md").read_text().splitlines()
+    assert table[2].startswith("| twin-3 | 3 | 33 (6–79) | 4.0 (4.0–4.0) | 2.0 (9 %) | 2.0 |")
+    assert table[2].endswith("| 1.50 | 2 / 1 / 0 / 0 | 1 |")
+    assert table[3].startswith("| *paper: POMDP, 3 garments, partial occlusion* | | 90 | 12.1 |")
+    assert (tmp_path / "report" / "fig4-twin-3.png").read_bytes()[:4] == b"\x89PNG"
+    assert "![fig4-twin-3](fig4-twin-3.png)" in (tmp_path / "report" / "index.md").read_text()
+
+
+def test_outcome_kinds_tell_a_planner_goal_with_garments_left_apart() -> None:
+    assert outcome_kind(_row(1, "goal", True, 3)) == "separated"
+    assert outcome_kind(_row(1, "goal", False, 2)) == "goal-with-garments-left"
+    assert outcome_kind(_row(1, "aborted", False, 0)) == "aborted"
+
+
+def test_a_folder_without_episodes_gets_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["report", str(tmp_path), "-o", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "episodes.jsonl: no such file" in err[0]
+    (tmp_path / "episodes.jsonl").write_text(json.dumps({"type": "header"}) + "\n")
+    assert main(["report", str(tmp_path), "-o", str(tmp_path / "r")]) == 2
+    assert "episodes: expected at least one, found none" in capsys.readouterr().err
