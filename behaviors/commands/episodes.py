@@ -116,7 +116,7 @@ def _run(args: argparse.Namespace) -> int:
     with log_path.open("w", encoding="utf-8") as log:
         summary = run_scenario(scenario, build, log=log, on_step=on_step)
     if recording is not None and recording.recorder is not None:
-        sheet = recording.recorder.finish(summary)
+        sheet = recording.recorder.finish()
         if not args.json:
             print(f"frames: {len(recording.recorder.pictures)} steps and {sheet}")
     if args.belief_png:

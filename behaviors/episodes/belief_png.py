@@ -7,19 +7,13 @@ probable one in bold.  The action taken at each step labels the column.
 
 from __future__ import annotations
 
-import io
 from collections.abc import Sequence
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
 from behaviors.episodes.episode import StepRecord
+from behaviors.episodes.figures import plt, write_figure_png
 from behaviors.episodes.render import most_probable
 from behaviors.executive.task import BUCKETS, state_label
-from perception.files import write_bytes_atomic
 
 
 def write_belief_png(records: Sequence[StepRecord], path: Path, top: int = 3) -> None:
@@ -54,9 +48,4 @@ def write_belief_png(records: Sequence[StepRecord], path: Path, top: int = 3) ->
     ax.set_xlim(-0.5, max(len(records) - 0.5, 0.5))
     ax.grid(axis="y", alpha=0.2)
     fig.tight_layout()
-    buffer = io.BytesIO()
-    try:
-        fig.savefig(buffer, format="png", dpi=100)
-    finally:
-        plt.close(fig)
-    write_bytes_atomic(path, buffer.getvalue(), make_parents=True)
+    write_figure_png(fig, path)

@@ -21,7 +21,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from behaviors.episodes.episode import StepRecord, Summary
+from behaviors.episodes.episode import StepRecord
 from behaviors.episodes.scenario import Scenario
 from behaviors.episodes.session import Builder, Components, SeedStreams
 from behaviors.executive.ports import Percept, PerceptionPort
@@ -119,7 +119,7 @@ class FrameRecorder:
         self.pictures.append(picture)
         write_png(self.directory / f"step-{record.step:02d}.png", picture)
 
-    def finish(self, summary: Summary) -> Path:
+    def finish(self) -> Path:
         """Write ``contact-sheet.png`` of every step; its path."""
         path = self.directory / "contact-sheet.png"
         write_png(path, contact_sheet(self.pictures))

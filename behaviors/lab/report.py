@@ -16,7 +16,6 @@ From an experiment's folder (``episodes.jsonl`` and the episode logs) it writes:
 
 from __future__ import annotations
 
-import io
 import json
 from collections import Counter
 from collections.abc import Sequence
@@ -24,12 +23,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
 from behaviors.episodes.episode_log import read_log
+from behaviors.episodes.figures import plt, write_figure_png
 from behaviors.episodes.paper import PAPER_TABLE_III
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.batch import run_batch
@@ -121,12 +116,7 @@ def write_action_histogram(counts: Counter[str], title: str, path: Path) -> None
     ax.set_xlabel("times chosen (all planning steps)")
     ax.set_title(title, fontsize=10)
     fig.tight_layout()
-    buffer = io.BytesIO()
-    try:
-        fig.savefig(buffer, format="png", dpi=100)
-    finally:
-        plt.close(fig)
-    write_bytes_atomic(path, buffer.getvalue(), make_parents=True)
+    write_figure_png(fig, path)
 
 
 @dataclass(frozen=True)
@@ -153,9 +143,9 @@ def run_sheet_job(job: SheetJob) -> str:
         if recording.recorder is not None:
             recording.recorder.on_step(record)
 
-    summary = run_scenario(scenario, recording, on_step=on_step)
+    run_scenario(scenario, recording, on_step=on_step)
     assert recording.recorder is not None
-    return str(recording.recorder.finish(summary))
+    return str(recording.recorder.finish())
 
 
 def write_report(results: Path, out: Path, workers: int, sheets: bool = True) -> list[Path]:

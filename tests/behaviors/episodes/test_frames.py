@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from behaviors.episodes.episode import NodeStatus, StepRecord, Summary
+from behaviors.episodes.episode import NodeStatus, StepRecord
 from behaviors.episodes.frames import FrameRecorder, caption, contact_sheet, project
 from behaviors.executive.ports import GroundTruth, Percept
 from perception.frame import AreaBounds, Frame, Intrinsics, TableGeometry
@@ -62,8 +62,7 @@ def test_recorder_writes_one_picture_per_step_and_a_contact_sheet(tmp_path: Path
     for step in range(5):
         assert recorder.perceive(_frame()).seen_right == 2
         recorder.on_step(_record(step))
-    summary = Summary("goal", "done", 5, 1, None, 0, 3, False, -5.0, 5, 500, 2.0)
-    sheet = recorder.finish(summary)
+    sheet = recorder.finish()
     names = sorted(p.name for p in (tmp_path / "frames").iterdir())
     assert names == ["contact-sheet.png"] + [f"step-{i:02d}.png" for i in range(5)]
     assert sheet.stat().st_size > 0
