@@ -55,11 +55,13 @@ from twin.penetration import max_penetration
 from twin.truth import GroundTruth, ground_truth
 from twin.watchdog import Watchdog
 
-#: A shallow or remove grasp closes on the garments whose cloth in the grip volume
-#: reaches within this of the highest cloth there (the top layer), metres.  Layers
-#: of a pile lie about 10 mm apart (twice the collision margin of 6 mm, less the
-#: cloth's give): half of that separates one layer from the next.
-TOP_LAYER_M = 0.005
+#: A shallow or remove grasp closes on the garments whose highest node in the grip
+#: volume lies within this of the highest one (the pile's top layer), metres.  With
+#: 0.005 two garments dropped together were both in it, grasp after grasp, and
+#: shuttled between the areas as one (oracle, 3 garments, total occlusion: 6 of 50
+#: episodes); 0.002 keeps two garments level at the very top (interleaved) but not
+#: one lying a cloth's thickness under the other.
+TOP_LAYER_M = 0.002
 
 #: Steps an action's settle may take (3 s): after a drop most piles rest within a
 #: second; a jittering heap would otherwise hold the episode for 10 s per action.
