@@ -126,6 +126,9 @@ class Summary:
         sim_time_s: simulated seconds.
         garments_lost: garments off the table and out of the basket at the end.
         garments_stray: garments on the table but in neither area at the end.
+        moves: move actions executed.
+        moves_taking_several: moves after which their source area held two or more
+            garments fewer (ground truth) - garments travelling as one.
     """
 
     outcome: str
@@ -142,6 +145,8 @@ class Summary:
     sim_time_s: float
     garments_lost: int = 0
     garments_stray: int = 0
+    moves: int = 0
+    moves_taking_several: int = 0
 
 
 @dataclass
@@ -150,6 +155,13 @@ class _Tally:
     first_removal: int | None = None
     reward: float = 0.0
     steps: int = 0
+    moves: int = 0
+    moves_taking_several: int = 0
+
+    def count_move(self, source: str, before: GroundTruth, after: GroundTruth) -> None:
+        """Count a move, and whether it took several garments from ``source``."""
+        self.moves += 1
+        self.moves_taking_several += getattr(before, source) - getattr(after, source) >= 2
 
 
 def node_kind(node: py_trees.behaviour.Behaviour) -> str:
@@ -259,8 +271,8 @@ class _Runner:
             self.on_tick()
 
     def run(self, on_step: Callable[[StepRecord], None]) -> Summary:
+        truth = self.twin.ground_truth()
         tally = _Tally()
-        basket = self.twin.ground_truth().basket
         root, tick, running = self.root, self._tick, Status.RUNNING
         while True:
             plans_before = int(self.board.get(keys.PLAN_STEPS))
@@ -268,17 +280,17 @@ class _Runner:
             while root.status is running:
                 tick()
             planned = int(self.board.get(keys.PLAN_STEPS)) > plans_before
-            record = self._record(tally, planned=planned, basket_before=basket)
-            basket = record.truth.basket
+            record = self._record(tally, planned=planned, before=truth)
+            truth = record.truth
             on_step(record)
             if record.outcome is not None:
                 return self._summary(tally, record)
 
-    def _record(self, tally: _Tally, planned: bool, basket_before: int) -> StepRecord:
+    def _record(self, tally: _Tally, planned: bool, before: GroundTruth) -> StepRecord:
         """Score the planning step that just ended (the referee: ground truth) and record it."""
         truth = self.twin.ground_truth()
         action: int | None = int(self.board.get(keys.ACTION)) if planned else None
-        removed = truth.basket - basket_before
+        removed = truth.basket - before.basket
         reward: float | None = None
         if action is not None:
             spec = self.model.actions[action]
@@ -287,6 +299,8 @@ class _Runner:
                 self.board.set(keys.OUTCOME, "failed")
                 self.board.set(keys.REASON, f"a remove put {removed} garments in the basket")
             tally.actions.append(action)
+            if spec.kind == "move":
+                tally.count_move(spec.source, before, truth)
             tally.reward += reward
             if removed >= 1 and tally.first_removal is None:
                 tally.first_removal = len(tally.actions)
@@ -331,6 +345,8 @@ class _Runner:
             sim_time_s=self.clock.time_s,
             garments_lost=truth.elsewhere,
             garments_stray=truth.stray,
+            moves=tally.moves,
+            moves_taking_several=tally.moves_taking_several,
         )
 
 

@@ -60,6 +60,7 @@ def step_line(record: StepRecord) -> dict[str, Any]:
     data["tree"] = [[n.depth, n.kind, n.name, n.status, n.message] for n in record.tree]
     data["belief"] = list(record.belief)
     data["seen"] = list(record.seen)
+    data["truth"]["places"] = list(record.truth.places)
     data["grasp_point"] = None if record.grasp_point is None else list(record.grasp_point)
     data["type"] = "step"
     return data
@@ -114,6 +115,13 @@ def read_log(path: Path) -> list[dict[str, Any]]:
     return lines
 
 
+def _truth_from(obj: dict[str, Any]) -> GroundTruth:
+    """A step's ground truth from its log object (``places`` absent in older logs)."""
+    fields = dict(obj)
+    fields["places"] = tuple(str(p) for p in fields.get("places", ()))
+    return GroundTruth(**fields)
+
+
 def step_from_line(obj: dict[str, Any]) -> StepRecord:
     """Rebuild a step record from its log object (for ``replay --show``)."""
     point = obj["grasp_point"]
@@ -130,7 +138,7 @@ def step_from_line(obj: dict[str, Any]) -> StepRecord:
         grasp_point=None if point is None else (float(point[0]), float(point[1]), float(point[2])),
         reward=None if obj["reward"] is None else float(obj["reward"]),
         removed=int(obj["removed"]),
-        truth=GroundTruth(**obj["truth"]),
+        truth=_truth_from(obj["truth"]),
         tree=tuple(
             NodeStatus(int(d), str(k), str(n), str(s), str(m)) for d, k, n, s, m in obj["tree"]
         ),

@@ -195,12 +195,17 @@ class TwinAdapter:
 
     def ground_truth(self) -> GroundTruth:
         truth = self.twin.ground_truth()
+        places = ["elsewhere"] * len(self.twin.garments)
+        for place in ("left", "right", "basket", "elsewhere", "stray"):
+            for index in getattr(truth, place):
+                places[index] = place
         return GroundTruth(
             left=len(truth.left),
             right=len(truth.right),
             basket=len(truth.basket),
             elsewhere=len(truth.elsewhere),
             stray=len(truth.stray),
+            places=tuple(places),
         )
 
     def close(self) -> None:

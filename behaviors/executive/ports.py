@@ -111,6 +111,10 @@ class GroundTruth:
             table, or in the hand mid-motion).
         stray: garments on the table but in neither area (no majority of their
             cloth in one): the planner's model has no place for them.
+        places: where each garment lies, in the scenario's garment order (one of
+            ``left``, ``right``, ``basket``, ``elsewhere``, ``stray``); empty when
+            the source does not say (a fake, a log written before it existed).
+            Two garments that change place together in one move travelled as one.
     """
 
     left: int
@@ -118,6 +122,7 @@ class GroundTruth:
     basket: int
     elsewhere: int
     stray: int = 0
+    places: tuple[str, ...] = ()
 
 
 class TwinPort(Protocol):

@@ -127,6 +127,9 @@ class TableRow:
         return_mean: mean discounted return (None if the rows do not carry it).
         outcomes: episodes per outcome (goal, truncated, aborted, failed).
         goal_with_garments_left: *goal* episodes that ended with garments out of the basket.
+        moves: move actions, summed over the episodes.
+        moves_taking_several: those that took two or more garments from their
+            source area (garments travelling as one), summed.
         paper_row: the paper's row this scenario reproduces ("" for none).
     """
 
@@ -145,6 +148,8 @@ class TableRow:
     return_mean: float | None
     outcomes: dict[str, int]
     goal_with_garments_left: int
+    moves: int = 0
+    moves_taking_several: int = 0
     paper_row: str = ""
 
 
@@ -190,6 +195,8 @@ def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
         goal_with_garments_left=sum(
             r["outcome"] == "goal" and r["garments_removed"] < r["garments_total"] for r in group
         ),
+        moves=sum(int(r.get("moves", 0)) for r in group),
+        moves_taking_several=sum(int(r.get("moves_taking_several", 0)) for r in group),
         paper_row=str(group[0].get("paper_row", "")),
     )
 
@@ -201,7 +208,7 @@ def _percent(interval: tuple[float, float]) -> tuple[float, float]:
 HEAD = (
     f"{'scenario':<32} {'n':>4} {'goal %':>6} {'(95%)':>7} {'actions':>7} {'(95%)':>11} "
     f"{'diversity':>9} {'(% of A)':>8} {'1st rem.':>8} {'removed':>7} {'lost':>4} "
-    f"{'stray':>5} {'return':>6}  outcomes g/t/a/f  goal, left"
+    f"{'stray':>5} {'return':>6}  outcomes g/t/a/f  goal, left  moves >=2"
 )
 
 
@@ -220,7 +227,8 @@ def render_table(table: Sequence[TableRow]) -> str:
             f"{r.scenario:<32} {r.episodes:>4} {r.goal_percent:>6.0f} {goal_ci:>7} "
             f"{r.actions_mean:>7.1f} {actions_ci:>11} {r.diversity_mean:>9.1f} {share:>8} "
             f"{first:>8} {r.removed_mean:>7.2f} {r.lost:>4} {r.stray:>5} {ret:>6}  "
-            f"{counts:<16}  {r.goal_with_garments_left}"
+            f"{counts:<16}  {r.goal_with_garments_left:>10}  "
+            f"{r.moves_taking_several}/{r.moves}"
         )
         if r.paper_row:
             p = PAPER_TABLE_III[r.paper_row]

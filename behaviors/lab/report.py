@@ -71,8 +71,8 @@ def markdown_table(table: Sequence[TableRow]) -> str:
     lines = [
         "| scenario | n | goal % (95 %) | actions (95 %) | diversity (% of A) | 1st removal "
         "| removed | lost | stray | return | goal / truncated / aborted / failed "
-        "| goal, garments left |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| goal, garments left | moves taking ≥ 2 |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in table:
         first = "–" if r.first_removal_mean is None else f"{r.first_removal_mean:.1f}"
@@ -85,13 +85,14 @@ def markdown_table(table: Sequence[TableRow]) -> str:
             f"| {r.scenario} | {r.episodes} | {r.goal_percent:.0f} "
             f"({r.goal_interval[0]:.0f}–{r.goal_interval[1]:.0f}) | {actions} "
             f"| {r.diversity_mean:.1f} ({share}) | {first} | {r.removed_mean:.2f} | {r.lost} "
-            f"| {r.stray} | {ret} | {counts} | {r.goal_with_garments_left} |"
+            f"| {r.stray} | {ret} | {counts} | {r.goal_with_garments_left} "
+            f"| {r.moves_taking_several} / {r.moves} |"
         )
         if r.paper_row:
             p = PAPER_TABLE_III[r.paper_row]
             lines.append(
                 f"| *paper: {p.label}* | | {p.goal_percent:.0f} | {p.actions:g} "
-                f"| ({p.diversity_percent:.0f} %) | {p.first_removal:g} | | | | | | |"
+                f"| ({p.diversity_percent:.0f} %) | {p.first_removal:g} | | | | | | | |"
             )
     return "\n".join(lines) + "\n"
 

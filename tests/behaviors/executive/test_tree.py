@@ -130,6 +130,13 @@ def test_budget_truncates() -> None:
     assert records[-1].reason == "step budget of 3 actions used up"
 
 
+def test_moves_that_take_several_garments_are_counted() -> None:
+    twin = FakeTwin(right=3, grasps=[2, 1, 1])
+    planner = ScriptedPlanner([MOVE_RIGHT_TO_LEFT, MOVE_LEFT_TO_RIGHT, MOVE_RIGHT_TO_LEFT])
+    summary, _, _ = _run(twin, planner, TreeConfig(step_budget=3))
+    assert (summary.moves, summary.moves_taking_several) == (3, 1)
+
+
 def test_remove_of_two_garments_fails_the_episode() -> None:
     twin = FakeTwin(right=3, grasps=[2])
     planner = ScriptedPlanner([REMOVE_RIGHT])

@@ -41,6 +41,8 @@ def test_table_iii_per_scenario() -> None:
         _row("a", "goal", 6, 3, 3, 2, False),  # the planner's goal, one garment lost
     ]
     rows[0]["paper_row"] = rows[2]["paper_row"] = rows[3]["paper_row"] = "pomdp-3-partial"
+    rows[0].update(moves=3, moves_taking_several=1)
+    rows[3].update(moves=4, moves_taking_several=2)
     a, b = table_iii(rows)
     assert (a.scenario, a.episodes, b.scenario, b.episodes) == ("a", 3, "b", 1)
     assert a.goal_percent == pytest.approx(100 / 3)
@@ -57,7 +59,8 @@ def test_table_iii_per_scenario() -> None:
     cells = text[1].split()
     assert cells[:3] == ["a", "3", "33"] and cells[3] == "6-79"  # Wilson interval of 1 in 3
     assert cells[5] == "-1.0-9.0"  # mean 4, sd 2, n 3: 4 +- t(0.975, 2) 4.303 * 2 / sqrt(3)
-    assert cells[-2:] == ["2/0/0/1", "1"]
+    assert cells[-3:] == ["2/0/0/1", "1", "3/7"]  # 3 of 7 moves took two or more
+    assert (a.moves, a.moves_taking_several) == (7, 3)
     assert text[2].split()[:5] == ["paper:", "pomdp-3-partial", "90", "12.10", "36%"]
     assert text[3].split()[8] == "-"  # no first removal in b
     assert a.lost == 0 and a.stray == 0 and a.goal_interval[0] < 33 < a.goal_interval[1]

@@ -44,7 +44,7 @@ def test_report_writes_the_table_beside_the_paper_and_fig4(tmp_path: Path) -> No
     assert names == ["table-iii.md", "fig4-twin-3.png", "index.md"]
     table = (tmp_path / "report" / "table-iii.md").read_text().splitlines()
     assert table[2].startswith("| twin-3 | 3 | 33 (6–79) | 4.0 (4.0–4.0) | 2.0 (9 %) | 2.0 |")
-    assert table[2].endswith("| 1.50 | 2 / 1 / 0 / 0 | 1 |")
+    assert table[2].endswith("| 1.50 | 2 / 1 / 0 / 0 | 1 | 0 / 0 |")
     assert table[3].startswith("| *paper: POMDP, 3 garments, partial occlusion* | | 90 | 12.1 |")
     assert (tmp_path / "report" / "fig4-twin-3.png").read_bytes()[:4] == b"\x89PNG"
     assert "![fig4-twin-3](fig4-twin-3.png)" in (tmp_path / "report" / "index.md").read_text()
