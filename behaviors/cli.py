@@ -2,8 +2,11 @@
 
 Each package contributes its subcommands through a ``register(subparsers)``
 function in its own ``cli`` module, and its benchmarks through a ``run``
-function in its own ``bench`` module; this module only wires them together
-and turns bad input into one clear line on stderr and a non-zero exit.
+function in its own ``bench`` module (called with the bench options it takes,
+:data:`BENCH_OPTIONS`, as keywords; a module's ``render_text(figures)``, when it
+has one, prints the figures instead of one line per key); this module only
+wires them together and turns bad input into one clear line on stderr and a
+non-zero exit.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import importlib
 import json
 import sys
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 from behaviors.errors import ExecutiveInputError
@@ -40,7 +44,20 @@ BENCH_MODULES = {
     "episode": "behaviors.lab.bench",
     "twin": "twin.bench",
     "separation": "twin.separation",
+    "counting": "behaviors.lab.counting",
 }
+
+#: ``clothsep bench`` options beyond ``--json``, and the parts that take each (the
+#: others refuse it); ``--repeats`` defaults to :data:`DEFAULT_REPEATS` where taken.
+BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
+    "repeats": tuple(part for part in BENCH_MODULES if part != "counting"),
+    "only": ("separation",),
+    "piles": ("counting",),
+    "seed": ("counting",),
+    "workers": ("counting",),
+    "png": ("counting",),
+}
+DEFAULT_REPEATS = 7
 
 INPUT_ERRORS: tuple[type[Exception], ...] = (
     PlanningInputError,
@@ -55,13 +72,26 @@ EXIT_INTERRUPTED = 130
 
 
 def _bench(args: argparse.Namespace) -> int:
+    options: dict[str, Any] = {}
+    for option, parts in BENCH_OPTIONS.items():
+        value = getattr(args, option)
+        if value is not None and args.part not in parts:
+            raise ExecutiveInputError(
+                f"bench {args.part}: --{option}: only {', '.join(parts)} take it"
+            )
+        if args.part in parts:
+            options[option] = value
+    if "repeats" in options and options["repeats"] is None:
+        options["repeats"] = DEFAULT_REPEATS
+    if options.get("only") is not None:
+        options["only"] = options["only"].split(",")
     module = importlib.import_module(BENCH_MODULES[args.part])
-    if args.only and args.part != "separation":
-        raise ExecutiveInputError(f"bench {args.part}: --only: only 'separation' has trial kinds")
     run: Callable[..., dict[str, Any]] = module.run
-    figures = run(args.repeats, only=args.only.split(",")) if args.only else run(args.repeats)
+    figures = run(**{k: v for k, v in options.items() if v is not None})
     if args.json:
         print(json.dumps(figures, indent=2, sort_keys=False))
+    elif hasattr(module, "render_text"):
+        print(module.render_text(figures))
     else:
         width = max(len(k) for k in figures)
         for key, value in figures.items():
@@ -81,10 +111,20 @@ def build_parser() -> argparse.ArgumentParser:
         importlib.import_module(name).register(sub)
     bench = sub.add_parser("bench", help="run a part's benchmarks and print median figures")
     bench.add_argument("part", choices=sorted(BENCH_MODULES))
-    bench.add_argument("--repeats", type=int, default=7, help="runs per figure (median taken)")
+    bench.add_argument(
+        "--repeats", type=int, help=f"runs per figure (median taken; default {DEFAULT_REPEATS})"
+    )
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
     bench.add_argument(
         "--only", metavar="KINDS", help="separation: only these trial kinds (comma-separated)"
+    )
+    bench.add_argument("--piles", type=int, help="counting: piles to build (default 12)")
+    bench.add_argument("--seed", type=int, help="counting: the batch's one seed (default 1)")
+    bench.add_argument(
+        "--workers", type=int, help="counting: processes at a time (default: the CPU count)"
+    )
+    bench.add_argument(
+        "--png", type=Path, metavar="PATH", help="counting: also draw the matrices to this PNG"
     )
     bench.set_defaults(func=_bench)
     return parser

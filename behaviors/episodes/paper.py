@@ -37,3 +37,8 @@ PAPER_TABLE_III: dict[str, PaperRow] = {
     "mdp-3-total": PaperRow("MDP, 3 garments, total occlusion", 20.0, 6.0, 32.0, 3.0),
     "pomdp-5-partial": PaperRow("POMDP, 5 garments, partial occlusion", 40.0, 14.25, 36.0, 3.75),
 }
+
+#: The paper's Table II diagonal: % of the frames in which its colour-histogram count
+#: saw exactly the garments present, per row 0, 1, 2, 3, >3 present (real robot,
+#: number of frames not stated; ``models/paper.yaml`` holds the whole table).
+PAPER_TABLE_II_RIGHT_PERCENT: tuple[float, ...] = (100.0, 79.0, 71.0, 48.0, 58.5)

@@ -1,0 +1,300 @@
+"""``clothsep bench counting``: how well perception counts the garments of the twin's piles.
+
+Issue #11, point 1.  For each of ``--piles`` seeded piles of 1–6 garments
+built on the right area (:meth:`twin.scene.Twin.make_pile`, as episodes and
+calibration build theirs), one camera frame goes through the real
+perception, the call the executive counts garments with
+(:class:`behaviors.episodes.wiring.PerceptionAdapter`), and the twin gives
+two truths per area: the garments *present* (:meth:`Twin.ground_truth`: most
+of a garment's nodes lie there) and the garments *visible* (at least
+:data:`VISIBLE_MIN_AREA_M2` of the garment seen on the area in the camera's
+segmentation, :mod:`twin.visibility`).  Each pile gives two samples, one per
+area (the empty left area fills row 0, as in calibration).
+
+Piles: pile ``k`` holds ``n = 1 + k % 6`` garments, and piles of 2 or more
+alternate partial and total occlusion from one round of six to the next
+(total when ``n + k // 6`` is odd: 1 partial, 2 total, 3 partial, … then 2
+partial, 3 total, …), so every twelve piles hold each size of 2–6 once in
+each mode; a pile of one is always partial.  Its garments are drawn from :data:`GARMENT_SCENARIO`'s
+five, plus :data:`SIXTH_GARMENT` for piles of six, with the scenario's camera
+noise; a totally occluded pile holds the pool's smallest garment (the one
+the others can hide), as in calibration.  Every pile runs in its own fresh
+process (the twin reproduces a run bit for bit only for the first world of a
+process); the same ``--piles`` and ``--seed`` give the same figures.  A pile
+whose build faults (no accepted draw, physics) is counted as discarded.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from behaviors.episodes.paper import PAPER_TABLE_II_RIGHT_PERCENT
+from behaviors.episodes.scenario import SCENARIO_DIR, Garment, load_scenario
+from behaviors.errors import ExecutiveInputError
+from behaviors.lab.batch import run_batch
+from behaviors.lab.confusion import confusion, row_accuracy
+from behaviors.lab.progress import Progress
+from perception.params import CountParams
+
+#: The scenario whose garments and camera noise the piles use (calibration's default).
+GARMENT_SCENARIO = SCENARIO_DIR / "paper-5-partial.yaml"
+#: The sixth garment, for piles of six (the scenario has five): cyan, hue 180°, at
+#: least 49° from every hue of the five (red 0°, yellow 53°, green 129°, blue 229°,
+#: magenta 300°), so perception's hue histogram keeps it a class of its own; it is
+#: the sixth colour of perception's synthetic palette too.  The twin's own sixth
+#: colour, orange (30°), lies 23° from the yellow.
+SIXTH_GARMENT = Garment(width_m=0.16, length_m=0.15, colour=(30, 180, 190))
+#: The largest pile (the twin's MAX_GARMENTS).
+MAX_PILE = 6
+#: A garment is *visible* in an area when at least this much of it is seen there, m²:
+#: perception's own floor (``CountParams.min_area_m2``, 30 cm²: a smaller patch of a
+#: colour is not counted as a garment), so the matrix against visible garments shows
+#: perception's own errors (colours merged, pieces split) apart from the occlusion no
+#: counter with that floor could see through.
+VISIBLE_MIN_AREA_M2 = CountParams().min_area_m2
+#: Piles when ``--piles`` is not given (the issue's measurement asks for >= 200).
+DEFAULT_PILES = 12
+#: The occlusion groups the bench reports, in order.
+GROUPS = ("partial", "total", "all")
+
+
+@dataclass(frozen=True)
+class PileSpec:
+    """One pile to build and count (picklable: it crosses into a worker process).
+
+    Attributes:
+        index: position in the batch.
+        garments: the pile's garments, in drop order.
+        occlusion: ``partial`` or ``total``.
+        seed: the pile's seed (the twin's and perception's streams spawn from it).
+        depth_noise_m: camera depth noise, standard deviation at 1 m, metres.
+    """
+
+    index: int
+    garments: tuple[Garment, ...]
+    occlusion: str
+    seed: int
+    depth_noise_m: float
+
+
+@dataclass(frozen=True)
+class PileResult:
+    """What one pile's frame showed, per area.
+
+    Attributes:
+        index, occlusion, seed: from the spec.
+        garments: garments in the pile.
+        present_left, present_right: garments there (ground truth, node majority).
+        visible_left, visible_right: garments with >= VISIBLE_MIN_AREA_M2 seen there.
+        seen_left, seen_right: garments perception counted there (raw, before bucketing).
+        visible_right_m2: per garment (drop order), m² seen on the right area.
+        note: "" or what went wrong (a discarded pile, garments stray or lost).
+        discarded: the pile was not built (its counts are -1 and count nowhere).
+    """
+
+    index: int
+    occlusion: str
+    seed: int
+    garments: int
+    present_left: int
+    present_right: int
+    visible_left: int
+    visible_right: int
+    seen_left: int
+    seen_right: int
+    visible_right_m2: tuple[float, ...]
+    note: str = ""
+    discarded: bool = False
+
+    def samples(self) -> tuple[tuple[int, int, int], tuple[int, int, int]]:
+        """``((present, visible, seen), …)`` for the left and the right area."""
+        return (
+            (self.present_left, self.visible_left, self.seen_left),
+            (self.present_right, self.visible_right, self.seen_right),
+        )
+
+
+def garment_pool() -> tuple[Garment, ...]:
+    """The six garments piles are drawn from, and the scenario's depth noise is read with."""
+    return (*load_scenario(GARMENT_SCENARIO).garments, SIXTH_GARMENT)
+
+
+def plan_piles(
+    piles: int, seed: int, pool: Sequence[Garment], depth_noise_m: float
+) -> list[PileSpec]:
+    """The batch's piles (see the module docstring); seeded by ``seed`` alone.
+
+    Raises:
+        ValueError: ``piles < 1`` or a pool of fewer than :data:`MAX_PILE` garments.
+    """
+    if piles < 1:
+        raise ValueError(f"piles must be >= 1, got {piles}")
+    if len(pool) < MAX_PILE:
+        raise ValueError(f"the garment pool needs {MAX_PILE} garments, has {len(pool)}")
+    smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
+    specs = []
+    for k, child in enumerate(np.random.SeedSequence(seed).spawn(piles)):
+        n = 1 + k % MAX_PILE
+        occlusion = "total" if n >= 2 and (n + k // MAX_PILE) % 2 == 1 else "partial"
+        picked = np.random.default_rng(child).permutation(len(pool))[:n]
+        if occlusion == "total" and smallest not in picked:
+            picked[0] = smallest  # a total pile hides its smallest garment
+        specs.append(
+            PileSpec(
+                index=k,
+                garments=tuple(pool[int(i)] for i in picked),
+                occlusion=occlusion,
+                seed=int(child.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+                depth_noise_m=depth_noise_m,
+            )
+        )
+    return specs
+
+
+def run_pile(spec: PileSpec) -> PileResult:
+    """Build the pile, perceive one frame, read both truths (run it in a fresh process)."""
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, garment_specs
+    from behaviors.executive.ports import PhysicsFault
+    from twin.config import Occlusion, TwinConfig
+    from twin.visibility import twin_visibility
+
+    twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
+    config = TwinConfig(
+        garments=garment_specs(spec.garments),
+        occlusion=Occlusion(spec.occlusion),
+        seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+        depth_noise_m=spec.depth_noise_m,
+        source=f"counting pile {spec.index}",
+    )
+    n = len(spec.garments)
+    try:
+        adapter = TwinAdapter(config)
+    except PhysicsFault as fault:
+        none = (-1,) * 6
+        return PileResult(spec.index, spec.occlusion, spec.seed, n, *none, (), str(fault), True)
+    try:
+        percept = PerceptionAdapter(np.random.default_rng(perception_seq)).perceive(
+            adapter.capture()
+        )
+        truth = adapter.twin.ground_truth()
+        seen = twin_visibility(adapter.twin)
+    finally:
+        adapter.close()
+    astray = sorted(truth.stray + truth.elsewhere)
+    return PileResult(
+        spec.index,
+        spec.occlusion,
+        spec.seed,
+        n,
+        present_left=len(truth.left),
+        present_right=len(truth.right),
+        visible_left=len(seen.visible("left", VISIBLE_MIN_AREA_M2)),
+        visible_right=len(seen.visible("right", VISIBLE_MIN_AREA_M2)),
+        seen_left=percept.seen_left,
+        seen_right=percept.seen_right,
+        visible_right_m2=tuple(round(a, 6) for a in seen.right_m2),
+        note=f"garments in no area: {astray}" if astray else "",
+    )
+
+
+def _group(results: Sequence[PileResult]) -> dict[str, Any]:
+    """One occlusion group's matrices and per-row accuracy (against present and visible)."""
+    samples = [s for r in results for s in r.samples()]
+    figures: dict[str, Any] = {"piles": len(results), "samples": len(samples)}
+    for truth, column in (("present", 0), ("visible", 1)):
+        table = confusion((s[column], s[2]) for s in samples)
+        figures[f"seen_x_{truth}"] = table.tolist()
+        rows = []
+        for row, paper in zip(row_accuracy(table), PAPER_TABLE_II_RIGHT_PERCENT, strict=True):
+            entry = {**asdict(row), "share": row.share}
+            if truth == "present":
+                entry["paper_percent"] = paper
+            rows.append(entry)
+        figures[f"right_vs_{truth}"] = rows
+    return figures
+
+
+def summarise(results: Sequence[PileResult], seed: int) -> dict[str, Any]:
+    """The bench's figures (JSON-ready) from pile results in batch order."""
+    kept = [r for r in results if not r.discarded]
+    groups = {
+        "partial": [r for r in kept if r.occlusion == "partial"],
+        "total": [r for r in kept if r.occlusion == "total"],
+        "all": kept,
+    }
+    return {
+        "piles": len(results),
+        "seed": seed,
+        "discarded": len(results) - len(kept),
+        "visible_min_area_m2": VISIBLE_MIN_AREA_M2,
+        "groups": {name: _group(group) for name, group in groups.items()},
+        "pile_results": [asdict(r) for r in results],
+    }
+
+
+def run(
+    *,
+    piles: int | None = None,
+    seed: int | None = None,
+    workers: int | None = None,
+    png: Path | None = None,
+) -> dict[str, Any]:
+    """``clothsep bench counting``: build, perceive and score the piles; the figures.
+
+    Args:
+        piles: piles to build (>= 1; default :data:`DEFAULT_PILES`).
+        seed: the batch's one seed (>= 0; default 1).
+        workers: processes at a time (>= 1; default the CPU count).
+        png: also draw the matrices into this PNG file.
+
+    Raises:
+        ExecutiveInputError: an option out of range (names it and what was expected).
+    """
+    piles = DEFAULT_PILES if piles is None else piles
+    seed = 1 if seed is None else seed
+    workers = (os.cpu_count() or 1) if workers is None else workers
+    for option, value, low in (
+        ("--piles", piles, 1),
+        ("--seed", seed, 0),
+        ("--workers", workers, 1),
+    ):
+        if value < low:
+            raise ExecutiveInputError(f"bench counting: {option}: expected >= {low}, found {value}")
+    if png is not None:
+        _check_writable(png)
+    pool = garment_pool()
+    specs = plan_piles(piles, seed, pool, load_scenario(GARMENT_SCENARIO).camera_noise.depth_std_m)
+    progress = Progress(len(specs), counted="", unit="piles")
+    results = run_batch(
+        run_pile, specs, workers=workers, on_result=lambda _, __: progress.finished()
+    )
+    figures = summarise(results, seed)
+    if png is not None:
+        from behaviors.lab.counting_report import write_png
+
+        write_png(figures, png)
+    return figures
+
+
+def _check_writable(png: Path) -> None:
+    """Refuse a ``--png`` path that could not be written, before the batch runs."""
+    if png.is_dir():
+        raise ExecutiveInputError(
+            f"bench counting: --png: expected a file name, found a folder {png}"
+        )
+    folder = next((p for p in png.absolute().parents if p.exists()), Path("/"))
+    if not folder.is_dir() or not os.access(folder, os.W_OK):
+        raise ExecutiveInputError(f"bench counting: --png: expected a writable place, found {png}")
+
+
+def render_text(figures: dict[str, Any]) -> str:
+    """The figures as the bench prints them (see :mod:`behaviors.lab.counting_report`)."""
+    from behaviors.lab.counting_report import text
+
+    return text(figures)

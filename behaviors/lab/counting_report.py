@@ -1,0 +1,94 @@
+"""The counting bench's figures as text and as a PNG of its confusion matrices.
+
+Works on the JSON-ready figures of :func:`behaviors.lab.counting.summarise`, so a
+saved ``--json`` output can be drawn again.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from behaviors.executive.task import BUCKET_NAMES
+
+_TITLES = {"partial": "partial occlusion", "total": "total occlusion", "all": "all piles"}
+
+
+def _percent(share: float | None) -> str:
+    return "   —" if share is None else f"{100 * share:3.0f} %"
+
+
+def _matrix(group: dict[str, Any], truth: str) -> list[str]:
+    """Rows of one ``seen × truth`` matrix with each row's accuracy (and the paper's)."""
+    paper = truth == "present"
+    head = f"  {'seen × ' + truth:<18}" + "".join(f"{b:>5}" for b in BUCKET_NAMES)
+    head += "   right  [95 % interval]" + ("   paper" if paper else "")
+    lines = [head]
+    for label, counts, row in zip(
+        BUCKET_NAMES, group[f"seen_x_{truth}"], group[f"right_vs_{truth}"], strict=True
+    ):
+        line = f"  {truth + ' ' + label:<18}" + "".join(f"{c:>5}" for c in counts)
+        interval = f"[{100 * row['low']:3.0f}, {100 * row['high']:3.0f}]"
+        line += f"   {_percent(row['share'])}  {interval if row['total'] else '':<15}"
+        if paper:
+            line += f"  {row['paper_percent']:5.1f} %"
+        lines.append(line.rstrip())
+    return lines
+
+
+def text(figures: dict[str, Any]) -> str:
+    """The bench's report: per occlusion group, seen × present and seen × visible."""
+    area_cm2 = figures["visible_min_area_m2"] * 1e4
+    lines = [
+        f"counting bench: {figures['piles']} piles (seed {figures['seed']}), "
+        f"{figures['discarded']} discarded; 2 samples per pile (left and right area)",
+        f"visible = at least {area_cm2:.0f} cm² of a garment seen in the area "
+        f"(VISIBLE_MIN_AREA_M2 = {figures['visible_min_area_m2']} m², perception's own floor)",
+        "rows: the truth; columns: garments perception saw (raw count, bucketed); "
+        "paper: Table II, real robot",
+    ]
+    for name, group in figures["groups"].items():
+        lines += ["", f"{_TITLES[name]}: {group['piles']} piles, {group['samples']} samples"]
+        lines += _matrix(group, "present") + _matrix(group, "visible")
+    notes = [
+        f"pile {p['index']} ({p['garments']} garments, {p['occlusion']}): {p['note']}"
+        for p in figures["pile_results"]
+        if p["note"]
+    ]
+    if notes:
+        lines += ["", *notes]
+    return "\n".join(lines)
+
+
+def write_png(figures: dict[str, Any], path: Path) -> None:
+    """Draw both matrices of every group (rows: against present, against visible) to ``path``.
+
+    Cells are shaded by the row's share (0..1) and labelled with their counts.
+    """
+    from behaviors.episodes.figures import plt, write_figure_png
+
+    groups = figures["groups"]
+    fig, axes = plt.subplots(2, len(groups), figsize=(4.2 * len(groups), 8.0), squeeze=False)
+    for col, (name, group) in enumerate(groups.items()):
+        for row, truth in enumerate(("present", "visible")):
+            ax = axes[row][col]
+            counts = np.asarray(group[f"seen_x_{truth}"], dtype=np.float64)
+            totals = counts.sum(axis=1, keepdims=True)
+            share = np.divide(counts, totals, out=np.zeros_like(counts), where=totals > 0)
+            ax.imshow(share, cmap="Blues", vmin=0.0, vmax=1.0)
+            for (i, j), c in np.ndenumerate(counts):
+                colour = "white" if share[i, j] > 0.6 else "black"
+                ax.text(j, i, f"{int(c)}", ha="center", va="center", color=colour, fontsize=9)
+            ax.set_xticks(range(len(BUCKET_NAMES)), BUCKET_NAMES)
+            ax.set_yticks(range(len(BUCKET_NAMES)), BUCKET_NAMES)
+            ax.set_xlabel("garments seen")
+            ax.set_ylabel(f"garments {truth}")
+            ax.set_title(f"{_TITLES[name]} ({group['piles']} piles)", fontsize=10)
+    fig.suptitle(
+        f"clothsep bench counting: {figures['piles']} piles, seed {figures['seed']} "
+        f"(visible: >= {figures['visible_min_area_m2'] * 1e4:.0f} cm² seen)"
+    )
+    fig.tight_layout()
+    write_figure_png(fig, path)
