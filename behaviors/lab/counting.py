@@ -13,7 +13,7 @@ area (the empty left area fills row 0, as in calibration).
 
 Piles: pile ``k`` holds ``n = 1 + k % 6`` garments, and piles of 2 or more
 alternate partial and total occlusion from one round of six to the next
-(total when ``n + k // 6`` is odd: 1 partial, 2 total, 3 partial, … then 2
+(total when ``n + k // 6`` is even: 1 partial, 2 total, 3 partial, … then 2
 partial, 3 total, …), so every twelve piles hold each size of 2–6 once in
 each mode; a pile of one is always partial.  Its garments are drawn from :data:`GARMENT_SCENARIO`'s
 five, plus :data:`SIXTH_GARMENT` for piles of six, with the scenario's camera
@@ -141,7 +141,7 @@ def plan_piles(
     specs = []
     for k, child in enumerate(np.random.SeedSequence(seed).spawn(piles)):
         n = 1 + k % MAX_PILE
-        occlusion = "total" if n >= 2 and (n + k // MAX_PILE) % 2 == 1 else "partial"
+        occlusion = "total" if n >= 2 and (n + k // MAX_PILE) % 2 == 0 else "partial"
         picked = np.random.default_rng(child).permutation(len(pool))[:n]
         if occlusion == "total" and smallest not in picked:
             picked[0] = smallest  # a total pile hides its smallest garment

@@ -1,0 +1,163 @@
+"""``clothsep bench counting``: pile plan, figures and report on hand-made results; one
+small physics run for the command's structure and determinism."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from behaviors.cli import main
+from behaviors.lab.counting import (
+    SIXTH_GARMENT,
+    VISIBLE_MIN_AREA_M2,
+    PileResult,
+    garment_pool,
+    plan_piles,
+    summarise,
+)
+from behaviors.lab.counting_report import text, write_png
+from perception.params import CountParams
+from perception.perceive import perceive
+from perception.synthetic import TABLE, add_layer, rectangle
+from tests.perception.scenes import shoot, table
+
+
+def test_piles_cycle_through_1_to_6_garments_alternating_occlusion() -> None:
+    pool = garment_pool()
+    specs = plan_piles(14, 3, pool, 0.002)
+    assert [len(s.garments) for s in specs] == [1, 2, 3, 4, 5, 6] * 2 + [1, 2]
+    modes = [s.occlusion[0] for s in specs]
+    assert "".join(modes) == "ptptpt" + "pptptp" + "pt"
+    smallest = min(pool, key=lambda g: g.width_m * g.length_m)
+    for spec in specs:
+        assert len(set(spec.garments)) == len(spec.garments)  # drawn without repetition
+        assert spec.occlusion == "partial" or smallest in spec.garments
+    assert plan_piles(14, 3, pool, 0.002) == specs  # seeded by the seed alone
+    assert plan_piles(14, 4, pool, 0.002) != specs
+    with pytest.raises(ValueError, match="piles must be >= 1"):
+        plan_piles(0, 3, pool, 0.002)
+
+
+def test_the_pool_is_the_scenario_five_and_a_sixth_colour_perception_tells_apart() -> None:
+    pool = garment_pool()
+    assert len(pool) == 6 and pool[-1] == SIXTH_GARMENT
+    assert len({g.colour for g in pool}) == 6
+    field = table()  # the six colours as six separate patches in the right area
+    bounds = TABLE.right
+    for n, garment in enumerate(pool):
+        i, j = divmod(n, 3)
+        cx = bounds.x_min + (bounds.x_max - bounds.x_min) / 2 * (i + 0.5)
+        cy = bounds.y_min + (bounds.y_max - bounds.y_min) / 3 * (j + 0.5)
+        shape = rectangle(field, (cx, cy), (0.12, 0.10), 0.3 * n, 0.01)
+        field = add_layer(field, shape, garment.colour)
+    seen = perceive(shoot(field, np.random.default_rng(0), noisy=True))
+    assert (seen.left.raw_count, seen.right.raw_count) == (0, 6)
+
+
+def test_visible_means_perception_own_floor() -> None:
+    assert VISIBLE_MIN_AREA_M2 == CountParams().min_area_m2 == 0.003
+
+
+def _pile(index: int, occlusion: str, present: int, visible: int, seen: int) -> PileResult:
+    return PileResult(
+        index, occlusion, 100 + index, present, 0, present, 0, visible, 0, seen, (0.01,) * present
+    )
+
+
+def _results() -> list[PileResult]:
+    return [
+        _pile(0, "partial", 1, 1, 1),
+        _pile(1, "total", 2, 1, 1),
+        _pile(2, "partial", 3, 3, 2),
+        _pile(3, "total", 5, 4, 3),
+        PileResult(4, "total", 7, 6, *(-1,) * 6, (), "pile: PileFault: ...", True),
+        PileResult(5, "partial", 8, 2, 0, 1, 0, 1, 0, 1, (0.01, 0.0), "garments in no area: [1]"),
+    ]
+
+
+def test_figures_per_occlusion_group_against_present_and_visible() -> None:
+    figures = summarise(_results(), seed=9)
+    assert (figures["piles"], figures["seed"], figures["discarded"]) == (6, 9, 1)
+    total, partial, both = (figures["groups"][g] for g in ("total", "partial", "all"))
+    assert (partial["piles"], partial["samples"]) == (3, 6)
+    assert (total["piles"], total["samples"]) == (2, 4)
+    assert (both["piles"], both["samples"]) == (5, 10)
+    # total: 2 present seen as 1, 5 present (>3) seen as 3; left areas empty, seen 0
+    assert total["seen_x_present"][0] == [2, 0, 0, 0, 0]
+    assert total["seen_x_present"][2] == [0, 1, 0, 0, 0]
+    assert total["seen_x_present"][4] == [0, 0, 0, 1, 0]
+    # against visible garments the total pile of two is right (one hidden, one seen)
+    assert total["seen_x_visible"][1] == [0, 1, 0, 0, 0]
+    assert total["seen_x_visible"][4] == [0, 0, 0, 1, 0]
+    rows = {r["label"]: r for r in both["right_vs_present"]}
+    assert (rows["1"]["right"], rows["1"]["total"], rows["1"]["paper_percent"]) == (2, 2, 79.0)
+    assert (rows["2"]["right"], rows["2"]["total"]) == (0, 1)
+    assert rows[">3"]["paper_percent"] == 58.5
+    assert all("paper_percent" not in r for r in both["right_vs_visible"])
+    assert json.loads(json.dumps(figures))["groups"] == figures["groups"]  # JSON-ready
+
+
+def test_the_report_prints_each_group_the_threshold_and_the_notes(tmp_path: Path) -> None:
+    figures = summarise(_results(), seed=9)
+    report = text(figures)
+    assert "6 piles (seed 9), 1 discarded" in report
+    assert "at least 30 cm²" in report and "VISIBLE_MIN_AREA_M2 = 0.003" in report
+    for title in ("partial occlusion: 3 piles", "total occlusion: 2 piles", "all piles: 5 piles"):
+        assert title in report
+    row = "  present 1             0    2    0    0    0   100 %  [ 34, 100]        79.0 %"
+    assert row in report
+    assert "pile 4 (6 garments, total): pile: PileFault" in report
+    assert "pile 5 (2 garments, partial): garments in no area: [1]" in report
+    png = tmp_path / "out" / "counting.png"
+    write_png(figures, png)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--piles", "0"], "bench counting: --piles: expected >= 1, found 0"),
+        (["--workers", "0"], "bench counting: --workers: expected >= 1, found 0"),
+        (["--seed", "-1"], "bench counting: --seed: expected >= 0, found -1"),
+        (["--repeats", "3"], "bench counting: --repeats: only"),
+        (["--png", "."], "bench counting: --png: expected a file name, found a folder"),
+    ],
+)
+def test_bad_options_are_one_line_naming_the_option(
+    argv: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["bench", "counting", *argv]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.startswith(f"clothsep: error: {message}")
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_other_benches_refuse_the_counting_options(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "twin", "--piles", "3"]) == 2
+    assert "bench twin: --piles: only counting take it" in capsys.readouterr().err
+
+
+@pytest.mark.physics
+def test_two_piles_twice_give_the_same_figures(capsys: pytest.CaptureFixture[str]) -> None:
+    runs = []
+    for _ in range(2):
+        assert (
+            main(["bench", "counting", "--piles", "2", "--seed", "5", "--workers", "1", "--json"])
+            == 0
+        )
+        runs.append(json.loads(capsys.readouterr().out))  # nothing but the JSON on stdout
+    first, second = runs
+    assert first == second
+    assert (first["piles"], first["seed"], first["discarded"]) == (2, 5, 0)
+    piles = first["pile_results"]
+    assert [(p["garments"], p["occlusion"]) for p in piles] == [(1, "partial"), (2, "total")]
+    for pile in piles:  # the piles lie on the right area; a total pile hides one garment
+        assert (pile["present_left"], pile["present_right"]) == (0, pile["garments"])
+        assert pile["visible_right"] <= pile["present_right"]
+        assert len(pile["visible_right_m2"]) == pile["garments"]
+    assert piles[1]["visible_right"] == 1
+    assert first["groups"]["all"]["samples"] == 4
+    assert np.asarray(first["groups"]["all"]["seen_x_present"]).sum() == 4
