@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 
 from behaviors.episodes.paper import PAPER_TABLE_II_RIGHT_PERCENT
-from behaviors.episodes.scenario import SCENARIO_DIR, Garment, load_scenario
+from behaviors.episodes.scenario import SCENARIO_DIR, Garment, Scenario, load_scenario
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.batch import run_batch
 from behaviors.lab.confusion import confusion, row_accuracy
@@ -120,9 +120,9 @@ class PileResult:
         )
 
 
-def garment_pool() -> tuple[Garment, ...]:
-    """The six garments piles are drawn from, and the scenario's depth noise is read with."""
-    return (*load_scenario(GARMENT_SCENARIO).garments, SIXTH_GARMENT)
+def garment_pool(scenario: Scenario) -> tuple[Garment, ...]:
+    """The six garments piles are drawn from: the scenario's five and :data:`SIXTH_GARMENT`."""
+    return (*scenario.garments, SIXTH_GARMENT)
 
 
 def plan_piles(
@@ -176,8 +176,21 @@ def run_pile(spec: PileSpec) -> PileResult:
     try:
         adapter = TwinAdapter(config)
     except PhysicsFault as fault:
-        none = (-1,) * 6
-        return PileResult(spec.index, spec.occlusion, spec.seed, n, *none, (), str(fault), True)
+        unknown = dict.fromkeys(
+            ("present_left", "present_right", "visible_left", "visible_right"), -1
+        )
+        return PileResult(
+            spec.index,
+            spec.occlusion,
+            spec.seed,
+            n,
+            **unknown,
+            seen_left=-1,
+            seen_right=-1,
+            visible_right_m2=(),
+            note=f"discarded: {fault}",
+            discarded=True,
+        )
     try:
         percept = PerceptionAdapter(np.random.default_rng(perception_seq)).perceive(
             adapter.capture()
@@ -268,8 +281,8 @@ def run(
             raise ExecutiveInputError(f"bench counting: {option}: expected >= {low}, found {value}")
     if png is not None:
         _check_writable(png)
-    pool = garment_pool()
-    specs = plan_piles(piles, seed, pool, load_scenario(GARMENT_SCENARIO).camera_noise.depth_std_m)
+    scenario = load_scenario(GARMENT_SCENARIO)
+    specs = plan_piles(piles, seed, garment_pool(scenario), scenario.camera_noise.depth_std_m)
     progress = Progress(len(specs), counted="", unit="piles")
     results = run_batch(
         run_pile, specs, workers=workers, on_result=lambda _, __: progress.finished()

@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 from behaviors.cli import main
+from behaviors.episodes.scenario import load_scenario
 from behaviors.lab.counting import (
+    GARMENT_SCENARIO,
     SIXTH_GARMENT,
     VISIBLE_MIN_AREA_M2,
     PileResult,
@@ -26,7 +28,7 @@ from tests.perception.scenes import shoot, table
 
 
 def test_piles_cycle_through_1_to_6_garments_alternating_occlusion() -> None:
-    pool = garment_pool()
+    pool = garment_pool(load_scenario(GARMENT_SCENARIO))
     specs = plan_piles(14, 3, pool, 0.002)
     assert [len(s.garments) for s in specs] == [1, 2, 3, 4, 5, 6] * 2 + [1, 2]
     modes = [s.occlusion[0] for s in specs]
@@ -42,7 +44,7 @@ def test_piles_cycle_through_1_to_6_garments_alternating_occlusion() -> None:
 
 
 def test_the_pool_is_the_scenario_five_and_a_sixth_colour_perception_tells_apart() -> None:
-    pool = garment_pool()
+    pool = garment_pool(load_scenario(GARMENT_SCENARIO))
     assert len(pool) == 6 and pool[-1] == SIXTH_GARMENT
     assert len({g.colour for g in pool}) == 6
     field = table()  # the six colours as six separate patches in the right area
