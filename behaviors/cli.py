@@ -77,7 +77,7 @@ def _bench(args: argparse.Namespace) -> int:
         value = getattr(args, option)
         if value is not None and args.part not in parts:
             raise ExecutiveInputError(
-                f"bench {args.part}: --{option}: only {', '.join(parts)} take it"
+                f"bench {args.part}: --{option}: only for bench {', '.join(parts)}"
             )
         if args.part in parts:
             options[option] = value

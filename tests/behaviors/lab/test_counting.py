@@ -124,7 +124,7 @@ def test_the_report_prints_each_group_the_threshold_and_the_notes(tmp_path: Path
         (["--piles", "0"], "bench counting: --piles: expected >= 1, found 0"),
         (["--workers", "0"], "bench counting: --workers: expected >= 1, found 0"),
         (["--seed", "-1"], "bench counting: --seed: expected >= 0, found -1"),
-        (["--repeats", "3"], "bench counting: --repeats: only"),
+        (["--repeats", "3"], "bench counting: --repeats: only for bench planning"),
         (["--png", "."], "bench counting: --png: expected a file name, found a folder"),
     ],
 )
@@ -139,7 +139,7 @@ def test_bad_options_are_one_line_naming_the_option(
 
 def test_other_benches_refuse_the_counting_options(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["bench", "twin", "--piles", "3"]) == 2
-    assert "bench twin: --piles: only counting take it" in capsys.readouterr().err
+    assert "bench twin: --piles: only for bench counting" in capsys.readouterr().err
 
 
 @pytest.mark.physics
