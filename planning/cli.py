@@ -39,7 +39,8 @@ def _check(args: argparse.Namespace) -> int:
     info["kind"] = "statistics" if clothes is not None else "pomdp"
     if clothes is not None:
         info["action_names"] = list(model.actions)
-        info["more_than_three"] = {str(m): p for m, p in clothes.more_than_three}
+        info["count_cap"] = clothes.buckets.cap
+        info["more_than_cap"] = {str(m): p for m, p in clothes.more_than_cap}
     if args.json:
         print(json.dumps(info, indent=2))
         return 0
@@ -48,6 +49,9 @@ def _check(args: argparse.Namespace) -> int:
     print(f"  actions       {info['actions']}")
     print(f"  observations  {info['observations']}")
     print(f"  discount      {info['discount']:g}")
+    if clothes is not None:
+        labels = clothes.buckets.labels
+        print(f"  count cap     {clothes.buckets.cap} (buckets {', '.join(labels)})")
     terminal = ", ".join(info["terminal_states"]) or "none"
     print(f"  terminal      {terminal}")
     start = ", ".join(f"{name} {p:.4g}" for name, p in info["start_belief"].items())

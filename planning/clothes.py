@@ -1,18 +1,19 @@
 """The clothes-separation POMDP (paper section III), built from a statistics file.
 
 States are ``(n_left, n_right)``, each a garment-count bucket in
-``0, 1, 2, 3, >3`` (:data:`~planning.statistics.BUCKETS`), index
-``5 * n_left + n_right``, named ``L{n_left}-R{n_right}`` (``>3`` written
-``gt3``: ``L0-Rgt3``); ``L0-R0`` (the empty table) is terminal — absorbing,
-reward 0.  Observations are ``(seen_left, seen_right)`` with the same
-buckets and indexing, named ``seen-L{i}-R{j}``.
+``0, 1, …, K, >K`` (:mod:`planning.buckets`; K is the statistics file's
+``count_cap``, 3 by default as in the paper), index ``(K + 2) * n_left +
+n_right``, named ``L{n_left}-R{n_right}`` (``>K`` written ``gt{K}``:
+``L0-Rgt3``); ``L0-R0`` (the empty table) is terminal — absorbing, reward 0.
+Observations are ``(seen_left, seen_right)`` with the same buckets and
+indexing, named ``seen-L{i}-R{j}``.
 
 Transition of action ``a`` from ``(n_left, n_right)``: with probability
 ``grasp[a][n_src, k]`` it takes ``k`` garments from its source area (column
-``>3`` = 4 garments); a move adds them to the other area (an area in ``>3``
-stays there), a remove puts them in the basket.  Taking from ``>3`` uses the
-statistics file's ``more_than_three`` distribution of the actual count
-``m`` (default: exactly 4): ``m - k`` remain, re-bucketed.
+``>K`` = K + 1 garments); a move adds them to the other area (an area in
+``>K`` stays there), a remove puts them in the basket.  Taking from ``>K``
+uses the statistics file's ``more_than_cap`` distribution of the actual
+count ``m`` (default: exactly K + 1): ``m - k`` remain, re-bucketed.
 
 Observation (the same after every action): ``P(seen_left, seen_right |
 n_left, n_right) = observe["left"][n_left, seen_left] ·
@@ -33,43 +34,21 @@ from types import MappingProxyType
 
 import numpy as np
 
+from planning.buckets import CountBuckets
 from planning.checks import check_model
 from planning.clothes_actions import ActionSpec
 from planning.model import POMDP, FloatArray
-from planning.statistics import BUCKETS, N_BUCKETS, Rewards, Statistics, read_statistics
+from planning.statistics import Rewards, Statistics, read_statistics
 
 __all__ = [
     "ActionSpec",
     "ClothesModel",
-    "bucket",
     "build_clothes_model",
     "load_clothes_model",
-    "observation_index",
-    "state_index",
 ]
 
-_LABEL = tuple(b.replace(">", "gt") for b in BUCKETS)
-STATE_NAMES = tuple(f"L{_LABEL[i]}-R{_LABEL[j]}" for i in range(5) for j in range(5))
-OBSERVATION_NAMES = tuple(f"seen-L{_LABEL[i]}-R{_LABEL[j]}" for i in range(5) for j in range(5))
-#: Index of the terminal (empty-table) state.
+#: Index of the terminal (empty-table) state, for every count cap.
 EMPTY = 0
-
-
-def bucket(count: int) -> int:
-    """The bucket index (0..4, 4 = ``>3``) of an exact garment count."""
-    if count < 0:
-        raise ValueError(f"a garment count is >= 0, got {count}")
-    return min(count, N_BUCKETS - 1)
-
-
-def state_index(n_left: int, n_right: int) -> int:
-    """State index of buckets ``(n_left, n_right)`` (each 0..4)."""
-    return N_BUCKETS * n_left + n_right
-
-
-def observation_index(seen_left: int, seen_right: int) -> int:
-    """Observation index of seen buckets ``(seen_left, seen_right)`` (each 0..4)."""
-    return N_BUCKETS * seen_left + seen_right
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,21 +56,23 @@ class ClothesModel:
     """The clothes model: the action set, its tables, and the POMDP built from them.
 
     Attributes:
+        buckets: the count buckets (cap K); ``B = K + 2`` below.
         actions: the action set; ``actions[a]`` is POMDP action ``a``.
-        grasp: ``grasp[a]``, ``(5, 5)`` float64: ``[n, k]`` = P(k garments taken |
-            n present in the source area), buckets 0..>3 (column ``>3`` = 4 taken).
-        observe: ``{"left": (5, 5), "right": (5, 5)}`` float64: ``[n, j]`` =
+        grasp: ``grasp[a]``, ``(B, B)`` float64: ``[n, k]`` = P(k garments taken |
+            n present in the source area), buckets 0..>K (column ``>K`` = K + 1 taken).
+        observe: ``{"left": (B, B), "right": (B, B)}`` float64: ``[n, j]`` =
             P(j seen | n present) in that area.
-        more_than_three: ``((m, P(m)), ...)``: the actual count behind ``>3``.
+        more_than_cap: ``((m, P(m)), ...)``: the actual count behind ``>K``.
         rewards: the reward values used.
-        pomdp: the POMDP (25 states, ``len(actions)`` actions, 25 observations).
+        pomdp: the POMDP (``B²`` states, ``len(actions)`` actions, ``B²`` observations).
         statistics: the parsed statistics file, with each table's provenance.
     """
 
+    buckets: CountBuckets
     actions: tuple[ActionSpec, ...]
     grasp: tuple[FloatArray, ...]
     observe: Mapping[str, FloatArray]
-    more_than_three: tuple[tuple[int, float], ...]
+    more_than_cap: tuple[tuple[int, float], ...]
     rewards: Rewards
     pomdp: POMDP
     statistics: Statistics
@@ -111,49 +92,53 @@ class ClothesModel:
     def sample_taken(self, action: int, present: int, rng: np.random.Generator) -> int:
         """Draw how many of ``present`` (exact count) garments ``action``'s grasp takes.
 
-        The grasp table's row is that of ``bucket(present)``; column ``>3`` means
-        4 garments (never more than are present).
+        The grasp table's row is that of the count's bucket; column ``>K`` means
+        K + 1 garments (never more than are present).
         """
-        row = self.grasp[action][bucket(present)]
-        k = int(rng.choice(N_BUCKETS, p=row))
+        row = self.grasp[action][self.buckets.bucket(present)]
+        k = int(rng.choice(self.buckets.size, p=row))
         return min(k, present)
 
     def sample_seen(self, area: str, present: int, rng: np.random.Generator) -> int:
-        """Draw the bucket (0..4) of garments seen in ``area`` holding ``present`` garments."""
-        return int(rng.choice(N_BUCKETS, p=self.observe[area][bucket(present)]))
+        """Draw the bucket (0..K+1) of garments seen in ``area`` holding ``present`` garments."""
+        row = self.observe[area][self.buckets.bucket(present)]
+        return int(rng.choice(self.buckets.size, p=row))
 
 
 def _outcomes(
-    n: int, row: FloatArray, more_than_three: tuple[tuple[int, float], ...]
+    n: int, row: FloatArray, buckets: CountBuckets, more_than_cap: tuple[tuple[int, float], ...]
 ) -> Iterator[tuple[int, int, int, float]]:
     """``(k taken, remaining bucket, remaining exact count, probability)`` from bucket ``n``."""
-    counts = more_than_three if n == N_BUCKETS - 1 else ((n, 1.0),)
+    counts = more_than_cap if n == buckets.size - 1 else ((n, 1.0),)
     for m, p_m in counts:
-        for k in range(N_BUCKETS):
+        for k in range(buckets.size):
             p = float(row[k]) * p_m
             if p > 0.0:
-                yield k, bucket(m - k), m - k, p
+                yield k, buckets.bucket(m - k), m - k, p
 
 
 def build_clothes_model(stats: Statistics) -> ClothesModel:
     """Build the POMDP of the module docstring from validated statistics."""
-    n_a, n_s = len(stats.actions), N_BUCKETS * N_BUCKETS
+    buckets = stats.buckets
+    size = buckets.size
+    n_a, n_s = len(stats.actions), buckets.n_pairs
     transition = np.zeros((n_a, n_s, n_s))
     reward = np.zeros((n_a, n_s))
     rw = stats.rewards
     grasp = tuple(table.probabilities for table in stats.grasp)
     for a, spec in enumerate(stats.actions):
-        for left in range(N_BUCKETS):
-            for right in range(N_BUCKETS):
-                s = state_index(left, right)
+        for left in range(size):
+            for right in range(size):
+                s = buckets.index(left, right)
                 if s == EMPTY:
                     transition[a, s, s] = 1.0
                     continue
                 src, other = (left, right) if spec.source == "left" else (right, left)
                 by_reward: dict[float, float] = {}
-                for k, rest, rest_count, p in _outcomes(src, grasp[a][src], stats.more_than_three):
+                outcomes = _outcomes(src, grasp[a][src], buckets, stats.more_than_cap)
+                for k, rest, rest_count, p in outcomes:
                     if spec.kind == "move":
-                        new_src, new_other = rest, min(other + k, N_BUCKETS - 1)
+                        new_src, new_other = rest, min(other + k, size - 1)
                         r = rw.otherwise
                     else:
                         new_src, new_other = rest, other
@@ -165,7 +150,7 @@ def build_clothes_model(stats: Statistics) -> ClothesModel:
                         else:
                             r = rw.remove_several
                     new = (new_src, new_other) if spec.source == "left" else (new_other, new_src)
-                    transition[a, s, state_index(*new)] += p
+                    transition[a, s, buckets.index(*new)] += p
                     by_reward[r] = by_reward.get(r, 0.0) + p
                 # one possible reward (every move) is kept exact, not summed
                 values = list(by_reward)
@@ -182,9 +167,9 @@ def build_clothes_model(stats: Statistics) -> ClothesModel:
     if stats.provenance:
         provenance += "\n" + stats.provenance.strip()
     pomdp = POMDP(
-        states=STATE_NAMES,
+        states=buckets.state_names,
         actions=tuple(spec.name for spec in stats.actions),
-        observations=OBSERVATION_NAMES,
+        observations=buckets.observation_names,
         transition=transition,
         observation=observation,
         reward=reward,
@@ -195,10 +180,11 @@ def build_clothes_model(stats: Statistics) -> ClothesModel:
     )
     check_model(pomdp, source=stats.path)
     return ClothesModel(
+        buckets=buckets,
         actions=stats.actions,
         grasp=grasp,
         observe=MappingProxyType({a: t.probabilities for a, t in stats.observe.items()}),
-        more_than_three=stats.more_than_three,
+        more_than_cap=stats.more_than_cap,
         rewards=rw,
         pomdp=pomdp,
         statistics=stats,

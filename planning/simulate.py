@@ -18,7 +18,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from planning.clothes import ClothesModel, observation_index
+from planning.clothes import ClothesModel
 from planning.model import POMDP, FloatArray
 
 IntArray = NDArray[np.int64]
@@ -260,13 +260,14 @@ def _draw(rng: np.random.Generator, probabilities: FloatArray) -> IntArray:
 # -- the clothes world with exact garment counts (the paper's Table III) -------------
 #
 # The world holds exact counts ``(n_left, n_right)`` — e.g. 5 garments on the
-# right, which the POMDP lumps into ``>3``.  Each step the agent chooses an
-# action; the world draws how many garments the grasp takes from the action's
-# grasp table (row of the count's bucket, never more than are present), moves
-# them to the other area or the basket, and draws what is seen in each area
-# from the observation tables.  An episode ends with the goal reached when the
-# table is empty (every garment removed alone), failed as soon as a remove takes
-# two or more, or cut after ``max_steps`` actions.
+# right, which the POMDP lumps into ``>K`` (``>3`` for the paper's K = 3).
+# Each step the agent chooses an action; the world draws how many garments
+# the grasp takes from the action's grasp table (row of the count's bucket,
+# never more than are present), moves them to the other area or the basket,
+# and draws what is seen in each area from the observation tables.  An
+# episode ends with the goal reached when the table is empty (every garment
+# removed alone), failed as soon as a remove takes two or more, or cut after
+# ``max_steps`` actions.
 
 
 @dataclass(frozen=True, eq=False)
@@ -364,7 +365,7 @@ def simulate_clothes(
             if counts["left"] + counts["right"] == 0:
                 goal[e] = True
                 break
-            seen = observation_index(
+            seen = clothes.buckets.index(
                 clothes.sample_seen("left", counts["left"], rng),
                 clothes.sample_seen("right", counts["right"], rng),
             )

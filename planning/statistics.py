@@ -4,6 +4,8 @@ A statistics file is YAML (JSON is accepted too: ``.json`` files are read as
 JSON) with these fields (``models/paper.yaml`` is a complete example)::
 
     format: clothsep-statistics/1     # required
+    count_cap: 3                      # optional, K >= 1 (default 3, the paper's): buckets
+                                      #   0..K and >K per area (planning.buckets)
     name: paper                       # optional, free text
     provenance: "..."                 # optional, free text: where it all came from
     discount: 0.95                    # optional, in (0, 1)
@@ -12,11 +14,11 @@ JSON) with these fields (``models/paper.yaml`` is a complete example)::
       remove_one: 1.0                 #   a remove that takes exactly one ...
       remove_last: 5.0                #   ... which was the last garment on the table
       otherwise: -1.0                 #   moves, and removes that take nothing
-    initial_belief:                   # optional; default: all on the right, uniform 1..>3
-      left: [1, 0, 0, 0, 0]           #   P(n_left), buckets 0, 1, 2, 3, >3 ...
+    initial_belief:                   # optional; default: all on the right, uniform 1..>K
+      left: [1, 0, 0, 0, 0]           #   P(n_left), buckets 0, 1, 2, 3, >3 (K = 3) ...
       right: [0, 0.25, 0.25, 0.25, 0.25]  # ... independent of P(n_right)
-      # or  table: 5x5 [n_left][n_right]
-    more_than_three: {4: 0.5, 5: 0.5} # optional; default {4: 1.0}; see below
+      # or  table: (K+2)x(K+2) [n_left][n_right]
+    more_than_cap: {4: 0.5, 5: 0.5}   # optional; default {K+1: 1.0}; see below
     smoothing: {alpha: 1.0}           # optional; additive smoothing of count tables
     actions: paper                    # optional; or a list of {kind, source, point,
                                       #   depth, hand[, name]} (see clothes_actions)
@@ -27,8 +29,9 @@ JSON) with these fields (``models/paper.yaml`` is a complete example)::
       left: TABLE
       right: TABLE
 
-A ``TABLE`` is ``{units, table, source[, trials][, notes]}``: ``table`` is 5×5,
-**rows = garments present** (0, 1, 2, 3, >3) and columns = garments taken
+A ``TABLE`` is ``{units, table, source[, trials][, notes]}``: ``table`` is
+(K+2)×(K+2) (5×5 for K = 3), **rows = garments present** (0, 1, …, K, >K)
+and columns = garments taken
 (grasp) or seen (observe); ``units`` is ``probability`` (rows sum to 1),
 ``percent`` (rows sum to 100) — both within a relative :data:`ROW_TOLERANCE`,
 then renormalised — or ``counts`` (raw trial counts, non-negative integers).
@@ -41,14 +44,16 @@ Smoothing rule (counts only, applied when the model is built): additive
 the row — every cell for observe tables; for grasp tables only ``k <= n``
 (nobody takes 3 garments from 2), so ``P(k | n) = (c_nk + alpha) /
 (sum_k' c_nk' + alpha * #possible)``.  A row with no trials and ``alpha = 0``
-is an error.  Impossible grasp cells (``k > n`` for n = 0..3) must be 0 in
+is an error.  Impossible grasp cells (``k > n`` for n = 0..K) must be 0 in
 every unit.
 
-``more_than_three`` is the modelling choice for the catch-all ``>3``: the
-distribution of the actual number of garments when an area is in ``>3``,
-used when garments are taken from it (taking ``k`` leaves ``m - k`` with
-probability ``P(m)``, re-bucketed).  A grasp column ``>3`` means 4 garments
-taken.  Adding garments to an area in ``>3`` keeps it in ``>3``.
+``more_than_cap`` is the modelling choice for the catch-all ``>K``: the
+distribution of the actual number of garments (each ``m > K``) when an area
+is in ``>K``, used when garments are taken from it (taking ``k`` leaves
+``m - k`` with probability ``P(m)``, re-bucketed).  A grasp column ``>K``
+means ``K + 1`` garments taken.  Adding garments to an area in ``>K`` keeps
+it in ``>K``.  Files with ``count_cap`` 3 may call it ``more_than_three``
+(its name before the cap was a parameter).
 
 Every problem raises :class:`~planning.errors.PlanningInputError` naming the
 file, the field (action or area) and the cell.
@@ -68,6 +73,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from planning.buckets import PAPER_COUNT_CAP, CountBuckets
 from planning.clothes_actions import (
     AREAS,
     DEPTHS,
@@ -83,21 +89,25 @@ from planning.errors import PlanningInputError
 from planning.model import FloatArray
 
 FORMAT = "clothsep-statistics/1"
-#: Bucket labels of garment counts (states, observations, table rows/columns).
-BUCKETS = ("0", "1", "2", "3", ">3")
-N_BUCKETS = len(BUCKETS)
+#: The largest ``count_cap`` read.  The model's arrays are dense: transition and
+#: observation are each ``A · (K + 2)⁴`` float64, 41 MB apiece for 22 actions at K = 20.
+MAX_COUNT_CAP = 20
+#: The ``>K`` distribution's name before K was a parameter (accepted for K = 3).
+OLD_MORE_THAN_CAP = "more_than_three"
 #: Relative tolerance on a probability/percent row's sum (0.1 %).
 ROW_TOLERANCE = 1e-3
 UNITS = ("probability", "percent", "counts")
 
 _TOP_FIELDS = (
     "format",
+    "count_cap",
     "name",
     "provenance",
     "discount",
     "rewards",
     "initial_belief",
-    "more_than_three",
+    "more_than_cap",
+    OLD_MORE_THAN_CAP,
     "smoothing",
     "actions",
     "grasp",
@@ -129,7 +139,8 @@ class Table:
     """A conditional table over garment buckets.
 
     Attributes:
-        probabilities: ``(5, 5)`` float64; ``[n, j]`` = P(j | n present), rows sum to 1.
+        probabilities: ``(K + 2, K + 2)`` float64; ``[n, j]`` = P(j | n present),
+            buckets 0..K, >K; rows sum to 1.
         origin: provenance.
     """
 
@@ -153,12 +164,13 @@ class Statistics:
 
     Attributes:
         path: the file (for messages and provenance).
+        count_cap: ``K`` >= 1: buckets 0..K and >K.
         name: the file's ``name``.
         provenance: the file's ``provenance`` text.
         discount: in (0, 1).
         rewards: the reward values.
-        initial_belief: ``(5, 5)`` float64 ``[n_left, n_right]``, sums to 1.
-        more_than_three: ``((m, P(m)), ...)``, m >= 4, the actual count behind ``>3``.
+        initial_belief: ``(K + 2, K + 2)`` float64 ``[n_left, n_right]``, sums to 1.
+        more_than_cap: ``((m, P(m)), ...)``, m > K, the actual count behind ``>K``.
         smoothing_alpha: additive smoothing of count tables.
         actions: the action set.
         grasp: ``grasp[a]`` the table of ``actions[a]`` (P(k taken | n present)).
@@ -166,21 +178,28 @@ class Statistics:
     """
 
     path: str
+    count_cap: int
     name: str
     provenance: str
     discount: float
     rewards: Rewards
     initial_belief: FloatArray
-    more_than_three: tuple[tuple[int, float], ...]
+    more_than_cap: tuple[tuple[int, float], ...]
     smoothing_alpha: float
     actions: tuple[ActionSpec, ...]
     grasp: tuple[Table, ...]
     observe: Mapping[str, Table]
 
+    @property
+    def buckets(self) -> CountBuckets:
+        """The count buckets of ``count_cap``."""
+        return CountBuckets(self.count_cap)
+
 
 class _Reader:
-    def __init__(self, source: str) -> None:
+    def __init__(self, source: str, buckets: CountBuckets) -> None:
         self.source = source
+        self.buckets = buckets
 
     def fail(self, field: str, message: str) -> PlanningInputError:
         return PlanningInputError(f"{self.source}: {field}: {message}")
@@ -240,24 +259,29 @@ class _Reader:
         ):
             raise self.fail(f"{field}.trials", f"expected a count or null, found {trials!r}")
         rows = spec["table"]
-        if not isinstance(rows, list) or len(rows) != N_BUCKETS:
-            raise self.fail(f"{field}.table", f"expected {N_BUCKETS} rows (garments present 0..>3)")
+        size, labels = self.buckets.size, self.buckets.labels
+        span = f"0..{labels[-2]}, {labels[-1]}; count_cap {self.buckets.cap}"
+        if not isinstance(rows, list) or len(rows) != size:
+            found = f"{len(rows)} rows" if isinstance(rows, list) else repr(rows)
+            raise self.fail(
+                f"{field}.table", f"expected {size} rows (garments present {span}), found {found}"
+            )
         column = "taken" if grasp else "seen"
-        cells = np.zeros((N_BUCKETS, N_BUCKETS))
-        possible = np.ones((N_BUCKETS, N_BUCKETS), dtype=bool)
+        cells = np.zeros((size, size))
+        possible = np.ones((size, size), dtype=bool)
         if grasp:
             possible = np.tril(possible)  # k <= n ...
-            possible[-1, :] = True  # ... and anything can be taken from >3
+            possible[-1, :] = True  # ... and anything can be taken from >K
         for n, row in enumerate(rows):
-            if not isinstance(row, list) or len(row) != N_BUCKETS:
+            if not isinstance(row, list) or len(row) != size:
                 raise self.fail(
-                    f"{field}.table row {n} ({BUCKETS[n]} present)",
-                    f"expected {N_BUCKETS} numbers (garments {column} 0..>3), found {row!r}",
+                    f"{field}.table row {n} ({labels[n]} present)",
+                    f"expected {size} numbers (garments {column} {span}), found {row!r}",
                 )
             for j, raw in enumerate(row):
                 cell = (
-                    f"{field}.table row {n} ({BUCKETS[n]} present), "
-                    f"column {j} ({BUCKETS[j]} {column})"
+                    f"{field}.table row {n} ({labels[n]} present), "
+                    f"column {j} ({labels[j]} {column})"
                 )
                 x = self.number(raw, cell)
                 if x < 0 or (units == "probability" and x > 1) or (units == "percent" and x > 100):
@@ -267,7 +291,7 @@ class _Reader:
                 if x != 0 and not possible[n, j]:
                     raise self.fail(
                         cell,
-                        f"expected 0 (cannot take {BUCKETS[j]} of {BUCKETS[n]}), found {raw!r}",
+                        f"expected 0 (cannot take {labels[j]} of {labels[n]}), found {raw!r}",
                     )
                 cells[n, j] = x
         smoothing: float | None = None
@@ -281,20 +305,20 @@ class _Reader:
             trials = total
             smoothed = cells + alpha * possible
             sums = smoothed.sum(axis=1)
-            for n in range(N_BUCKETS):
+            for n in range(size):
                 if sums[n] <= 0:
                     raise self.fail(
-                        f"{field}.table row {n} ({BUCKETS[n]} present)",
+                        f"{field}.table row {n} ({labels[n]} present)",
                         "expected at least one trial (or smoothing alpha > 0), found none",
                     )
             probabilities = smoothed / sums[:, None]
         else:
             scale = 100.0 if units == "percent" else 1.0
             sums = cells.sum(axis=1)
-            for n in range(N_BUCKETS):
+            for n in range(size):
                 if abs(sums[n] - scale) > ROW_TOLERANCE * scale:
                     raise self.fail(
-                        f"{field}.table row {n} ({BUCKETS[n]} present)",
+                        f"{field}.table row {n} ({labels[n]} present)",
                         f"expected {units} summing to {scale:g} (±{ROW_TOLERANCE * scale:g}), "
                         f"sum is {float(sums[n])!r}",
                     )
@@ -303,6 +327,13 @@ class _Reader:
         return Table(probabilities, TableSource(source, trials, units, smoothing, notes))
 
     # -- sections ------------------------------------------------------
+    def count_cap(self, value: Any) -> int:
+        if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= MAX_COUNT_CAP:
+            raise self.fail(
+                "count_cap", f"expected an integer from 1 to {MAX_COUNT_CAP}, found {value!r}"
+            )
+        return value
+
     def actions(self, value: Any) -> tuple[ActionSpec, ...]:
         if value is None or value == "paper":
             return PAPER_ACTIONS
@@ -338,46 +369,61 @@ class _Reader:
         return tuple(specs)
 
     def initial_belief(self, value: Any) -> FloatArray:
+        size, cap = self.buckets.size, self.buckets.cap
         if value is None:
-            value = {"left": [1, 0, 0, 0, 0], "right": [0, 0.25, 0.25, 0.25, 0.25]}
+            rest = [1.0 / (cap + 1)] * (cap + 1)
+            value = {"left": [1.0] + [0.0] * (cap + 1), "right": [0.0, *rest]}
         spec = self.mapping(value, "initial_belief", ("left", "right", "table"))
         if "table" in spec:
             if len(spec) != 1:
                 raise self.fail("initial_belief", "expected either 'table' or 'left'/'right'")
             rows = spec["table"]
-            if not isinstance(rows, list) or len(rows) != N_BUCKETS:
-                raise self.fail("initial_belief.table", "expected 5 rows (n_left 0..>3)")
+            if not isinstance(rows, list) or len(rows) != size:
+                raise self.fail(
+                    "initial_belief.table",
+                    f"expected {size} rows (n_left 0..>{cap}, count_cap {cap})",
+                )
             for n, row in enumerate(rows):
-                if not isinstance(row, list) or len(row) != N_BUCKETS:
+                if not isinstance(row, list) or len(row) != size:
                     raise self.fail(
-                        f"initial_belief.table row {n}", f"expected 5 numbers, found {row!r}"
+                        f"initial_belief.table row {n}", f"expected {size} numbers, found {row!r}"
                     )
             flat = [x for row in rows for x in row]
-            return self.distribution(flat, "initial_belief.table", 25).reshape(5, 5)
+            table = self.distribution(flat, "initial_belief.table", size * size)
+            return table.reshape(size, size)
         if set(spec) != {"left", "right"}:
             raise self.fail("initial_belief", "expected both 'left' and 'right' (or 'table')")
-        left = self.distribution(spec["left"], "initial_belief.left", N_BUCKETS)
-        right = self.distribution(spec["right"], "initial_belief.right", N_BUCKETS)
+        left = self.distribution(spec["left"], "initial_belief.left", size)
+        right = self.distribution(spec["right"], "initial_belief.right", size)
         result: FloatArray = np.outer(left, right)
         return result
 
-    def more_than_three(self, value: Any) -> tuple[tuple[int, float], ...]:
+    def more_than_cap(self, top: dict[str, Any]) -> tuple[tuple[int, float], ...]:
+        cap = self.buckets.cap
+        field = "more_than_cap"
+        if OLD_MORE_THAN_CAP in top:
+            if field in top:
+                raise self.fail(field, f"expected either {field} or {OLD_MORE_THAN_CAP}, not both")
+            if cap != 3:
+                raise self.fail(
+                    OLD_MORE_THAN_CAP, f"expected only with count_cap 3 (here {cap}): use {field}"
+                )
+            field = OLD_MORE_THAN_CAP
+        value = top.get(field)
         if value is None:
-            return ((4, 1.0),)
+            return ((cap + 1, 1.0),)
         if not isinstance(value, dict) or not value:
-            raise self.fail(
-                "more_than_three", f"expected a mapping count -> probability, found {value!r}"
-            )
+            raise self.fail(field, f"expected a mapping count -> probability, found {value!r}")
         counts: list[int] = []
         for key in value:
             try:
                 m = int(key)
             except (TypeError, ValueError):
                 m = -1
-            if isinstance(key, bool) or m < 4 or str(m) != str(key).strip():
-                raise self.fail("more_than_three", f"expected counts of 4 or more, found {key!r}")
+            if isinstance(key, bool) or m <= cap or str(m) != str(key).strip():
+                raise self.fail(field, f"expected counts of {cap + 1} or more, found {key!r}")
             counts.append(m)
-        probs = self.distribution(list(value.values()), "more_than_three", len(value))
+        probs = self.distribution(list(value.values()), field, len(value))
         return tuple(sorted(zip(counts, (float(p) for p in probs), strict=True)))
 
     def rewards(self, value: Any) -> Rewards:
@@ -391,8 +437,9 @@ class _Reader:
 
 def parse_statistics(data: Any, source: str = "<statistics>") -> Statistics:
     """Validate the loaded content of a statistics file (see the module docstring)."""
-    r = _Reader(source)
-    top = r.mapping(data, "top level", _TOP_FIELDS)
+    first = _Reader(source, CountBuckets())
+    top = first.mapping(data, "top level", _TOP_FIELDS)
+    r = _Reader(source, CountBuckets(first.count_cap(top.get("count_cap", PAPER_COUNT_CAP))))
     if top.get("format") != FORMAT:
         raise r.fail("format", f"expected {FORMAT!r}, found {top.get('format')!r}")
     discount = r.number(top.get("discount", 0.95), "discount")
@@ -418,12 +465,13 @@ def parse_statistics(data: Any, source: str = "<statistics>") -> Statistics:
     }
     return Statistics(
         path=source,
+        count_cap=r.buckets.cap,
         name=r.text(top.get("name", ""), "name"),
         provenance=r.text(top.get("provenance", ""), "provenance"),
         discount=discount,
         rewards=r.rewards(top.get("rewards")),
         initial_belief=r.initial_belief(top.get("initial_belief")),
-        more_than_three=r.more_than_three(top.get("more_than_three")),
+        more_than_cap=r.more_than_cap(top),
         smoothing_alpha=alpha,
         actions=actions,
         grasp=grasp,

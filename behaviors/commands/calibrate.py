@@ -35,7 +35,7 @@ then holds).  A failed or refused grasp takes 0.  Modelling choices:
   mirror-symmetric about the border between the areas);
 - the observation table is shared by both areas: every trial adds one sample
   per area (garments there, ground truth, against garments seen there);
-- >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
+- >{cap} rows alternate {over} and {over_two} garments; piles of 2 or more alternate partial
   and total occlusion.
 Counts (units: counts) are smoothed by the planning package (alpha below)."""
 
@@ -186,11 +186,20 @@ def _calibrate(args: argparse.Namespace) -> int:
         kinds = tuple(k for k in kinds if k.name in args.kinds)
     scenario = load_scenario(args.garments)
     pool = scenario.garments
-    if len(pool) < 4:
+    cap = model.buckets.cap
+    if len(pool) < cap + 1:
         raise ExecutiveInputError(
-            f"{args.garments}: garments: expected at least 4 for the >3 rows, found {len(pool)}"
+            f"{args.garments}: garments: expected at least {cap + 1} for the >{cap} rows, "
+            f"found {len(pool)}"
         )
-    specs = plan_trials(kinds, args.trials, pool, args.seed, scenario.camera_noise.depth_std_m)
+    specs = plan_trials(
+        kinds,
+        args.trials,
+        pool,
+        args.seed,
+        scenario.camera_noise.depth_std_m,
+        buckets=model.buckets,
+    )
     log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
     log_path.parent.mkdir(parents=True, exist_ok=True)
     header = {
@@ -236,11 +245,11 @@ def _calibrate(args: argparse.Namespace) -> int:
             cluster=args.cluster,
         )
         ordered = [results[i] for i in range(len(specs))]
-        own = count(ordered, [k.name for k in kinds])
+        own = count(ordered, [k.name for k in kinds], model.buckets)
         if not summary_written:
             log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
     earlier = [r for path in args.add for r in read_trial_log(path)]
-    tables = count([*earlier, *ordered], [k.name for k in kinds])
+    tables = count([*earlier, *ordered], [k.name for k in kinds], model.buckets)
     if args.kinds:
         print(
             f"measured {len(kinds)} of {len(grasp_kinds(model.actions))} grasp kinds: "
@@ -261,7 +270,8 @@ def _calibrate(args: argparse.Namespace) -> int:
     doc = statistics_document(
         tables, model.actions, base, name=f"twin-seed{args.seed}", provenance=provenance
     )
-    write_statistics(args.out, doc, MODELLING_CHOICES)
+    choices = MODELLING_CHOICES.format(cap=cap, over=cap + 1, over_two=cap + 2)
+    write_statistics(args.out, doc, choices)
     load_clothes_model(args.out)  # the planning package's own checks
     print(
         f"{tables.used} trials used, {tables.discarded} discarded; wrote {args.out} "

@@ -13,12 +13,13 @@ from pathlib import Path
 from behaviors.episodes.episode import StepRecord
 from behaviors.episodes.figures import plt, write_figure_png
 from behaviors.episodes.render import most_probable
-from behaviors.executive.task import BUCKETS, state_label
+from behaviors.executive.task import state_label
 
 
 def write_belief_png(records: Sequence[StepRecord], path: Path, top: int = 3) -> None:
     """Draw the belief evolution of ``records`` to ``path`` (atomically)."""
-    labels = [state_label(i) for i in range(BUCKETS * BUCKETS)]
+    n_states = len(records[0].belief) if records else 0
+    labels = [state_label(i, n_states) for i in range(n_states)]
     row = {label: i for i, label in enumerate(labels)}
     fig, ax = plt.subplots(figsize=(max(4.0, 1.1 * len(records) + 2.0), 7.0))
     for record in records:

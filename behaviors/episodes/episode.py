@@ -68,7 +68,7 @@ class StepRecord:
         sim_steps: physics steps taken since the episode started (at the end of this step).
         sim_time_s: simulated seconds at the end of this step.
         seen: garments seen per area ``(left, right)`` at the start of the step.
-        observation: observation index (``5 * left_bucket + right_bucket``).
+        observation: observation index (``(K + 2) * left_bucket + right_bucket``).
         belief: ``(S,)`` belief after the update, as floats.
         belief_note: how the update deviated from Bayes' rule ("" if it did not).
         action: the action index planned in this step, or ``None`` if the episode ended first.
@@ -356,4 +356,5 @@ def run_episode(
 
 def describe_observation(record: StepRecord) -> str:
     """``"seen L=1 R=2 -> (1,2)"``."""
-    return f"seen L={record.seen[0]} R={record.seen[1]} -> {state_label(record.observation)}"
+    seen = state_label(record.observation, len(record.belief))
+    return f"seen L={record.seen[0]} R={record.seen[1]} -> {seen}"

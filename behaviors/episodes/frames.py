@@ -26,7 +26,7 @@ from behaviors.episodes.scenario import Scenario
 from behaviors.episodes.session import Builder, Components, SeedStreams
 from behaviors.executive.ports import Percept, PerceptionPort
 from perception.frame import Frame
-from planning.clothes import STATE_NAMES
+from planning.buckets import CountBuckets
 from twin.images import write_png
 
 AREA_COLOURS = {"left": (40, 140, 255), "right": (255, 140, 40)}  # RGB
@@ -78,7 +78,8 @@ def caption(record: StepRecord) -> list[str]:
     return [
         f"step {record.step}: {action}",
         f"seen L={record.seen[0]} R={record.seen[1]}; "
-        f"belief {STATE_NAMES[best]} p={record.belief[best]:.2f}",
+        f"belief {CountBuckets.for_states(len(record.belief)).state_names[best]}"
+        f" p={record.belief[best]:.2f}",
         f"after: truth L={t.left} R={t.right} basket={t.basket} stray={t.stray} lost={t.elsewhere}",
     ]
 

@@ -8,7 +8,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from behaviors.episodes.episode import NodeStatus, StepRecord, Summary, describe_observation
-from behaviors.executive.task import BUCKET_NAMES, BUCKETS, state_label
+from behaviors.executive.task import state_label
+from planning.buckets import CountBuckets
 
 KIND_SYMBOLS = {
     "sequence_with_memory": "{-}",
@@ -81,16 +82,18 @@ def _branch_prefixes(nodes: Sequence[NodeStatus]) -> list[str]:
 
 def render_belief(belief: Sequence[float]) -> str:
     """The belief as a grid: rows = garments on the left, columns = on the right."""
-    grid = np.asarray(belief, dtype=np.float64).reshape(BUCKETS, BUCKETS)
+    buckets = CountBuckets.for_states(len(belief))
+    names, size = buckets.labels, buckets.size
+    grid = np.asarray(belief, dtype=np.float64).reshape(size, size)
     best = int(np.argmax(grid))
-    header = "L\\R  " + "".join(f"{name:>7}" for name in BUCKET_NAMES)
+    header = "L\\R  " + "".join(f"{name:>7}" for name in names)
     rows = [header]
-    for left in range(BUCKETS):
+    for left in range(size):
         cells = []
-        for right in range(BUCKETS):
-            mark = "*" if left * BUCKETS + right == best else " "
+        for right in range(size):
+            mark = "*" if buckets.index(left, right) == best else " "
             cells.append(f"{grid[left, right]:6.3f}{mark}")
-        rows.append(f"{BUCKET_NAMES[left]:>3}  " + "".join(cells))
+        rows.append(f"{names[left]:>3}  " + "".join(cells))
     return "\n".join(rows)
 
 
@@ -142,4 +145,4 @@ def render_summary(summary: Summary) -> str:
 def most_probable(belief: Sequence[float], count: int = 3) -> list[tuple[str, float]]:
     """The ``count`` most probable states with their probabilities."""
     order = np.argsort(-np.asarray(belief), kind="stable")[:count]
-    return [(state_label(int(i)), float(belief[int(i)])) for i in order]
+    return [(state_label(int(i), len(belief)), float(belief[int(i)])) for i in order]

@@ -45,7 +45,7 @@ from behaviors.executive.ports import (
 from behaviors.executive.task import TaskAction, TaskModel
 from perception.frame import Frame
 from perception.perceive import AreaView, perceive
-from planning.clothes import STATE_NAMES, ClothesModel, load_clothes_model
+from planning.clothes import ClothesModel, load_clothes_model
 from planning.policy_files import read_policy
 from planning.solver.baselines import mdp_baseline
 from twin.config import GarmentSpec, Occlusion, TwinConfig
@@ -68,13 +68,18 @@ GARMENT_MASS_KG = 0.08
 
 def task_model(clothes: ClothesModel) -> TaskModel:
     """The executive's view of a clothes model (checks the state indexing agrees)."""
-    if tuple(clothes.pomdp.states) != STATE_NAMES or len(STATE_NAMES) != 25:
-        raise ValueError("the clothes model's states are not the 5x5 (left, right) grid")
+    buckets = clothes.buckets
+    if tuple(clothes.pomdp.states) != buckets.state_names:
+        raise ValueError(
+            f"the clothes model's states are not the {buckets.size}x{buckets.size} "
+            "(left, right) grid"
+        )
     return TaskModel(
         actions=tuple(
             TaskAction(a.name, a.kind, a.source, a.grasp_point, a.depth, a.hand)
             for a in clothes.actions
-        )
+        ),
+        buckets=buckets,
     )
 
 

@@ -65,7 +65,7 @@ class Perceive(_Leaf):
         self.board.set(keys.GRASP_POINTS, dict(percept.grasp_points))
         self.feedback_message = (
             f"seen left {percept.seen_left}, right {percept.seen_right}"
-            f" -> o={state_label(observation)}"
+            f" -> o={state_label(observation, model.n_states)}"
         )
         return Status.SUCCESS
 
@@ -88,7 +88,8 @@ class UpdateBelief(_Leaf):
         self.board.set(keys.BELIEF, step.belief)
         self.board.set(keys.BELIEF_NOTE, step.note)
         best = int(np.argmax(step.belief))
-        self.feedback_message = f"most probable {state_label(best)} p={step.belief[best]:.3f}"
+        label = state_label(best, len(step.belief))
+        self.feedback_message = f"most probable {label} p={step.belief[best]:.3f}"
         if step.note:
             self.feedback_message += f" ({step.note})"
         return Status.SUCCESS

@@ -39,6 +39,7 @@ from numpy.typing import NDArray
 from behaviors.executive.ports import BeliefStep, FloatArray, GroundTruth
 from behaviors.executive.task import TaskAction
 from planning.belief import update_with_floor
+from planning.buckets import CountBuckets
 from planning.model import POMDP
 from planning.simulate import observed_states
 
@@ -56,7 +57,7 @@ class PomdpPlanner:
 
     Args:
         pomdp: the model (its observation indices must be the executive's,
-            ``5 * left_bucket + right_bucket``; see ``behaviors.adapters``).
+            ``(K + 2) * left_bucket + right_bucket``; see ``behaviors.adapters``).
         policy: the solved policy.
         floor: the recovery floor passed to ``update_with_floor``.
     """
@@ -127,10 +128,6 @@ class MdpPlanner:
 ORACLE_NAME = "oracle (diagnostic: reads ground truth)"
 
 
-def _bucket(count: int) -> int:
-    return min(count, 4)
-
-
 RANDOM_NAME = "random (diagnostic: uniform over the model's actions)"
 
 
@@ -162,9 +159,10 @@ class OraclePlanner:
     """The diagnostic planner that reads ground truth (see the module docstring).
 
     Args:
-        pomdp: the model (states ``5 * bucket(n_left) + bucket(n_right)``).
+        pomdp: the model (``(K + 2)²`` states ``(K + 2) * bucket(n_left) +
+            bucket(n_right)``; K follows from the number of states).
         actions: the model's actions as the executive executes them.
-        grasp: per action, ``(5, 5)`` P(k taken | n present) (the model's tables).
+        grasp: per action, ``(K + 2, K + 2)`` P(k taken | n present) (the model's tables).
         truth: returns the twin's ground truth now.
     """
 
@@ -178,6 +176,7 @@ class OraclePlanner:
         truth: Callable[[], GroundTruth],
     ) -> None:
         self.pomdp = pomdp
+        self.buckets = CountBuckets.for_states(pomdp.n_states)
         self.actions = tuple(actions)
         self.grasp = tuple(np.asarray(g, dtype=np.float64) for g in grasp)
         self.truth = truth
@@ -193,7 +192,7 @@ class OraclePlanner:
     def _one_hot(self) -> FloatArray:
         left, right = self._state()
         out = np.zeros(self.pomdp.n_states, dtype=np.float64)
-        out[5 * _bucket(left) + _bucket(right)] = 1.0
+        out[self.buckets.index(self.buckets.bucket(left), self.buckets.bucket(right))] = 1.0
         return out
 
     def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
@@ -207,7 +206,7 @@ class OraclePlanner:
             if count == 1:
                 return self._remove_from(area)
         source = "left" if left > right else "right"
-        n = _bucket(max(left, right))
+        n = self.buckets.bucket(max(left, right))
         moves = [i for i, a in enumerate(self.actions) if a.kind == "move" and a.source == source]
         if not moves:
             raise ValueError(f"the model has no move from the {source} area")

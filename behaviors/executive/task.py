@@ -1,9 +1,9 @@
 """The executive's view of the clothes model: actions, state and observation indices.
 
 States and observations are ``(n_left, n_right)`` with each count bucketed
-into ``0, 1, 2, 3, >3`` (bucket 4 = ">3"); index = ``5 * left + right``
-unless the model says otherwise (adapters build :class:`TaskModel` from the
-planning package's model and check its state names).
+into ``0, 1, …, K, >K`` (``planning.buckets``; K = 3 in the paper's model:
+``0, 1, 2, 3, >3``); index = ``(K + 2) * left + right``.  The adapters build
+:class:`TaskModel` from the planning package's model, which states its K.
 """
 
 from __future__ import annotations
@@ -14,17 +14,7 @@ from typing import Literal
 import numpy as np
 
 from behaviors.executive.ports import Area, FloatArray, PointKind
-
-#: Count buckets per area: 0, 1, 2, 3 and ">3".
-BUCKETS = 5
-BUCKET_NAMES = ("0", "1", "2", "3", ">3")
-
-
-def bucket(count: int) -> int:
-    """A garment count → its bucket (0..4; 4 means more than three)."""
-    if count < 0:
-        raise ValueError(f"a garment count cannot be negative, got {count}")
-    return min(count, BUCKETS - 1)
+from planning.buckets import PAPER_BUCKETS, CountBuckets
 
 
 @dataclass(frozen=True)
@@ -59,29 +49,32 @@ class TaskAction:
 
 @dataclass(frozen=True)
 class TaskModel:
-    """Actions plus the index conventions of a 25-state clothes POMDP.
+    """Actions plus the index conventions of a ``(K + 2)²``-state clothes POMDP.
 
     Attributes:
         actions: one per POMDP action index.
-        n_states: S (25).
+        buckets: the model's count buckets (cap K; the paper's K = 3 by default).
     """
 
     actions: tuple[TaskAction, ...]
-    n_states: int = BUCKETS * BUCKETS
+    buckets: CountBuckets = PAPER_BUCKETS
 
-    @staticmethod
-    def state_index(left_bucket: int, right_bucket: int) -> int:
+    @property
+    def n_states(self) -> int:
+        """S, ``(K + 2)²`` (25 for K = 3)."""
+        return self.buckets.n_pairs
+
+    def state_index(self, left_bucket: int, right_bucket: int) -> int:
         """``(left, right)`` buckets → state (and observation) index."""
-        return BUCKETS * left_bucket + right_bucket
+        return self.buckets.index(left_bucket, right_bucket)
 
-    @staticmethod
-    def state_buckets(index: int) -> tuple[int, int]:
+    def state_buckets(self, index: int) -> tuple[int, int]:
         """State (or observation) index → ``(left, right)`` buckets."""
-        return divmod(index, BUCKETS)
+        return self.buckets.pair(index)
 
     def observation_index(self, seen_left: int, seen_right: int) -> int:
         """Garments seen per area → observation index."""
-        return self.state_index(bucket(seen_left), bucket(seen_right))
+        return self.state_index(self.buckets.bucket(seen_left), self.buckets.bucket(seen_right))
 
     @property
     def empty_state(self) -> int:
@@ -89,11 +82,13 @@ class TaskModel:
         return self.state_index(0, 0)
 
     def grid(self, belief: FloatArray) -> FloatArray:
-        """``(S,)`` belief → ``(5, 5)`` grid, rows = left count, columns = right count."""
-        return np.asarray(belief, dtype=np.float64).reshape(BUCKETS, BUCKETS)
+        """``(S,)`` belief → ``(K + 2, K + 2)`` grid, rows = left count, columns = right count."""
+        size = self.buckets.size
+        return np.asarray(belief, dtype=np.float64).reshape(size, size)
 
 
-def state_label(index: int) -> str:
-    """``"(L,R)"`` with bucket names, e.g. ``"(1,>3)"``."""
-    left, right = TaskModel.state_buckets(index)
-    return f"({BUCKET_NAMES[left]},{BUCKET_NAMES[right]})"
+def state_label(index: int, n_states: int) -> str:
+    """``"(L,R)"`` with bucket names, e.g. ``"(1,>3)"``; ``n_states`` = ``(K + 2)²`` gives K."""
+    buckets = CountBuckets.for_states(n_states)
+    left, right = buckets.pair(index)
+    return f"({buckets.labels[left]},{buckets.labels[right]})"

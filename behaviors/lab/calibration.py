@@ -26,10 +26,11 @@ remove grasp.  Modelling choices, written into the statistics file:
 - the pile is always built on the right; a kind's table measured there is
   used for both directions (the scene is mirror-symmetric about the border);
 - the observation table is the same for both areas: its row 0 comes from the
-  (empty) left area, rows 1..>3 from the right area;
-- ``>3`` rows alternate 4 and 5 garments (the model's ``more_than_three``:
-  4 or 5, equally likely); trials with 2 or more garments alternate partial
-  and total occlusion.
+  (empty) left area, rows 1..>K from the right area (K: the base model's
+  count cap, 3 in the paper's);
+- ``>K`` rows alternate K + 1 and K + 2 garments (the paper model's
+  ``more_than_three``: 4 or 5, equally likely); trials with 2 or more
+  garments alternate partial and total occlusion.
 
 Trials are independent and run one per fresh process
 (:func:`behaviors.lab.batch.run_batch`).
@@ -51,6 +52,7 @@ from behaviors.executive.ports import (
     Place,
     PointKind,
 )
+from planning.buckets import PAPER_BUCKETS, CountBuckets
 from planning.clothes_actions import ActionSpec
 
 #: The remove grasp's kind name (its point, depth and hand are fixed by the model).
@@ -61,14 +63,6 @@ REMOVE_KIND = "remove"
 HANDLING_GRASP: tuple[PointKind, str, str] = ("highest", "deep", "config-4")
 #: At most this many moves carry the pile over.
 HANDLING_MOVES = 2
-
-#: Bucket of a garment count: 0, 1, 2, 3, >3.
-N_BUCKETS = 5
-
-
-def bucket(count: int) -> int:
-    """0, 1, 2, 3 as themselves; 4 or more → 4 (``>3``)."""
-    return min(int(count), N_BUCKETS - 1)
 
 
 @dataclass(frozen=True)
@@ -182,10 +176,12 @@ def plan_trials(
     seed: int,
     depth_noise_m: float,
     handled: bool = True,
+    buckets: CountBuckets = PAPER_BUCKETS,
 ) -> list[TrialSpec]:
-    """Trials for every grasp kind × present bucket 1, 2, 3, >3, ``trials_per_cell`` each.
+    """Trials for every grasp kind × present bucket 1..K, >K, ``trials_per_cell`` each.
 
-    ``>3`` alternates 4 and 5 garments (only 4 if the pool has 4); the pile's
+    K is ``buckets.cap`` (the model's; 3 by default, the paper's).  ``>K``
+    alternates K + 1 and K + 2 garments (only K + 1 if the pool has K + 1); the pile's
     garments and their order are drawn from the pool per trial; trials with
     2 or more garments alternate partial and total occlusion (a total pile
     always holds the pool's smallest garment: the one the others can hide); with
@@ -193,13 +189,14 @@ def plan_trials(
     handled each meet both occlusion modes).
 
     Raises:
-        ValueError: ``trials_per_cell < 1`` or a pool of fewer than 4 garments.
+        ValueError: ``trials_per_cell < 1`` or a pool of fewer than K + 1 garments.
     """
+    over = buckets.cap + 1  # the first count in >K
     if trials_per_cell < 1:
         raise ValueError(f"trials per cell must be >= 1, got {trials_per_cell}")
-    if len(pool) < 4:
-        raise ValueError(f"the garment pool needs at least 4 garments, has {len(pool)}")
-    cells = [(kind, row) for kind in kinds for row in (1, 2, 3, 4)]
+    if len(pool) < over:
+        raise ValueError(f"the garment pool needs at least {over} garments, has {len(pool)}")
+    cells = [(kind, row) for kind in kinds for row in range(1, over + 1)]
     smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
     seeds = np.random.SeedSequence(seed).spawn(len(cells) * trials_per_cell)
     specs: list[TrialSpec] = []
@@ -207,7 +204,7 @@ def plan_trials(
         for t in range(trials_per_cell):
             child = seeds[len(specs)]
             rng = np.random.default_rng(child)
-            present = row if row < 4 else (4 if t % 2 == 0 or len(pool) < 5 else 5)
+            present = row if row < over else (over if t % 2 == 0 or len(pool) <= over else over + 1)
             occlusion = "partial" if present < 2 or (t // 2) % 2 == 0 else "total"
             picked = rng.permutation(len(pool))[:present]
             if occlusion == "total" and smallest not in picked:

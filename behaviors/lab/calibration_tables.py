@@ -2,9 +2,10 @@
 
 The file has the format of ``planning/statistics.py`` with ``units: counts``
 tables (the planning package smooths them when it builds the model); the
-action set, discount, rewards, initial belief and ``more_than_three`` are
-copied from a base statistics file (``models/paper.yaml`` by default), so the
-calibrated model differs from the base only in what was measured.
+action set, count cap, discount, rewards, initial belief and the ``>K``
+distribution (``more_than_cap`` or ``more_than_three``) are copied from a
+base statistics file (``models/paper.yaml`` by default), so the calibrated
+model differs from the base only in what was measured.
 """
 
 from __future__ import annotations
@@ -18,8 +19,9 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from behaviors.lab.calibration import N_BUCKETS, TrialResult, bucket, grasp_kind
+from behaviors.lab.calibration import TrialResult, grasp_kind
 from perception.files import write_text_atomic
+from planning.buckets import PAPER_BUCKETS, CountBuckets
 from planning.clothes_actions import ActionSpec
 
 IntTable = NDArray[np.int64]
@@ -30,8 +32,8 @@ class CountTables:
     """Counts of what the trials measured.
 
     Attributes:
-        grasp: per grasp kind name, ``(5, 5)`` counts ``[present bucket, taken bucket]``.
-        observe: ``(5, 5)`` counts ``[present bucket, seen bucket]`` (both areas).
+        grasp: per grasp kind name, ``(K + 2, K + 2)`` counts ``[present bucket, taken bucket]``.
+        observe: ``(K + 2, K + 2)`` counts ``[present bucket, seen bucket]`` (both areas).
         used: trials counted.
         discarded: trials that measured nothing (physics faults).
     """
@@ -42,19 +44,24 @@ class CountTables:
     discarded: int
 
 
-def count(results: Sequence[TrialResult], kind_names: Sequence[str]) -> CountTables:
-    """Tally the trials into count tables (discarded trials are left out)."""
-    grasp = {name: np.zeros((N_BUCKETS, N_BUCKETS), dtype=np.int64) for name in kind_names}
-    observe = np.zeros((N_BUCKETS, N_BUCKETS), dtype=np.int64)
+def count(
+    results: Sequence[TrialResult],
+    kind_names: Sequence[str],
+    buckets: CountBuckets = PAPER_BUCKETS,
+) -> CountTables:
+    """Tally the trials into count tables of the model's ``buckets`` (discarded trials left out)."""
+    size, bucket = buckets.size, buckets.bucket
+    grasp = {name: np.zeros((size, size), dtype=np.int64) for name in kind_names}
+    observe = np.zeros((size, size), dtype=np.int64)
     used = discarded = 0
     for r in results:
         if r.taken is None:
             discarded += 1
             continue
         used += 1
-        grasp[r.kind][bucket(r.present), bucket(r.taken)] += 1
+        grasp[r.kind][bucket(int(r.present)), bucket(int(r.taken))] += 1
         for present, seen in r.observation_samples():
-            observe[bucket(present), bucket(seen)] += 1
+            observe[bucket(int(present)), bucket(int(seen))] += 1
     return CountTables(grasp, observe, used, discarded)
 
 
@@ -78,7 +85,8 @@ def statistics_document(
     """The statistics file as data: ``base``'s settings with the measured tables."""
     doc: dict[str, Any] = {"format": "clothsep-statistics/1", "name": name}
     doc["provenance"] = provenance
-    for key in ("discount", "rewards", "initial_belief", "more_than_three", "actions"):
+    copied = ("count_cap", "discount", "rewards", "initial_belief", "more_than_cap")
+    for key in (*copied, "more_than_three", "actions"):
         if key in base:
             doc[key] = base[key]
     doc["smoothing"] = {"alpha": 1.0}

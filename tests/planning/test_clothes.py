@@ -7,18 +7,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from planning.buckets import CountBuckets
 from planning.cassandra import format_pomdp, parse_pomdp
 from planning.checks import terminal_states
-from planning.clothes import (
-    ClothesModel,
-    build_clothes_model,
-    load_clothes_model,
-    observation_index,
-    state_index,
-)
+from planning.clothes import ClothesModel, build_clothes_model, load_clothes_model
 from planning.statistics import read_statistics
 
 PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
+# the paper's K = 3: state and observation indices are 5 * left + right
+state_index = observation_index = CountBuckets(3).index
 
 
 @pytest.fixture(scope="module")

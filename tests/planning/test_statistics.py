@@ -73,7 +73,7 @@ def test_paper_file_has_table_ii_and_table_i_exactly() -> None:
     assert stats.actions[9].name == "move R->L wrinkle shallow/config-3"
     np.testing.assert_allclose(stats.grasp[9].probabilities, table_i.T / 100, atol=1e-15)
     assert "Table I" in stats.grasp[9].origin.source
-    assert stats.more_than_three == ((4, 0.5), (5, 0.5))
+    assert stats.more_than_cap == ((4, 0.5), (5, 0.5))
 
 
 def test_counts_are_smoothed_over_possible_cells_only() -> None:
@@ -98,7 +98,7 @@ def test_json_is_accepted(tmp_path: Path) -> None:
     stats = read_statistics(path)
     assert [a.name for a in stats.actions] == ["move R->L wrinkle deep/c", "remove L"]
     assert stats.actions[1].grasp_point == "highest" and stats.actions[1].hand == "pinch"
-    assert stats.more_than_three == ((4, 0.25), (6, 0.75))
+    assert stats.more_than_cap == ((4, 0.25), (6, 0.75))
 
 
 def _error(data: dict[str, Any]) -> str:
