@@ -56,10 +56,16 @@ EXIT_INTERRUPTED = 130
 
 def _bench(args: argparse.Namespace) -> int:
     module = importlib.import_module(BENCH_MODULES[args.part])
-    if args.only and args.part != "separation":
-        raise ExecutiveInputError(f"bench {args.part}: --only: only 'separation' has trial kinds")
+    if args.only and args.part not in ("separation", "solver"):
+        raise ExecutiveInputError(
+            f"bench {args.part}: --only: only 'separation' (trial kinds) and 'solver' have parts"
+        )
+    if args.budgets and args.part != "solver":
+        raise ExecutiveInputError(f"bench {args.part}: --budgets: only 'solver' has budgets")
     run: Callable[..., dict[str, Any]] = module.run
-    figures = run(args.repeats, only=args.only.split(",")) if args.only else run(args.repeats)
+    options = {"only": args.only, "budgets": args.budgets}
+    given = {key: value.split(",") for key, value in options.items() if value}
+    figures = run(args.repeats, **given)
     if args.json:
         print(json.dumps(figures, indent=2, sort_keys=False))
     else:
@@ -84,7 +90,14 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--repeats", type=int, default=7, help="runs per figure (median taken)")
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
     bench.add_argument(
-        "--only", metavar="KINDS", help="separation: only these trial kinds (comma-separated)"
+        "--only",
+        metavar="KINDS",
+        help="separation: only these trial kinds; solver: only these parts (comma-separated)",
+    )
+    bench.add_argument(
+        "--budgets",
+        metavar="SECONDS",
+        help="solver: budgets of the count-cap-8 solve (comma-separated; default 10,60)",
     )
     bench.set_defaults(func=_bench)
     return parser

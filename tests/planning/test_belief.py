@@ -13,8 +13,11 @@ from planning.belief import (
     update,
     update_with_floor,
 )
+from planning.clothes import build_clothes_model
 from planning.errors import PlanningInputError
 from planning.model import POMDP
+from planning.statistics import parse_statistics
+from planning.synthetic import synthetic_statistics
 
 
 def _random_model(seed: int, n_s: int, n_a: int, n_o: int, sparse: bool) -> POMDP:
@@ -151,3 +154,17 @@ def test_bad_indices_and_shapes_are_value_errors() -> None:
         update(model, np.array([1.0]), 0, 0)
     with pytest.raises(ValueError, match="floor"):
         update_with_floor(model, np.array([0.5, 0.5]), 0, 0, floor=0.0)
+
+
+@pytest.mark.parametrize("cap", [3, 8])
+def test_clothes_belief_update_is_bayes_rule_for_any_count_cap(cap: int) -> None:
+    model = build_clothes_model(parse_statistics(synthetic_statistics(cap), f"k{cap}")).pomdp
+    b = model.initial_belief
+    a = model.actions.index("move R->L wrinkle shallow/config-3")
+    o = model.observations.index("seen-L1-R2")
+    joint = (b @ model.transition[a]) * model.observation[a, :, o]
+    np.testing.assert_allclose(update(model, b, a, o), joint / joint.sum(), rtol=1e-12)
+    # a move keeps every garment on the table, and garments present are never all
+    # missed (synthetic tables): seeing none at all is impossible
+    with pytest.raises(ZeroLikelihoodError):
+        update(model, b, a, model.observations.index("seen-L0-R0"))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planning.cassandra import format_pomdp, parse_pomdp, read_pomdp, write_pomdp
+from planning.clothes import ClothesModel
 from planning.errors import PlanningInputError
+from planning.loading import load_model
 from planning.model import POMDP
 
 # Names, a named start state, single values, rows, wildcards, cost.
@@ -287,3 +290,30 @@ def test_round_trip_property(seed: int, names: list[str], scale: float) -> None:
     )
     again = parse_pomdp(format_pomdp(model))
     _assert_same(model, again)
+
+
+# -- clothes models: any count cap; the bundled models unchanged by it -------------------
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("name", ["paper", "twin"])
+def test_bundled_models_export_byte_for_byte_as_before_the_count_cap(
+    name: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # tests/planning/data/{name}.pomdp.gz: written from models/{name}.yaml, run from the
+    # repository root, by the code before K was a parameter (commit 38f8881)
+    monkeypatch.chdir(ROOT)  # the export's provenance comment names the file as given
+    out = tmp_path / f"{name}.pomdp"
+    write_pomdp(load_model(f"models/{name}.yaml"), out)
+    expected = gzip.decompress((ROOT / "tests/planning/data" / f"{name}.pomdp.gz").read_bytes())
+    assert out.read_bytes() == expected
+
+
+def test_cap_eight_model_round_trips_bit_exact(k8: ClothesModel, tmp_path: Path) -> None:
+    path = tmp_path / "k8.pomdp"
+    write_pomdp(k8.pomdp, path)
+    again = read_pomdp(path)
+    _assert_same(k8.pomdp, again)
+    assert again.digest() == k8.pomdp.digest()
+    assert again.states[-1] == "Lgt8-Rgt8" and again.n_observations == 100

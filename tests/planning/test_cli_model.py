@@ -80,3 +80,35 @@ def test_bench_reports_its_figures(capsys: pytest.CaptureFixture[str]) -> None:
     assert figures["build_paper_model_ms_median"] > 0
     assert figures["belief_update_us_median"] > 0
     assert "import_hallway_ms_median" in figures
+
+
+def test_check_states_the_count_cap(k8_file: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["model", "check", str(k8_file)]) == 0
+    out = capsys.readouterr().out
+    assert "states        100" in out and "count cap     8 (buckets 0, 1, 2" in out
+    assert main(["model", "check", str(k8_file), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["count_cap"] == 8 and info["more_than_cap"] == {"9": 0.5, "10": 0.5}
+    assert main(["model", "check", str(PAPER), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["count_cap"] == 3
+
+
+@pytest.mark.parametrize(
+    ("edit", "fragment"),
+    [
+        (("count_cap: 8", "count_cap: 2.5"), "count_cap: expected an integer from 1 to 20"),
+        (("count_cap: 8", "count_cap: 9"), "expected 11 rows (garments present 0..9, >9"),
+    ],
+)
+def test_bad_count_cap_is_one_line_exit_2(
+    k8_file: Path,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    edit: tuple[str, str],
+    fragment: str,
+) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(k8_file.read_text().replace(*edit))
+    assert main(["model", "check", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"clothsep: error: {path}: ") and fragment in err[0]

@@ -126,3 +126,51 @@ def test_initial_belief_table_form(tmp_path: Path) -> None:
     path.write_text(text)
     model = build_clothes_model(read_statistics(path)).pomdp
     assert model.initial_belief[state_index(2, 3)] == 1.0
+
+
+# -- count cap 8 (the synthetic file of conftest.py): 10 buckets, 100 states ----------
+
+
+def test_cap_eight_shape_names_start_and_checks(k8: ClothesModel) -> None:
+    m, b = k8.pomdp, k8.buckets
+    assert b.cap == 8 and (m.n_states, m.n_actions, m.n_observations) == (100, 22, 100)
+    assert m.states[b.index(2, 9)] == "L2-Rgt8" and m.states[b.index(9, 9)] == "Lgt8-Rgt8"
+    assert m.observations[b.index(9, 0)] == "seen-Lgt8-R0"
+    assert k8.grasp[0].shape == (10, 10) and k8.observe["left"].shape == (10, 10)
+    np.testing.assert_array_equal(m.terminal, np.arange(100) == 0)
+    np.testing.assert_array_equal(terminal_states(m), m.terminal)
+    expected = np.zeros(100)
+    expected[[b.index(0, n) for n in range(1, 10)]] = 1 / 9
+    np.testing.assert_allclose(m.initial_belief, expected)
+
+
+def test_cap_eight_moves_take_from_and_add_to_the_catch_all(k8: ClothesModel) -> None:
+    b = k8.buckets
+    a = k8.action_index("move R->L highest deep/config-4")
+    # >8 on the right is 9 or 10 garments, 1/2 each (synthetic more_than_cap)
+    row, g = k8.pomdp.transition[a, b.index(0, 9)], k8.grasp[a][9]
+    assert row[b.index(0, 9)] == pytest.approx(g[0])
+    assert row[b.index(1, 8)] == pytest.approx(g[1] / 2)  # 9 - 1
+    assert row[b.index(1, 9)] == pytest.approx(g[1] / 2)  # 10 - 1
+    assert row[b.index(9, 0)] == pytest.approx(g[9] / 2)  # 9 - 9: the column >8 is 9 taken
+    assert row[b.index(9, 1)] == pytest.approx(g[9] / 2)  # 10 - 9
+    # adding to >8 keeps it there
+    back = k8.action_index("move L->R highest deep/config-4")
+    row, g = k8.pomdp.transition[back, b.index(3, 9)], k8.grasp[back][3]
+    for k in range(4):
+        assert row[b.index(3 - k, 9)] == pytest.approx(g[k])
+
+
+def test_cap_eight_observation_is_product_of_areas(k8: ClothesModel) -> None:
+    b = k8.buckets
+    o = k8.pomdp.observation[3, b.index(8, 9)]
+    left, right = k8.observe["left"][8], k8.observe["right"][9]
+    np.testing.assert_allclose(o.reshape(10, 10), np.outer(left, right))
+
+
+def test_cap_eight_samples_exact_counts_above_the_cap(k8: ClothesModel) -> None:
+    rng = np.random.default_rng(4)
+    a = k8.action_index("move R->L wrinkle deep/config-4")
+    taken = [k8.sample_taken(a, 12, rng) for _ in range(300)]
+    assert set(taken) <= set(range(10)) and max(taken) >= 3
+    assert {k8.sample_seen("right", 12, rng) for _ in range(100)} <= {8, 9}

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from planning.cassandra import parse_pomdp
+from planning.clothes import ClothesModel
 from planning.dominance import (
     analyze,
     belief_sweep,
@@ -16,6 +17,7 @@ from planning.dominance import (
 )
 from planning.policy import AlphaVectorPolicy
 from planning.solver import SolverSettings, solve
+from planning.solver.baselines import qmdp_policy
 from tests.planning.test_solver import TIGER
 
 #: Tiger with a fourth action, "listen-badly": costs more than listening and hears nothing.
@@ -66,3 +68,13 @@ def test_plot_is_written(tmp_path: Path) -> None:
     out = tmp_path / "values.png"
     plot_action_values(model, policy, reports, str(out), rng)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_cap_eight_analysis_covers_every_action(k8: ClothesModel) -> None:
+    model = k8.pomdp
+    policy = qmdp_policy(model)
+    beliefs = reachable_beliefs(model, policy, np.random.default_rng(0), episodes=20, steps=8)
+    assert beliefs.shape[1] == 100 and np.allclose(beliefs.sum(axis=1), 1.0)
+    reports = analyze(model, policy, beliefs)
+    assert [r.action for r in reports] == list(range(22))
+    assert abs(sum(r.optimal_share for r in reports) - 1.0) < 1e-9

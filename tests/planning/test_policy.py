@@ -10,12 +10,16 @@ from typing import Any
 import numpy as np
 import pytest
 
+from planning.clothes import ClothesModel, load_clothes_model
 from planning.errors import PlanningInputError
 from planning.policy import AlphaVectorPolicy, load_policy, save_policy
 from planning.policy_files import read_policy
 from planning.sarsop_policy import read_sarsop_policy, write_sarsop_policy
 from planning.solver import SolverSettings, solve
+from planning.solver.baselines import qmdp_policy
 from tests.planning.test_solver import TIGER_VALUE, random_model, tiger
+
+PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
 
 
 def _tiger_policy() -> AlphaVectorPolicy:
@@ -139,3 +143,17 @@ def test_read_policy_reads_sarsop_xml_given_the_model(tmp_path: Path) -> None:
         read_policy(path)
     with pytest.raises(PlanningInputError, match="a SARSOP XML policy, not clothsep-policy/1"):
         load_policy(path, tiger())
+
+
+def test_cap_eight_policy_round_trips_and_is_refused_by_the_paper_model(
+    k8: ClothesModel, tmp_path: Path
+) -> None:
+    policy = qmdp_policy(k8.pomdp)
+    path = tmp_path / "k8.policy"
+    save_policy(policy, path)
+    again = load_policy(path, k8.pomdp)
+    assert again.state_names[-1] == "Lgt8-Rgt8" and again.alphas.shape == (22, 100)
+    b = k8.pomdp.initial_belief
+    assert again.action(b) == policy.action(b) and again.value(b) == policy.value(b)
+    with pytest.raises(PlanningInputError, match="model_digest"):
+        load_policy(path, load_clothes_model(PAPER).pomdp)

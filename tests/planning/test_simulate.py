@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from planning.clothes import ClothesModel
 from planning.model import POMDP
 from planning.policy import AlphaVectorPolicy
 from planning.simulate import (
@@ -95,3 +96,18 @@ def test_compacted_vectors_act_like_all_of_them_on_the_beliefs_met() -> None:
     a = simulate(model, BeliefAgent(model, full), 300, seed=4)
     b = simulate(model, BeliefAgent(model, small), 300, seed=4)
     assert np.array_equal(a.returns, b.returns)
+
+
+def test_cap_eight_model_simulates_seeded_and_the_trusting_agent_reads_its_names(
+    k8: ClothesModel,
+) -> None:
+    model = k8.pomdp
+    agent = BeliefAgent(model, qmdp_policy(model))
+    a = simulate(model, agent, 40, seed=2, max_steps=60)
+    b = simulate(model, agent, 40, seed=2, max_steps=60)
+    assert np.array_equal(a.returns, b.returns) and np.array_equal(a.steps, b.steps)
+    assert a.returns.shape == (40,) and np.all(np.isfinite(a.returns))
+    # every observation names the state with the same buckets: seen-L3-Rgt8 -> L3-Rgt8
+    named = observed_states(model)
+    o = model.observations.index("seen-L3-Rgt8")
+    assert model.states[int(named[0, o])] == "L3-Rgt8"

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planning.clothes import load_clothes_model
+from planning.clothes import ClothesModel, load_clothes_model
 from planning.policy import AlphaVectorPolicy
 from planning.simulate import BeliefAgent, simulate_clothes
 from planning.solver import SolverSettings, solve
@@ -44,3 +44,13 @@ def test_pomdp_policy_beats_the_trusting_mdp_with_five_garments(clothes) -> None
     assert pomdp["goal_reached_percent"] > mdp["goal_reached_percent"]
     assert pomdp["discounted_return_mean"] > mdp["discounted_return_mean"]
     assert pomdp["first_removal_step_mean"] >= 1.0
+
+
+def test_cap_eight_world_with_more_garments_than_the_cap(k8: ClothesModel) -> None:
+    agent = mdp_baseline(k8.pomdp)
+    a = simulate_clothes(k8, agent, 11, 30, seed=1)  # 11 garments: the POMDP sees >8
+    b = simulate_clothes(k8, agent, 11, 30, seed=1)
+    assert np.array_equal(a.returns, b.returns) and np.array_equal(a.actions, b.actions)
+    assert np.all(a.goal | a.failed | (a.actions == 100)) and not np.any(a.goal & a.failed)
+    assert np.all(a.actions[a.goal] >= 11)
+    assert a.table_iii()["garments"] == 11.0

@@ -9,10 +9,13 @@ import numpy as np
 import pytest
 
 from planning.cassandra import parse_pomdp
+from planning.clothes import build_clothes_model
 from planning.model import POMDP
 from planning.solver import SolverSettings, solve
 from planning.solver.baselines import upper_bounds_at_b0
 from planning.solver.search import Solver, run
+from planning.statistics import parse_statistics
+from planning.synthetic import synthetic_statistics
 
 #: The bundled benchmark file (models/benchmarks/Tiger.pomdp), as text.
 TIGER = (Path(__file__).resolve().parents[2] / "models" / "benchmarks" / "Tiger.pomdp").read_text()
@@ -91,3 +94,14 @@ def test_upper_bound_stays_above_lower_bound_everywhere(seed: int) -> None:
     run(solver, SolverSettings(precision=1e-4, timeout=2.0))
     beliefs = rng.dirichlet(np.ones(3), size=200)
     assert np.all(solver.upper.value(beliefs) >= solver.lower.value(beliefs) - 1e-9)
+
+
+def test_clothes_model_of_another_count_cap_solves_within_its_search_free_bounds() -> None:
+    stats = parse_statistics(synthetic_statistics(4), "k4")  # 36 states, 36 observations
+    model = build_clothes_model(stats).pomdp
+    free = upper_bounds_at_b0(model)
+    result = solve(model, SolverSettings(precision=1e-3, timeout=1.0))
+    assert result.alphas.shape[1] == 36
+    assert result.lower <= result.upper + 1e-9 and result.upper <= free.fib + 1e-5
+    assert result.lower > result.trace[0][1]  # better than the blind policies
+    assert float((result.alphas @ model.initial_belief).max()) == pytest.approx(result.lower)

@@ -14,6 +14,7 @@ import yaml
 from planning.clothes_actions import PAPER_ACTIONS
 from planning.errors import PlanningInputError
 from planning.statistics import parse_statistics, read_statistics
+from planning.synthetic import synthetic_statistics
 
 PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
 
@@ -166,3 +167,95 @@ def test_yaml_syntax_error_names_line(tmp_path: Path) -> None:
     path.write_text("format: clothsep-statistics/1\ngrasp: [\n  1, 2\nobserve: {\n")
     with pytest.raises(PlanningInputError, match=r"broken\.yaml: line \d+: expected valid YAML"):
         read_statistics(path)
+
+
+# -- the count cap K ---------------------------------------------------------------------
+
+
+def _k8() -> dict[str, Any]:
+    return synthetic_statistics(8)
+
+
+def test_count_cap_sizes_tables_and_defaults() -> None:
+    data = _k8()
+    del data["more_than_cap"]
+    stats = parse_statistics(data, "k8.yaml")
+    assert stats.count_cap == 8 and stats.buckets.size == 10
+    assert all(t.probabilities.shape == (10, 10) for t in stats.grasp)
+    assert stats.observe["left"].probabilities.shape == (10, 10)
+    assert stats.more_than_cap == ((9, 1.0),)  # default: exactly K + 1
+    # default start: all on the right, uniform over 1..>8
+    np.testing.assert_allclose(stats.initial_belief[0, 1:], np.full(9, 1 / 9))
+    assert stats.initial_belief[1:].sum() == 0.0 and stats.initial_belief[0, 0] == 0.0
+
+
+def test_absent_count_cap_is_the_papers_three() -> None:
+    stats = read_statistics(PAPER)
+    assert stats.count_cap == 3 and stats.more_than_cap == ((4, 0.5), (5, 0.5))
+
+
+def test_more_than_cap_is_the_new_name_of_more_than_three() -> None:
+    old = _paper()
+    new = _paper()
+    new["more_than_cap"] = new.pop("more_than_three")
+    new["count_cap"] = 3
+    a, b = parse_statistics(old, "old.yaml"), parse_statistics(new, "new.yaml")
+    assert a.more_than_cap == b.more_than_cap and a.count_cap == b.count_cap == 3
+
+
+@pytest.mark.parametrize("cap", [0, -2, 2.5, 8.0, "8", True, None, 21])
+def test_bad_count_cap_is_named(cap: object) -> None:
+    data = _k8()
+    data["count_cap"] = cap
+    message = _error(data)
+    assert message == f"stats.yaml: count_cap: expected an integer from 1 to 20, found {cap!r}"
+
+
+@pytest.mark.parametrize(
+    ("edit", "fragment"),
+    [
+        (
+            lambda d: d["observe"].update(left=PERCENT_EYE),
+            "stats.yaml: observe[left].table: expected 10 rows (garments present 0..8, >8; "
+            "count_cap 8), found 5 rows",
+        ),
+        (
+            lambda d: d["grasp"]["remove L"]["table"][3].pop(),
+            "stats.yaml: grasp[remove L].table row 3 (3 present): expected 10 numbers "
+            "(garments taken 0..8, >8; count_cap 8)",
+        ),
+        (
+            lambda d: d.update(more_than_three=d.pop("more_than_cap")),
+            "stats.yaml: more_than_three: expected only with count_cap 3 (here 8): "
+            "use more_than_cap",
+        ),
+        (
+            lambda d: d.update(more_than_three={9: 1.0}),
+            "stats.yaml: more_than_cap: expected either more_than_cap or more_than_three",
+        ),
+        (
+            lambda d: d.update(more_than_cap={8: 1.0}),
+            "stats.yaml: more_than_cap: expected counts of 9 or more, found 8",
+        ),
+        (
+            lambda d: d.update(initial_belief={"left": [1, 0, 0, 0, 0], "right": [0] * 10}),
+            "stats.yaml: initial_belief.left: expected a list of 10 probabilities",
+        ),
+    ],
+)
+def test_tables_of_the_wrong_size_for_the_cap_are_named(edit: Any, fragment: str) -> None:
+    data = _k8()
+    data["grasp"]["remove L"] = copy.deepcopy(data["grasp"]["remove L"])
+    edit(data)
+    assert _error(data).startswith(fragment)
+
+
+def test_a_paper_table_in_a_cap_eight_file_names_file_field_and_size(tmp_path: Path) -> None:
+    data = _paper()
+    data["count_cap"] = 8
+    path = tmp_path / "mixed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(PlanningInputError) as raised:
+        read_statistics(path)
+    assert str(raised.value).startswith(f"{path}: ")
+    assert "expected 10 rows" in str(raised.value) and "count_cap 8" in str(raised.value)

@@ -104,3 +104,27 @@ def test_random_planner_keeps_the_belief_and_draws_seeded_uniform_actions() -> N
     again = RandomPlanner(model, np.random.default_rng(5))
     assert drawn == [again.action(step.belief) for _ in range(400)]  # same seed, same actions
     assert 150 < drawn.count(0) < 250  # both actions, about equally often
+
+
+def test_task_model_and_oracle_take_the_count_cap_from_the_model() -> None:
+    from behaviors.episodes.render import render_belief
+    from behaviors.episodes.wiring import task_model
+    from behaviors.executive.planners import OraclePlanner
+    from behaviors.executive.ports import GroundTruth
+    from behaviors.executive.task import state_label
+    from planning.clothes import build_clothes_model
+    from planning.statistics import parse_statistics
+    from planning.synthetic import synthetic_statistics
+
+    clothes = build_clothes_model(parse_statistics(synthetic_statistics(8), "k8"))
+    model = task_model(clothes)
+    assert model.n_states == 100 and model.buckets.cap == 8
+    assert model.observation_index(12, 3) == 10 * 9 + 3  # 12 seen is >8
+    assert model.state_buckets(93) == (9, 3) and state_label(93, 100) == "(>8,3)"
+    assert model.grid(np.arange(100.0)).shape == (10, 10)
+    truth = GroundTruth(left=0, right=11, basket=0, elsewhere=0)
+    oracle = OraclePlanner(clothes.pomdp, model.actions, clothes.grasp, lambda: truth)
+    assert oracle.initial_belief()[model.state_index(0, 9)] == 1.0
+    assert model.actions[oracle.action(oracle.initial_belief())].source == "right"
+    grid = render_belief(oracle.initial_belief()).splitlines()
+    assert grid[0].split()[-2:] == ["8", ">8"] and len(grid) == 11
