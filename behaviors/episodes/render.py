@@ -1,4 +1,4 @@
-"""Text views: the tree (with or without statuses), the belief as a 5×5 grid, the summary."""
+"""Text views: the tree (with or without statuses), the belief as a grid, the summary."""
 
 from __future__ import annotations
 
