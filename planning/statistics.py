@@ -4,8 +4,8 @@ A statistics file is YAML (JSON is accepted too: ``.json`` files are read as
 JSON) with these fields (``models/paper.yaml`` is a complete example)::
 
     format: clothsep-statistics/1     # required
-    count_cap: 3                      # optional, K >= 1 (default 3, the paper's): buckets
-                                      #   0..K and >K per area (planning.buckets)
+    count_cap: 3                      # optional, an integer 1..MAX_COUNT_CAP (default 3,
+                                      #   the paper's): buckets 0..K, >K per area
     name: paper                       # optional, free text
     provenance: "..."                 # optional, free text: where it all came from
     discount: 0.95                    # optional, in (0, 1)
@@ -31,10 +31,10 @@ JSON) with these fields (``models/paper.yaml`` is a complete example)::
 
 A ``TABLE`` is ``{units, table, source[, trials][, notes]}``: ``table`` is
 (K+2)×(K+2) (5×5 for K = 3), **rows = garments present** (0, 1, …, K, >K)
-and columns = garments taken
-(grasp) or seen (observe); ``units`` is ``probability`` (rows sum to 1),
-``percent`` (rows sum to 100) — both within a relative :data:`ROW_TOLERANCE`,
-then renormalised — or ``counts`` (raw trial counts, non-negative integers).
+and columns = garments taken (grasp) or seen (observe); ``units`` is
+``probability`` (rows sum to 1), ``percent`` (rows sum to 100) — both within
+a relative :data:`ROW_TOLERANCE`, then renormalised — or ``counts`` (raw
+trial counts, non-negative integers).
 ``source`` says where the numbers come from and ``trials`` how many trials
 (``null`` if unknown; for counts it is the total count, and must match if
 given).
@@ -56,7 +56,8 @@ it in ``>K``.  Files with ``count_cap`` 3 may call it ``more_than_three``
 (its name before the cap was a parameter).
 
 Every problem raises :class:`~planning.errors.PlanningInputError` naming the
-file, the field (action or area) and the cell.
+file, the field (action or area) and the cell — a table of the wrong size
+for the file's ``count_cap`` says the size expected.
 """
 
 from __future__ import annotations
@@ -437,11 +438,11 @@ class _Reader:
 
 def parse_statistics(data: Any, source: str = "<statistics>") -> Statistics:
     """Validate the loaded content of a statistics file (see the module docstring)."""
-    first = _Reader(source, CountBuckets())
+    first = _Reader(source, CountBuckets())  # reads what comes before the buckets
     top = first.mapping(data, "top level", _TOP_FIELDS)
-    r = _Reader(source, CountBuckets(first.count_cap(top.get("count_cap", PAPER_COUNT_CAP))))
     if top.get("format") != FORMAT:
-        raise r.fail("format", f"expected {FORMAT!r}, found {top.get('format')!r}")
+        raise first.fail("format", f"expected {FORMAT!r}, found {top.get('format')!r}")
+    r = _Reader(source, CountBuckets(first.count_cap(top.get("count_cap", PAPER_COUNT_CAP))))
     discount = r.number(top.get("discount", 0.95), "discount")
     if not 0.0 < discount < 1.0:
         raise r.fail("discount", f"expected a number in (0, 1), found {discount!r}")
