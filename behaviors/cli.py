@@ -51,7 +51,8 @@ BENCH_MODULES = {
 #: others refuse it); ``--repeats`` defaults to :data:`DEFAULT_REPEATS` where taken.
 BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
     "repeats": tuple(part for part in BENCH_MODULES if part != "counting"),
-    "only": ("separation",),
+    "only": ("separation", "solver"),
+    "budgets": ("solver",),
     "piles": ("counting",),
     "seed": ("counting",),
     "workers": ("counting",),
@@ -83,8 +84,9 @@ def _bench(args: argparse.Namespace) -> int:
             options[option] = value
     if "repeats" in options and options["repeats"] is None:
         options["repeats"] = DEFAULT_REPEATS
-    if options.get("only") is not None:
-        options["only"] = options["only"].split(",")
+    for listed in ("only", "budgets"):
+        if options.get(listed) is not None:
+            options[listed] = options[listed].split(",")
     module = importlib.import_module(BENCH_MODULES[args.part])
     run: Callable[..., dict[str, Any]] = module.run
     figures = run(**{k: v for k, v in options.items() if v is not None})
@@ -116,7 +118,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
     bench.add_argument(
-        "--only", metavar="KINDS", help="separation: only these trial kinds (comma-separated)"
+        "--only",
+        metavar="KINDS",
+        help="separation: only these trial kinds; solver: only these parts (comma-separated)",
+    )
+    bench.add_argument(
+        "--budgets",
+        metavar="SECONDS",
+        help="solver: budgets of the count-cap-8 solve (comma-separated; default 10,60)",
     )
     bench.add_argument("--piles", type=int, help="counting: piles to build (default 12)")
     bench.add_argument("--seed", type=int, help="counting: the batch's one seed (default 1)")

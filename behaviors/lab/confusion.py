@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from behaviors.executive.task import BUCKET_NAMES, BUCKETS, bucket
+from planning.buckets import PAPER_BUCKETS
 from twin.intervals import wilson
 
 
@@ -28,11 +28,11 @@ def confusion(pairs: Iterable[tuple[int, int]]) -> NDArray[np.int64]:
         pairs: ``(true count, seen count)`` per sample, raw counts (0, 1, 2, …).
 
     Raises:
-        ValueError: a negative count (from :func:`bucket`).
+        ValueError: a negative count .
     """
-    table = np.zeros((BUCKETS, BUCKETS), dtype=np.int64)
+    table = np.zeros((PAPER_BUCKETS.size, PAPER_BUCKETS.size), dtype=np.int64)
     for truth, seen in pairs:
-        table[bucket(truth), bucket(seen)] += 1
+        table[PAPER_BUCKETS.bucket(truth), PAPER_BUCKETS.bucket(seen)] += 1
     return table
 
 
@@ -62,7 +62,7 @@ class RowAccuracy:
 def row_accuracy(table: NDArray[np.int64]) -> tuple[RowAccuracy, ...]:
     """Per row of a ``(5, 5)`` confusion table: the diagonal over the row's total."""
     rows = []
-    for i, label in enumerate(BUCKET_NAMES):
+    for i, label in enumerate(PAPER_BUCKETS.labels):
         right, total = int(table[i, i]), int(table[i].sum())
         low, high = wilson(right, total)
         rows.append(RowAccuracy(label, right, total, low, high))

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from behaviors.executive.task import BUCKET_NAMES
+from planning.buckets import PAPER_BUCKETS
 
 _TITLES = {"partial": "partial occlusion", "total": "total occlusion", "all": "all piles"}
 
@@ -23,11 +23,11 @@ def _percent(share: float | None) -> str:
 def _matrix(group: dict[str, Any], truth: str) -> list[str]:
     """Rows of one ``seen × truth`` matrix with each row's accuracy (and the paper's)."""
     paper = truth == "present"
-    head = f"  {'seen × ' + truth:<18}" + "".join(f"{b:>5}" for b in BUCKET_NAMES)
+    head = f"  {'seen × ' + truth:<18}" + "".join(f"{b:>5}" for b in PAPER_BUCKETS.labels)
     head += "   right  [95 % interval]" + ("   paper" if paper else "")
     lines = [head]
     for label, counts, row in zip(
-        BUCKET_NAMES, group[f"seen_x_{truth}"], group[f"right_vs_{truth}"], strict=True
+        PAPER_BUCKETS.labels, group[f"seen_x_{truth}"], group[f"right_vs_{truth}"], strict=True
     ):
         line = f"  {truth + ' ' + label:<18}" + "".join(f"{c:>5}" for c in counts)
         interval = f"[{100 * row['low']:3.0f}, {100 * row['high']:3.0f}]"
@@ -81,8 +81,8 @@ def write_png(figures: dict[str, Any], path: Path) -> None:
             for (i, j), c in np.ndenumerate(counts):
                 colour = "white" if share[i, j] > 0.6 else "black"
                 ax.text(j, i, f"{int(c)}", ha="center", va="center", color=colour, fontsize=9)
-            ax.set_xticks(range(len(BUCKET_NAMES)), BUCKET_NAMES)
-            ax.set_yticks(range(len(BUCKET_NAMES)), BUCKET_NAMES)
+            ax.set_xticks(range(len(PAPER_BUCKETS.labels)), PAPER_BUCKETS.labels)
+            ax.set_yticks(range(len(PAPER_BUCKETS.labels)), PAPER_BUCKETS.labels)
             ax.set_xlabel("garments seen")
             ax.set_ylabel(f"garments {truth}")
             ax.set_title(f"{_TITLES[name]} ({group['piles']} piles)", fontsize=10)

@@ -32,5 +32,5 @@ def test_row_accuracy_is_the_diagonal_over_the_row_with_its_interval() -> None:
 
 
 def test_a_negative_count_is_refused() -> None:
-    with pytest.raises(ValueError, match="negative"):
+    with pytest.raises(ValueError, match="a garment count is >= 0"):
         confusion([(1, -1)])
