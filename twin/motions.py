@@ -12,7 +12,9 @@ finished motion returns its final status without stepping.
 - Any other :class:`twin.errors.TwinFault` comes from the watchdog.
 
 Motions move the hand pointing down along straight Cartesian lines at
-``TRANSIT_SPEED_M_S`` (``APPROACH_SPEED_M_S`` into and out of the pile), by
+``TRANSIT_SPEED_M_S``, ``APPROACH_SPEED_M_S`` into the pile, out of it for the
+first ``PEEL_M`` of a lift and for the last ``LAND_M`` above a drop, and
+``FREE_SPEED_M_S`` up and down in between (cloth hanging free in the air), by
 IK and joint motors, one waypoint per step.
 """
 
@@ -71,7 +73,18 @@ class Twin(Protocol):
 
 
 TRANSIT_SPEED_M_S = 1.6
+#: Transit speed with nothing in the hand (to a grasp, back home), metres per second.
+EMPTY_SPEED_M_S = 2.4
 APPROACH_SPEED_M_S = 0.5
+#: Vertical speed of a lift above ``PEEL_M`` and of a descent down to ``LAND_M``
+#: above the drop pose, metres per second.
+FREE_SPEED_M_S = 1.2
+#: A lift rises this far at ``APPROACH_SPEED_M_S`` first (the gripped garment peels
+#: off what lies under it), metres.
+PEEL_M = 0.08
+#: A descent covers its last this-far above the drop pose at ``APPROACH_SPEED_M_S``
+#: (the hanging cloth touches down), metres.
+LAND_M = 0.12
 #: The flange counts as arrived within this distance of its goal, metres.
 ARRIVED_M = 0.008
 #: Fingertips this high above the table top for a deep grasp, metres.
@@ -81,15 +94,15 @@ SHALLOW_BELOW_M = 0.012
 #: Fingertips this far below the grasp point for the remove grasp, metres.
 REMOVE_BELOW_M = 0.008
 #: Fingertips this high above the grasp point before descending, metres.
-APPROACH_ABOVE_M = 0.12
+APPROACH_ABOVE_M = 0.05
 
 #: Lowest fingertip height above the table a lift settles for, metres.
 MIN_LIFT_HEIGHT_M = 0.16
 
 #: Steps the hand holds still at the top of a lift before what it carries is noted.
-HOLD_AFTER_LIFT_STEPS = 40
+HOLD_AFTER_LIFT_STEPS = 30
 #: Steps the hand holds still at the drop pose before letting go.
-HOLD_BEFORE_RELEASE_STEPS = 30
+HOLD_BEFORE_RELEASE_STEPS = 20
 #: Steps the hand waits over the basket, at carrying height, before it goes down.
 HOLD_OVER_BASKET_STEPS = 60
 
@@ -237,7 +250,7 @@ def _grasp_body(
     if reason:
         return False, reason
     # approach from APPROACH_ABOVE_M over the point, or lower where that is out of reach
-    for rise in (APPROACH_ABOVE_M, 0.08, 0.05):
+    for rise in (APPROACH_ABOVE_M, 0.04, 0.03):
         above = flange_for_grip(point, float(point[2]) + rise, config)
         reason = _unreachable(twin, {"above the grasp point": above})
         if not reason:
@@ -248,7 +261,7 @@ def _grasp_body(
     twin.release()
     twin.carried = ()  # the last grasp is this one now
     twin.arm.set_fingers(config, config.preshape_flex_rad)
-    yield from _move(twin, above, TRANSIT_SPEED_M_S)
+    yield from _move(twin, above, EMPTY_SPEED_M_S)
     yield from _fingers(twin, config, config.preshape_flex_rad)
     yield from _move(twin, down, APPROACH_SPEED_M_S)
     # the grip rule: nodes inside the closing fingers (a deep grasp: all of them)
@@ -292,7 +305,10 @@ def _lift_body(twin: Twin) -> Body:
             break
     if reason:
         return False, reason
-    yield from _move(twin, goal, APPROACH_SPEED_M_S)
+    peel = twin.arm.flange().copy()
+    peel[2] = min(float(goal[2]), float(peel[2]) + PEEL_M)
+    yield from _move(twin, peel, APPROACH_SPEED_M_S)
+    yield from _move(twin, goal, FREE_SPEED_M_S)
     # cloth that only hangs on the gripped garment by a fold slides off here, not on
     # the way across the table (where it fell on the border between the areas)
     yield from _hold(twin, goal, HOLD_AFTER_LIFT_STEPS)
@@ -334,6 +350,9 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     if target is Target.BASKET:
         # a garment still swinging from the transit catches on the rim on the way down
         yield from _hold(twin, over, HOLD_OVER_BASKET_STEPS)
+    land = drop.copy()
+    land[2] = min(float(over[2]), float(drop[2]) + LAND_M)
+    yield from _move(twin, land, FREE_SPEED_M_S)
     yield from _move(twin, drop, APPROACH_SPEED_M_S)
     for _ in range(HOLD_BEFORE_RELEASE_STEPS):  # let the hanging cloth stop swinging
         assert twin.arm is not None
@@ -345,7 +364,7 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     if target is Target.BASKET:
         yield from _move(twin, over, TRANSIT_SPEED_M_S)  # up out of the basket first
     # the hand has no collision shapes, so it can leave the released cloth sideways
-    yield from _move(twin, layout.HOME_FLANGE, TRANSIT_SPEED_M_S)
+    yield from _move(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S)
     return True, f"left at the {target.value}"
 
 
