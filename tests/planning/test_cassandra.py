@@ -297,16 +297,23 @@ def test_round_trip_property(seed: int, names: list[str], scale: float) -> None:
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.mark.parametrize("name", ["paper", "twin"])
+@pytest.mark.parametrize(
+    ("source", "expected_export"),
+    [
+        ("models/paper.yaml", "paper.pomdp.gz"),
+        # the twin model as it was then (models/twin.yaml is re-calibrated since)
+        ("tests/planning/data/twin-before-k.yaml", "twin-before-k.pomdp.gz"),
+    ],
+)
 def test_bundled_models_export_byte_for_byte_as_before_the_count_cap(
-    name: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    source: str, expected_export: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    # tests/planning/data/{name}.pomdp.gz: written from models/{name}.yaml, run from the
-    # repository root, by the code before K was a parameter (commit 38f8881)
+    # tests/planning/data/*.pomdp.gz: written from ``source``, run from the repository
+    # root, by the code before K was a parameter (commit 38f8881)
     monkeypatch.chdir(ROOT)  # the export's provenance comment names the file as given
-    out = tmp_path / f"{name}.pomdp"
-    write_pomdp(load_model(f"models/{name}.yaml"), out)
-    expected = gzip.decompress((ROOT / "tests/planning/data" / f"{name}.pomdp.gz").read_bytes())
+    out = tmp_path / "model.pomdp"
+    write_pomdp(load_model(source), out)
+    expected = gzip.decompress((ROOT / "tests/planning/data" / expected_export).read_bytes())
     assert out.read_bytes() == expected
 
 

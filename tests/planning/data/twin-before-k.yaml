@@ -1,0 +1,288 @@
+# Grasp and observation tables measured in the twin by `clothsep calibrate`
+# (behaviors/calibration.py): per trial a pile, one frame through the real
+# perception, one action of the trial's kind (grasp, lift, leave on the other
+# area or in the basket, settle); garments taken = garments that left the
+# grasped area (ground truth).  Half the trials
+# grasp a fresh pile on the right area, half a pile the robot has made (carried
+# to the left area by deep grasps first; its row is the garments the left area
+# then holds).  A failed or refused grasp takes 0.  Modelling choices:
+# - a grasp kind's table is used for both directions (the scene is
+#   mirror-symmetric about the border between the areas);
+# - the observation table is shared by both areas: every trial adds one sample
+#   per area (garments there, ground truth, against garments seen there);
+# - >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
+#   and total occlusion.
+# Counts (units: counts) are smoothed by the planning package (alpha below).
+format: clothsep-statistics/1
+name: twin-seed2
+provenance: 'Measured in the twin (clothsep 0.1.0): 306 trials used, 1 discarded, 5 per cell, seed 2;
+  plus the 87 trials of calibration-seed1-partial.jsonl (sha256 f2048b3e79a36d52), garments from paper-5-partial.yaml;
+  actions and settings from paper.yaml.'
+discount: 0.95
+rewards:
+  remove_several: -100.0
+  remove_one: 1.0
+  remove_last: 5.0
+  otherwise: -1.0
+initial_belief:
+  left: [1.0, 0.0, 0.0, 0.0, 0.0]
+  right: [0.0, 0.25, 0.25, 0.25, 0.25]
+more_than_three:
+  4: 0.5
+  5: 0.5
+actions: paper
+smoothing:
+  alpha: 1.0
+observe:
+  left: &id001
+    units: counts
+    source: 'twin calibration: one sample per area and trial (garments there against seen there)'
+    trials: 612
+    table:
+    - [305, 1, 0, 0, 0]
+    - [0, 82, 0, 0, 0]
+    - [0, 33, 41, 1, 0]
+    - [0, 21, 20, 33, 0]
+    - [0, 18, 11, 14, 32]
+  right: *id001
+grasp:
+  move R->L highest deep/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 60
+    table:
+    - [0, 0, 0, 0, 0]
+    - [1, 14, 0, 0, 0]
+    - [0, 4, 11, 0, 0]
+    - [0, 2, 1, 12, 0]
+    - [0, 0, 0, 0, 15]
+  move R->L highest deep/config-2:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
+      (left)'
+    trials: 60
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 15, 0, 0, 0]
+    - [0, 3, 12, 0, 0]
+    - [0, 0, 0, 15, 0]
+    - [0, 0, 0, 0, 15]
+  move R->L highest deep/config-4:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
+      (left)'
+    trials: 27
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 12, 0, 0, 0]
+    - [0, 1, 4, 0, 0]
+    - [0, 0, 0, 5, 0]
+    - [0, 0, 0, 0, 5]
+  move R->L highest shallow/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+  move R->L highest shallow/config-3:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [1, 4, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+  move R->L wrinkle deep/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 0, 5, 0, 0]
+    - [0, 0, 0, 5, 0]
+    - [0, 0, 0, 0, 5]
+  move R->L wrinkle deep/config-2:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
+      (left)'
+    trials: 19
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 0, 5, 0, 0]
+    - [0, 0, 0, 4, 0]
+    - [0, 0, 0, 0, 5]
+  move R->L wrinkle deep/config-4:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 0, 5, 0, 0]
+    - [0, 0, 0, 5, 0]
+    - [0, 0, 0, 2, 3]
+  move R->L wrinkle shallow/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 2, 2, 0, 1]
+  move R->L wrinkle shallow/config-3:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [1, 4, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+  move L->R highest deep/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 60
+    table:
+    - [0, 0, 0, 0, 0]
+    - [1, 14, 0, 0, 0]
+    - [0, 4, 11, 0, 0]
+    - [0, 2, 1, 12, 0]
+    - [0, 0, 0, 0, 15]
+  move L->R highest deep/config-2:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
+      (left)'
+    trials: 60
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 15, 0, 0, 0]
+    - [0, 3, 12, 0, 0]
+    - [0, 0, 0, 15, 0]
+    - [0, 0, 0, 0, 15]
+  move L->R highest deep/config-4:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
+      (left)'
+    trials: 27
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 12, 0, 0, 0]
+    - [0, 1, 4, 0, 0]
+    - [0, 0, 0, 5, 0]
+    - [0, 0, 0, 0, 5]
+  move L->R highest shallow/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+  move L->R highest shallow/config-3:
+    units: counts
+    source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [1, 4, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+  move L->R wrinkle deep/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 0, 5, 0, 0]
+    - [0, 0, 0, 5, 0]
+    - [0, 0, 0, 0, 5]
+  move L->R wrinkle deep/config-2:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
+      (left)'
+    trials: 19
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 0, 5, 0, 0]
+    - [0, 0, 0, 4, 0]
+    - [0, 0, 0, 0, 5]
+  move L->R wrinkle deep/config-4:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 0, 5, 0, 0]
+    - [0, 0, 0, 5, 0]
+    - [0, 0, 0, 2, 3]
+  move L->R wrinkle shallow/config-1:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 2, 2, 0, 1]
+  move L->R wrinkle shallow/config-3:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
+      (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [1, 4, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+  remove L:
+    units: counts
+    source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+  remove R:
+    units: counts
+    source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
+    trials: 20
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 4, 1, 0, 0]
+    - [0, 5, 0, 0, 0]
+    - [0, 5, 0, 0, 0]
