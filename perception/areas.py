@@ -1,4 +1,11 @@
-"""Which pixels lie in the left area, the right area or off the table, and which are garment."""
+"""Which pixels lie in the left area, the right area or off them, and which are garment.
+
+Garment pixels are those higher than a threshold above the table plane.  On
+the areas they are :func:`garment_mask`; between and just around the areas
+(the *stray region*: the bounding rectangle of both areas grown by a margin,
+minus the areas, so the strip of table between two areas that do not meet
+belongs to it) they are *stray* cloth (:func:`foreground` gives both).
+"""
 
 from __future__ import annotations
 
@@ -52,14 +59,56 @@ def smooth_heights(heights: NDArray[np.float32], median_px: int) -> NDArray[np.f
     return h
 
 
+def _opened(mask: NDArray[np.bool_], open_px: int) -> NDArray[np.bool_]:
+    """``mask`` after a morphological opening with an ``open_px`` square (1: unchanged)."""
+    m = mask.astype(np.uint8)
+    if open_px > 1:
+        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, np.ones((open_px, open_px), np.uint8))
+    out: NDArray[np.bool_] = m.astype(bool)
+    return out
+
+
 def garment_mask(
     heights: NDArray[np.float32], labels: NDArray[np.int8], params: ForegroundParams
 ) -> NDArray[np.bool_]:
-    """``(H, W)`` bool: on the table and higher than ``params.min_height_m`` above it."""
+    """``(H, W)`` bool: on an area and higher than ``params.min_height_m`` above the table."""
     h = smooth_heights(heights, params.median_px)
-    mask = ((h > params.min_height_m) & (labels != Area.OFF)).astype(np.uint8)
-    if params.open_px > 1:
-        kernel = np.ones((params.open_px, params.open_px), np.uint8)
-        mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
-    out: NDArray[np.bool_] = mask.astype(bool)
+    return _opened((h > params.min_height_m) & (labels != Area.OFF), params.open_px)
+
+
+def stray_region(
+    world: NDArray[np.float32], labels: NDArray[np.int8], table: TableGeometry, margin_m: float
+) -> NDArray[np.bool_]:
+    """``(H, W)`` bool: in neither area but inside their bounding rectangle grown by ``margin_m``.
+
+    ``world``: ``(H, W, 3)`` world points, metres (NaN = no return: not in it);
+    ``labels``: :func:`area_labels` of the same pixels.
+    """
+    a, b = table.left, table.right
+    x, y = world[..., 0], world[..., 1]
+    with np.errstate(invalid="ignore"):
+        box = (
+            (x >= min(a.x_min, b.x_min) - margin_m)
+            & (x <= max(a.x_max, b.x_max) + margin_m)
+            & (y >= min(a.y_min, b.y_min) - margin_m)
+            & (y <= max(a.y_max, b.y_max) + margin_m)
+        )
+    out: NDArray[np.bool_] = box & (labels == Area.OFF)
     return out
+
+
+def foreground(
+    heights: NDArray[np.float32],
+    labels: NDArray[np.int8],
+    stray: NDArray[np.bool_],
+    params: ForegroundParams,
+) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+    """Garment pixels on the areas and in the stray region, each ``(H, W)`` bool.
+
+    The first is exactly :func:`garment_mask`; the second is the same test
+    (height, then opening) inside ``stray`` (:func:`stray_region`), opened on
+    its own so the areas' mask does not depend on it.
+    """
+    above = smooth_heights(heights, params.median_px) > params.min_height_m
+    on_areas = _opened(above & (labels != Area.OFF), params.open_px)
+    return on_areas, _opened(above & stray, params.open_px)

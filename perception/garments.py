@@ -29,6 +29,7 @@ calibrated in the twin):
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
@@ -140,43 +141,182 @@ def colour_classes(
     return ColourClasses(labels, tuple(kept), s)
 
 
-def count_garments(
-    classes: ColourClasses, area_mask: NDArray[np.bool_], min_pixels: float, params: CountParams
-) -> int:
-    """Garments seen in ``area_mask``: Σ over its piles of the colour classes present in each.
+def _units(
+    classes: ColourClasses, region: NDArray[np.bool_], params: CountParams
+) -> tuple[NDArray[np.int32], int]:
+    """Cloth *units* of one region: the pixels of one colour class in one of its piles.
 
-    A *pile* is a connected component of the area's garment pixels; a colour
-    class is present in a pile if its pixels there (each class mask opened
-    first, to drop boundary specks) number at least ``min_pixels``.
-    ``area_mask`` is full resolution; ``min_pixels`` is on the ``stride`` grid.
+    Args:
+        classes: colour classes on the ``stride`` grid.
+        region: ``(h, w)`` bool on the ``stride`` grid: this region's garment pixels.
+        params: ``open_px`` (each class mask is opened, to drop boundary specks).
+
+    Returns:
+        ``(h, w)`` int32 unit of each kept pixel, ``pile * n_classes + class``
+        (piles numbered from 1), −1 elsewhere; and the number of unit ids
+        (``n_piles * n_classes``, pile 0 being the background).
     """
-    s = classes.stride
-    in_area = area_mask[::s, ::s]
-    rows = np.flatnonzero(in_area.any(axis=1))
+    n_cls = len(classes.hue_peaks) + 1
+    unit = np.full(region.shape, -1, dtype=np.int32)
+    rows = np.flatnonzero(region.any(axis=1))
     if rows.size == 0:
-        return 0
-    cols = np.flatnonzero(in_area.any(axis=0))
+        return unit, n_cls
+    cols = np.flatnonzero(region.any(axis=0))
     # Work on the bounding box (plus a pixel, so borders stay borders).
     r0, r1 = max(int(rows[0]) - 1, 0), int(rows[-1]) + 2
     c0, c1 = max(int(cols[0]) - 1, 0), int(cols[-1]) + 2
-    in_area = in_area[r0:r1, c0:c1]
+    inside = region[r0:r1, c0:c1]
     labels = classes.labels[r0:r1, c0:c1]
-    n_cls = len(classes.hue_peaks) + 1
-    open_k = max(1, round(params.open_px / s))
+    open_k = max(1, round(params.open_px / classes.stride))
     kernel = np.ones((open_k, open_k), np.uint8)
     cleaned = np.full(labels.shape, -1, dtype=np.int32)
     for cls in range(n_cls):
-        mask = ((labels == cls) & in_area).astype(np.uint8)
+        mask = ((labels == cls) & inside).astype(np.uint8)
         if not mask.any():
             continue
         if open_k > 1:
             mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
         cleaned[mask.astype(bool)] = cls
-    n_piles, pile = cv2.connectedComponents(in_area.astype(np.uint8), connectivity=8)
-    kept = cleaned >= 0
-    key = pile[kept].astype(np.int64) * n_cls + cleaned[kept]
-    hist = np.bincount(key, minlength=n_piles * n_cls).reshape(n_piles, n_cls)
-    return int((hist[1:] >= min_pixels).sum())
+    n_piles, pile = cv2.connectedComponents(inside.astype(np.uint8), connectivity=8)
+    # An even opening kernel shifts a mask by up to a pixel (OpenCV does not
+    # reflect it for the dilation), so a kept pixel can fall outside the region
+    # (pile 0): it is dropped, as the count always did.
+    unit[r0:r1, c0:c1] = np.where((cleaned >= 0) & (pile > 0), pile * n_cls + cleaned, -1)
+    return unit, n_piles * n_cls
+
+
+def count_garments(
+    classes: ColourClasses, area_mask: NDArray[np.bool_], min_pixels: float, params: CountParams
+) -> int:
+    """Garments seen in ``area_mask`` alone: Σ over its piles of the colour classes present in each.
+
+    A *pile* is a connected component of the area's garment pixels; a colour
+    class is present in a pile if its pixels there (each class mask opened
+    first, to drop boundary specks) number at least ``min_pixels``.
+    ``area_mask`` is full resolution; ``min_pixels`` is on the ``stride`` grid.
+    A garment reaching beyond the mask counts by its part inside it; see
+    :func:`count_regions` for one count per garment over several regions.
+    """
+    return count_regions(classes, (area_mask,), min_pixels, params)[0]
+
+
+#: Units of one class in different regions are parts of one garment when they
+#: come this close (grid pixels, Chebyshev): the class masks are opened with an
+#: even kernel, which OpenCV does not reflect, so each region's mask may lose
+#: the row or column along a border: a gap of one pixel.
+_LINK_REACH = 2
+_OFFSETS = tuple(
+    (dy, dx)
+    for dy in range(-_LINK_REACH, _LINK_REACH + 1)
+    for dx in range(-_LINK_REACH, _LINK_REACH + 1)
+    if (dy, dx) != (0, 0)
+)
+
+
+def _cross_links(
+    unit: NDArray[np.int32], region: NDArray[np.int8], n_cls: int
+) -> NDArray[np.int64]:
+    """``(E, 2)`` distinct pairs of units of one colour class in different regions that touch.
+
+    *Touch*: pixels at most ``_LINK_REACH`` apart.  ``unit`` and ``region``
+    are ``(h, w)`` (−1: none).  Only pixels with such a neighbour in another
+    region are looked at (a band along the borders), and only their
+    neighbours in another region: the units of one region are
+    never joined, so a region alone counts as :func:`count_garments` does.
+    """
+    h, w = unit.shape
+    border = np.zeros((h, w), dtype=bool)
+    ring = np.ones((2 * _LINK_REACH + 1,) * 2, np.uint8)
+    for r in range(int(region.max()) + 1):
+        near = cv2.dilate((region == r).astype(np.uint8), ring).astype(bool)
+        border |= near & (region >= 0) & (region != r)
+    rows, cols = np.nonzero(border)
+    if rows.size == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    own, own_region = unit[rows, cols], region[rows, cols]
+    pairs = []
+    for dy, dx in _OFFSETS:
+        at = (np.clip(rows + dy, 0, h - 1), np.clip(cols + dx, 0, w - 1))
+        other = unit[at]
+        touch = (
+            (own >= 0) & (other >= 0) & (region[at] != own_region) & (other % n_cls == own % n_cls)
+        )
+        if touch.any():
+            pairs.append(np.stack([own[touch], other[touch]], axis=1).astype(np.int64))
+    if not pairs:
+        return np.zeros((0, 2), dtype=np.int64)
+    return np.unique(np.sort(np.concatenate(pairs), axis=1), axis=0)
+
+
+def _garment_of(n_units: int, links: NDArray[np.int64]) -> NDArray[np.intp]:
+    """``(n_units,)`` one representative unit per group of linked units (union-find).
+
+    The loops run over the links and the units in them (a few per garment
+    lying across a border), never over pixels.
+    """
+    root = np.arange(n_units, dtype=np.intp)
+
+    def find(u: int) -> int:
+        while root[u] != u:
+            u = int(root[u])
+        return u
+
+    for a, b in links:
+        ra, rb = find(int(a)), find(int(b))
+        if ra != rb:
+            root[max(ra, rb)] = min(ra, rb)
+    for u in np.unique(links):
+        root[u] = find(int(u))
+    return root
+
+
+def count_regions(
+    classes: ColourClasses,
+    regions: Sequence[NDArray[np.bool_]],
+    min_pixels: float,
+    params: CountParams,
+) -> tuple[int, ...]:
+    """Garments seen in each region, each garment counted once, where most of it is seen.
+
+    In each region (full-resolution ``(H, W)`` bool masks of garment pixels,
+    disjoint) a *unit* is the pixels of one colour class in one pile (a
+    connected component of the region's garment pixels), as in
+    :func:`count_garments`.  Units of the same class in different regions
+    whose pixels touch are parts of one garment crossing a border (or a strip
+    between the areas, when it is one of the regions).  A garment counts if
+    its units hold at least ``min_pixels`` (``stride`` grid) together, and
+    only in the region holding most of them (the first on a tie).  A garment
+    wholly inside one region counts exactly as :func:`count_garments` counts it.
+
+    Returns:
+        ``(len(regions),)`` raw counts.
+    """
+    if not regions:
+        return ()
+    s = classes.stride
+    n_cls = len(classes.hue_peaks) + 1
+    unit = np.full(classes.labels.shape, -1, dtype=np.int32)
+    region = np.full(classes.labels.shape, -1, dtype=np.int8)
+    region_of: list[NDArray[np.intp]] = []
+    base = 0
+    for r, mask in enumerate(regions):
+        local, n_ids = _units(classes, mask[::s, ::s], params)
+        kept = local >= 0
+        unit[kept] = local[kept] + base  # base is a multiple of n_cls: class = id % n_cls
+        region[kept] = r
+        region_of.append(np.full(n_ids, r, dtype=np.intp))
+        base += n_ids
+    sizes = np.bincount(unit[unit >= 0], minlength=base)
+    garment = _garment_of(base, _cross_links(unit, region, n_cls))
+    n_reg = len(regions)
+    per = np.bincount(
+        garment * n_reg + np.concatenate(region_of), weights=sizes, minlength=base * n_reg
+    ).reshape(base, n_reg)
+    total = per.sum(axis=1)
+    counted = (total >= min_pixels) & (total > 0)
+    where = np.argmax(per[counted], axis=1)
+    counts = np.bincount(where, minlength=n_reg)
+    return tuple(int(c) for c in counts)
 
 
 def min_component_pixels(
@@ -192,6 +332,24 @@ def min_component_pixels(
     z = float(np.median(d)) if d.size else 1.0
     full_px = params.min_area_m2 / ((z / fx) * (z / fy))
     return full_px / (params.stride * params.stride)
+
+
+def visible_area_m2(
+    depth: NDArray[np.float32], mask: NDArray[np.bool_], fx: float, fy: float
+) -> float:
+    """Area (m²) seen in the ``(H, W)`` ``mask``: Σ of each pixel's footprint ``(z / fx)(z / fy)``.
+
+    ``depth``: ``(H, W)`` float32, metres; a pixel without a return takes the
+    mask's median depth.  Footprints are perpendicular to the optical axis
+    (a looking-down camera: the area on the table).
+    """
+    d = depth[mask].astype(np.float64)
+    ok = np.isfinite(d) & (d > 0)
+    if not ok.any():
+        return 0.0
+    if not ok.all():
+        d = np.where(ok, d, float(np.median(d[ok])))
+    return float(np.sum(d * d) / (fx * fy))
 
 
 def cap_count(n: int, cap: int) -> int:

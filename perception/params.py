@@ -52,11 +52,19 @@ class ForegroundParams:
             table plane exceeds this.  Must exceed the depth noise by several σ.
         median_px: median filter on the height image before thresholding (3 or 5).
         open_px: morphological opening of the mask (removes specks this small).
+        stray_margin_m: cloth outside both areas is *stray* when it lies inside
+            the bounding rectangle of the two areas grown by this margin (so
+            also on any strip of table between them).  Keep it inside the
+            table top and short of anything standing on the table: the twin's
+            3 cm rim stands 2.5 cm outside the areas, so 2 cm (the 5x5 median
+            reaches ~4 mm further out at 1 m) keeps the rim out; a real
+            table's edge, seen beyond it, would be taken for cloth.
     """
 
     min_height_m: float = 0.003
     median_px: int = 5
     open_px: int = 3
+    stray_margin_m: float = 0.02
 
 
 @dataclass(frozen=True)
@@ -188,6 +196,11 @@ class PerceptionParams:
         ):
             if k not in (1, 3, 5):
                 raise PerceptionInputError(f"params: {name}: expected 1, 3 or 5, found {k}")
+        if not self.foreground.stray_margin_m >= 0.0:
+            raise PerceptionInputError(
+                "params: foreground.stray_margin_m: expected >= 0, found "
+                f"{self.foreground.stray_margin_m}"
+            )
         if self.highest.min_filter_px < 1:
             raise PerceptionInputError(
                 f"params: highest.min_filter_px: expected >= 1, found {self.highest.min_filter_px}"

@@ -14,7 +14,7 @@ import numpy as np
 import open3d as o3d
 from numpy.typing import NDArray
 
-from perception.areas import Area, area_labels, garment_mask, xy_labels
+from perception.areas import AREAS, Area, area_labels, foreground, stray_region, xy_labels
 from perception.cloud import (
     OrganisedPoints,
     organised_points,
@@ -25,9 +25,10 @@ from perception.frame import Frame
 from perception.garments import (
     cap_count,
     colour_classes,
-    count_garments,
     count_label,
+    count_regions,
     min_component_pixels,
+    visible_area_m2,
 )
 from perception.grasp import GraspPoint, WrinkledPoint
 from perception.highest import highest_point, robust_heights
@@ -77,6 +78,12 @@ class Perception:
         garments: ``(H, W)`` bool, garment pixels in either area.
         wrinkles: the wrinkledness map.
         points: the organised points (camera and world frames).
+        stray_seen: garments seen outside both areas (on the table around and
+            between them), raw: those whose visible cloth lies mostly there;
+            the POMDP has no place for them (logged only).
+        stray_area_m2: visible cloth outside both areas, m² (every stray
+            garment pixel, also those of garments lying mostly on an area).
+        stray_mask: ``(H, W)`` bool, the garment pixels outside both areas.
     """
 
     left: AreaView
@@ -87,6 +94,9 @@ class Perception:
     garments: NDArray[np.bool_]
     wrinkles: WrinkleMap
     points: OrganisedPoints
+    stray_seen: int
+    stray_area_m2: float
+    stray_mask: NDArray[np.bool_]
 
     @property
     def observation(self) -> tuple[int, int]:
@@ -150,25 +160,38 @@ def perceive(
     plane = fit_table_plane(sample, frame.table, p.plane, _rng(p, rng))
     heights = plane.heights(pts.world)
     labels = area_labels(pts.world, frame.table)
-    garments = garment_mask(heights, labels, p.foreground)
+    near = stray_region(pts.world, labels, frame.table, p.foreground.stray_margin_m)
+    garments, stray = foreground(heights, labels, near, p.foreground)
     wmap = frame_wrinkles(frame, garments, plane.normal, p.wrinkle)
     robust = robust_heights(heights, garments, p.highest)
-    classes = colour_classes(frame.color, garments, p.count)
+    cloth = garments | stray
+    classes = colour_classes(frame.color, cloth, p.count)
     k = frame.intrinsics
-    min_px = min_component_pixels(frame.depth, garments, k.fx, k.fy, p.count)
-    views = []
-    for area in (Area.LEFT, Area.RIGHT):
-        mask = garments & (labels == area)
-        raw = count_garments(classes, mask, min_px, p.count)
-        views.append(
-            AreaView(
-                area=area,
-                seen=cap_count(raw, p.count.cap),
-                raw_count=raw,
-                highest=highest_point(robust, mask, heights, pts),
-                wrinkled=most_wrinkled(wmap, mask, heights, pts, p.wrinkle),
-                mask=mask,
-                cap=p.count.cap,
-            )
+    min_px = min_component_pixels(frame.depth, cloth, k.fx, k.fy, p.count)
+    masks = [garments & (labels == area) for area in AREAS]
+    *raw_counts, stray_seen = count_regions(classes, [*masks, stray], min_px, p.count)
+    views = [
+        AreaView(
+            area=area,
+            seen=cap_count(raw, p.count.cap),
+            raw_count=raw,
+            highest=highest_point(robust, mask, heights, pts),
+            wrinkled=most_wrinkled(wmap, mask, heights, pts, p.wrinkle),
+            mask=mask,
+            cap=p.count.cap,
         )
-    return Perception(views[0], views[1], plane, heights, labels, garments, wmap, pts)
+        for area, mask, raw in zip(AREAS, masks, raw_counts, strict=True)
+    ]
+    return Perception(
+        left=views[0],
+        right=views[1],
+        plane=plane,
+        heights=heights,
+        labels=labels,
+        garments=garments,
+        wrinkles=wmap,
+        points=pts,
+        stray_seen=stray_seen,
+        stray_area_m2=visible_area_m2(frame.depth, stray, k.fx, k.fy),
+        stray_mask=stray,
+    )
