@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from perception.frame import Frame
+from perception.frame import AreaBounds, Frame, TableGeometry
 from perception.synthetic import (
     PALETTE,
     TABLE,
@@ -25,15 +25,30 @@ SPIKE_FRACTION = 0.001
 COLOR_NOISE = 3.0
 
 
-def shoot(field: HeightField, rng: np.random.Generator | None = None, noisy: bool = False) -> Frame:
+#: The default scene's table with areas that meet at x = 0 (as the twin's meet at
+#: y = 0): no strip of table between them.
+MEETING = TableGeometry(
+    top_z=TABLE.top_z,
+    left=AreaBounds(-0.55, 0.0, -0.35, 0.35),
+    right=AreaBounds(0.0, 0.55, -0.35, 0.35),
+)
+
+
+def shoot(
+    field: HeightField,
+    rng: np.random.Generator | None = None,
+    noisy: bool = False,
+    table: TableGeometry = TABLE,
+) -> Frame:
     """Render ``field`` with the default 640×480 look-down camera, optionally with noise."""
     k, pose = look_down_camera()
     if not noisy:
-        return render(field, k, pose)
+        return render(field, k, pose, table=table)
     return render(
         field,
         k,
         pose,
+        table=table,
         rng=rng,
         depth_noise_m=DEPTH_NOISE_M,
         spike_fraction=SPIKE_FRACTION,
@@ -63,6 +78,25 @@ def patches(field: HeightField, area: str, k: int, first_colour: int = 0) -> Hei
         shape = rectangle(field, (cx, cy), (0.14, 0.12), 0.3 * n, 0.01)
         field = add_layer(field, shape, PALETTE[(first_colour + n) % len(PALETTE)])
     return field
+
+
+def strip(
+    field: HeightField,
+    x_from: float,
+    x_to: float,
+    y: float = 0.0,
+    width: float = 0.12,
+    colour: int = 0,
+    thickness: float = 0.01,
+) -> HeightField:
+    """A flat garment from world ``x_from`` to ``x_to`` (m), ``width`` across, centred on ``y``.
+
+    Placed over the border (the default areas leave x in (−0.05, 0.05) between
+    them) it lies across it; placed between them, on neither area.
+    """
+    centre = ((x_from + x_to) / 2, y)
+    shape = rectangle(field, centre, (x_to - x_from, width), 0.0, thickness)
+    return add_layer(field, shape, PALETTE[colour % len(PALETTE)])
 
 
 def table() -> HeightField:

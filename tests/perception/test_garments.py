@@ -88,17 +88,19 @@ def test_documented_failure_a_hidden_garment_is_not_seen() -> None:
     assert perceive(shoot(field)).right.raw_count == 1
 
 
-def test_documented_failure_a_garment_across_the_border_counts_in_both_areas() -> None:
+def test_a_garment_across_the_border_counts_in_one_area_only() -> None:
     field = table()
     across = rectangle(field, (0.0, 0.0), (0.30, 0.12), 0.0, 0.01)
     field = add_layer(field, across, PALETTE[4])
-    assert perceive(shoot(field)).observation == (1, 1)
+    result = perceive(shoot(field))
+    assert sorted(result.observation) == [0, 1] and result.stray_seen == 0
 
 
-def test_a_garment_off_the_areas_is_not_counted() -> None:
+def test_a_garment_off_the_areas_is_not_counted_in_them_but_as_stray() -> None:
     field = table()
     field = add_layer(field, rectangle(field, (0.0, 0.2), (0.06, 0.12), 0.0, 0.01), PALETTE[0])
-    assert perceive(shoot(field)).observation == (0, 0)
+    result = perceive(shoot(field))
+    assert result.observation == (0, 0) and result.stray_seen == 1
 
 
 def test_caps_and_labels() -> None:

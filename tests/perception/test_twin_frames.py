@@ -53,6 +53,9 @@ def test_twin_pile_is_seen_on_the_right(name: str, n: int, top_m: float, seed: i
     assert result.left.raw_count == 0 and result.left.highest is None
     assert result.right.raw_count == n
     assert result.observation == (0, min(n, 4))
+    # Cloth lies on the 8 cm strip between these frames' areas, all of it
+    # parts of garments lying mostly on the right area.
+    assert result.stray_seen == 0 and result.stray_area_m2 > 0.001
     top = result.right.highest
     assert top is not None and top.position[2] == pytest.approx(top_m, abs=0.003)
     wrinkled = result.right.wrinkled
