@@ -61,10 +61,10 @@ def smooth_heights(heights: NDArray[np.float32], median_px: int) -> NDArray[np.f
 
 def _opened(mask: NDArray[np.bool_], open_px: int) -> NDArray[np.bool_]:
     """``mask`` after a morphological opening with an ``open_px`` square (1: unchanged)."""
-    m = mask.astype(np.uint8)
-    if open_px > 1:
-        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, np.ones((open_px, open_px), np.uint8))
-    out: NDArray[np.bool_] = m.astype(bool)
+    if open_px <= 1:
+        return mask.copy()
+    kernel = np.ones((open_px, open_px), np.uint8)
+    out: NDArray[np.bool_] = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_OPEN, kernel) > 0
     return out
 
 

@@ -17,9 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from perception.areas import Area, area_labels, garment_mask
+from perception.areas import Area, area_labels, foreground, garment_mask, stray_region
 from perception.cloud import organised_points, sample_world_points
-from perception.garments import colour_classes, count_garments, min_component_pixels
+from perception.garments import colour_classes, count_regions, min_component_pixels
 from perception.highest import highest_point, robust_heights
 from perception.params import PerceptionParams
 from perception.perceive import perceive, table_cloud
@@ -68,14 +68,13 @@ def run(repeats: int) -> dict[str, Any]:
         return [highest_point(robust, m, heights, pts) for m in masks]
 
     def seen() -> object:
-        g = garment_mask(heights, labels, params.foreground)
-        classes = colour_classes(frame.color, g, params.count)
+        near = stray_region(pts.world, labels, frame.table, params.foreground.stray_margin_m)
+        g, stray = foreground(heights, labels, near, params.foreground)
+        classes = colour_classes(frame.color, g | stray, params.count)
         k = frame.intrinsics
-        min_px = min_component_pixels(frame.depth, g, k.fx, k.fy, params.count)
-        return [
-            count_garments(classes, g & (labels == a), min_px, params.count)
-            for a in (Area.LEFT, Area.RIGHT)
-        ]
+        min_px = min_component_pixels(frame.depth, g | stray, k.fx, k.fy, params.count)
+        regions = [g & (labels == a) for a in (Area.LEFT, Area.RIGHT)]
+        return count_regions(classes, [*regions, stray], min_px, params.count)
 
     return {
         "frame": f"{frame.shape[1]}x{frame.shape[0]} synthetic, 2 + 4 garments",

@@ -15,6 +15,8 @@ from perception.perceive import AreaView, Perception
 
 #: Drawing colours (BGR) per area.
 _AREA_BGR = {Area.LEFT: (255, 200, 0), Area.RIGHT: (0, 200, 255)}
+#: Outline of stray cloth (on the table outside both areas).
+_STRAY_BGR = (255, 0, 255)
 
 
 def _project(frame: Frame, xyz: NDArray[np.float64]) -> NDArray[np.int32]:
@@ -58,7 +60,7 @@ def _marks(img: NDArray[np.uint8], view: AreaView) -> None:
 
 
 def annotated(frame: Frame, result: Perception) -> NDArray[np.uint8]:
-    """BGR image: area outlines, garment outlines per area, counts, grasp points.
+    """BGR image: area outlines, garment outlines per area and outside them, counts, grasp points.
 
     Triangle = highest point, circle = most wrinkled point.
     """
@@ -76,7 +78,14 @@ def annotated(frame: Frame, result: Perception) -> NDArray[np.uint8]:
         org = (int(anchor[0]) + 4, max(int(anchor[1]) - 6, 16))
         cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 4, cv2.LINE_AA)
         cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.6, bgr, 2, cv2.LINE_AA)
-    _caption(img, "triangle: highest point   circle: most wrinkled point")
+    contours, _ = cv2.findContours(
+        result.stray_mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE
+    )
+    cv2.drawContours(img, contours, -1, _STRAY_BGR, 2)
+    _caption(
+        img,
+        f"triangle: highest point  circle: most wrinkled point  stray: {result.stray_seen}",
+    )
     return img
 
 

@@ -32,12 +32,17 @@ def _area(view: AreaView) -> dict[str, Any]:
 
 
 def as_dict(result: Perception) -> dict[str, Any]:
-    """JSON-ready summary: garments seen and grasp points per area, the table plane."""
+    """JSON-ready summary: garments seen and grasp points per area, stray cloth, the table plane."""
     pl = result.plane
     return {
         "observation": list(result.observation),
         "left": _area(result.left),
         "right": _area(result.right),
+        "stray": {
+            "seen": result.stray_seen,
+            "area_m2": result.stray_area_m2,
+            "garment_pixels": int(result.stray_mask.sum()),
+        },
         "table_plane": {
             "source": pl.source,
             "normal": list(pl.normal),
@@ -68,5 +73,9 @@ def as_lines(result: Perception) -> list[str]:
         lines.append(f"{name}: {view.seen_label} garments seen ({view.raw_count} found)")
         lines.append(f"  highest:  {_fmt(view.highest, ' mm', 1000.0)}")
         lines.append(f"  wrinkled: {_fmt(view.wrinkled, '', 1.0)}")
+    lines.append(
+        f"outside the areas: {result.stray_seen} garments seen, "
+        f"{1e4 * result.stray_area_m2:.0f} cm2 of cloth"
+    )
     lines.append(f"observation: {result.left.seen_label}, {result.right.seen_label}")
     return lines

@@ -82,6 +82,9 @@ class StepRecord:
         tree: every behaviour's status at the end of the step.
         outcome: the episode's outcome if it ended in this step, else ``None``.
         reason: why it ended ("" otherwise).
+        stray_seen: garments perception saw on the table outside both areas at
+            the start of the step (logged only; the planner is not told).
+        stray_area_m2: visible cloth it saw there, m².
     """
 
     step: int
@@ -100,6 +103,8 @@ class StepRecord:
     tree: tuple[NodeStatus, ...]
     outcome: str | None
     reason: str
+    stray_seen: int = 0
+    stray_area_m2: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -226,6 +231,7 @@ class _Runner:
             keys.OBSERVATION: None,
             keys.SEEN: None,
             keys.GRASP_POINTS: {},
+            keys.STRAY: (0, 0.0),
             keys.BELIEF: planner.initial_belief(),
             keys.BELIEF_NOTE: "",
             keys.ACTION: None,
@@ -305,6 +311,7 @@ class _Runner:
             if removed >= 1 and tally.first_removal is None:
                 tally.first_removal = len(tally.actions)
         seen = self.board.get(keys.SEEN)
+        stray_seen, stray_area_m2 = self.board.get(keys.STRAY)
         record = StepRecord(
             step=tally.steps,
             sim_steps=self.clock.steps,
@@ -322,6 +329,8 @@ class _Runner:
             tree=tree_statuses(self.root),
             outcome=self.board.get(keys.OUTCOME),
             reason=str(self.board.get(keys.REASON)),
+            stray_seen=int(stray_seen),
+            stray_area_m2=float(stray_area_m2),
         )
         tally.steps += 1
         return record

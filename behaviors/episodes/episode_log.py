@@ -7,7 +7,8 @@ Format ``clothsep-episode/1``.  Every line is a JSON object with ``"type"``:
   (the names of the ``SeedSequence(seed).spawn`` children, in spawn order),
   ``model_sha256``, ``policy_sha256``, ``planner``;
 - ``step``: the fields of :class:`behaviors.episodes.episode.StepRecord` (``truth`` as
-  an object, ``tree`` as a list of ``[depth, kind, name, status, message]``);
+  an object, ``tree`` as a list of ``[depth, kind, name, status, message]``;
+  ``stray_seen`` and ``stray_area_m2`` absent in older logs: read as 0);
 - ``summary``: the fields of :class:`behaviors.episodes.episode.Summary`.
 
 Lines are written with sorted keys and no wall-clock time or machine path, so
@@ -144,6 +145,8 @@ def step_from_line(obj: dict[str, Any]) -> StepRecord:
         ),
         outcome=obj["outcome"],
         reason=str(obj["reason"]),
+        stray_seen=int(obj.get("stray_seen", 0)),  # absent in older logs
+        stray_area_m2=float(obj.get("stray_area_m2", 0.0)),
     )
 
 

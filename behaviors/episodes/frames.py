@@ -75,9 +75,10 @@ def caption(record: StepRecord) -> list[str]:
     best = int(np.argmax(record.belief))
     action = record.action_name or f"no action ({record.outcome}: {record.reason})"
     t = record.truth
+    stray = f" stray={record.stray_seen}" if record.stray_seen else ""
     return [
         f"step {record.step}: {action}",
-        f"seen L={record.seen[0]} R={record.seen[1]}; "
+        f"seen L={record.seen[0]} R={record.seen[1]}{stray}; "
         f"belief {CountBuckets.for_states(len(record.belief)).state_names[best]}"
         f" p={record.belief[best]:.2f}",
         f"after: truth L={t.left} R={t.right} basket={t.basket} stray={t.stray} lost={t.elsewhere}",

@@ -256,7 +256,13 @@ class PerceptionAdapter:
                 points[(area, "highest")] = GraspPoint(*view.highest.world)
             if view.wrinkled is not None:
                 points[(area, "wrinkle")] = GraspPoint(*view.wrinkled.world)
-        return Percept(seen.left.raw_count, seen.right.raw_count, points)
+        return Percept(
+            seen.left.raw_count,
+            seen.right.raw_count,
+            points,
+            stray_seen=seen.stray_seen,
+            stray_area_m2=seen.stray_area_m2,
+        )
 
 
 def build_real(scenario: Scenario, seeds: SeedStreams) -> Components:

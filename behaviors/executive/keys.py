@@ -6,6 +6,7 @@ key                        written by                   read by
 ``/percept/observation``   Perceive                     Update belief
 ``/percept/seen``          Perceive                     (log, display)
 ``/percept/grasp_points``  Perceive                     motion leaves
+``/percept/stray``         Perceive                     (log)
 ``/belief/vector``         Update belief (runner init)  Goal guard, Plan
 ``/belief/note``           Update belief                (log)
 ``/plan/action``           Plan (runner init: None)     Update belief, dispatch guards,
@@ -24,6 +25,8 @@ step, to score it; no behaviour of the tree calls ``ground_truth``.
 OBSERVATION = "/percept/observation"
 SEEN = "/percept/seen"
 GRASP_POINTS = "/percept/grasp_points"
+#: ``(stray_seen, stray_area_m2)``: cloth on the table outside both areas.
+STRAY = "/percept/stray"
 BELIEF = "/belief/vector"
 BELIEF_NOTE = "/belief/note"
 ACTION = "/plan/action"
@@ -35,6 +38,7 @@ ALL = (
     OBSERVATION,
     SEEN,
     GRASP_POINTS,
+    STRAY,
     BELIEF,
     BELIEF_NOTE,
     ACTION,

@@ -51,7 +51,7 @@ class _Leaf(FastBehaviour):
 class Perceive(_Leaf):
     """Capture a frame and count garments per area; write observation and grasp points."""
 
-    writes = (keys.OBSERVATION, keys.SEEN, keys.GRASP_POINTS)
+    writes = (keys.OBSERVATION, keys.SEEN, keys.GRASP_POINTS, keys.STRAY)
     needs = ("twin", "perception", "model")
 
     def update(self) -> Status:
@@ -63,8 +63,10 @@ class Perceive(_Leaf):
         self.board.set(keys.OBSERVATION, observation)
         self.board.set(keys.SEEN, (percept.seen_left, percept.seen_right))
         self.board.set(keys.GRASP_POINTS, dict(percept.grasp_points))
+        self.board.set(keys.STRAY, (int(percept.stray_seen), float(percept.stray_area_m2)))
+        stray = f", stray {percept.stray_seen}" if percept.stray_seen else ""
         self.feedback_message = (
-            f"seen left {percept.seen_left}, right {percept.seen_right}"
+            f"seen left {percept.seen_left}, right {percept.seen_right}{stray}"
             f" -> o={state_label(observation, model.n_states)}"
         )
         return Status.SUCCESS

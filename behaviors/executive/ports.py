@@ -167,11 +167,16 @@ class Percept:
         seen_left: garments seen in the left area (0, 1, 2, ...; not bucketed).
         seen_right: garments seen in the right area.
         grasp_points: ``(area, kind)`` → grasp point, for the areas where one was found.
+        stray_seen: garments seen on the table outside both areas (logged
+            only: the POMDP has no place for them).
+        stray_area_m2: visible cloth on the table outside both areas, m².
     """
 
     seen_left: int
     seen_right: int
     grasp_points: dict[tuple[Area, PointKind], GraspPoint]
+    stray_seen: int = 0
+    stray_area_m2: float = 0.0
 
     def seen(self, area: Area) -> int:
         """Garments seen in ``area``."""

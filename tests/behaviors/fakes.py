@@ -175,9 +175,11 @@ class FakePerception:
 
     Attributes:
         misses: successive ``(left, right)`` overrides of what is seen (then the truth).
+        stray: ``(garments, m²)`` reported outside the areas in every percept.
     """
 
     misses: list[tuple[int, int]] = field(default_factory=list)
+    stray: tuple[int, float] = (0, 0.0)
 
     def perceive(self, frame: object) -> Percept:
         assert isinstance(frame, FakeFrame)
@@ -188,7 +190,7 @@ class FakePerception:
             if count > 0:
                 points[(area, "highest")] = GraspPoint(x, 0.0, 0.05)
                 points[(area, "wrinkle")] = GraspPoint(x, 0.02, 0.03)
-        return Percept(left, right, points)
+        return Percept(left, right, points, stray_seen=self.stray[0], stray_area_m2=self.stray[1])
 
 
 class ScriptedPlanner:

@@ -24,12 +24,14 @@ def test_synth_then_perceive_prints_counts_and_writes_pictures(
     assert data["observation"] == [2, 4]
     assert data["right"]["seen_label"] == ">3" and data["right"]["raw_count"] == 5
     assert data["left"]["highest"]["approach"] == [0.0, 0.0, -1.0]
+    assert data["stray"]["seen"] == 0 and data["stray"]["area_m2"] >= 0.0
     for name in ("f-perception.png", "f-wrinkles.png"):
         img = cv2.imread(str(out / name))
         assert img is not None and img.shape == (480, 640, 3)
     assert main(["perceive", str(frame), "--no-pictures"]) == 0
     text = capsys.readouterr().out
     assert "left: 2 garments seen" in text and "right: >3 garments seen" in text
+    assert "outside the areas: 0 garments seen" in text
 
 
 def test_bad_frame_file_is_one_line_and_exit_2(

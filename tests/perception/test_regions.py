@@ -8,6 +8,8 @@ garments wholly inside one area count exactly as the per-area rule counts them.
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from numpy.typing import NDArray
@@ -160,7 +162,7 @@ def _columns(shape: tuple[int, int], *bounds: int) -> list[NDArray[np.bool_]]:
     cols = np.arange(shape[1])[None, :]
     return [
         np.broadcast_to((cols >= a) & (cols < b), shape).copy()
-        for a, b in zip(bounds[:-1], bounds[1:], strict=True)
+        for a, b in itertools.pairwise(bounds)
     ]
 
 
