@@ -5,23 +5,36 @@ one.  Garment pixels (above the table, :mod:`perception.areas`) are split
 into colour classes: one *achromatic* class (low saturation or dark: white,
 grey, black garments) and one class per peak of the circular hue histogram
 (each hue bin joins the peak it climbs to; peaks with a shallow valley
-between them merge).  The garment pixels of an area fall into piles
-(connected components); the garments seen in a pile are the colour classes
-with at least ``min_area_m2`` of visible pixels in it (each class mask is
-opened first to drop boundary specks); the area's count is the sum over its
-piles.  So a garment seen in several pieces (cut by another lying across it,
-or a corner poking through another) counts once, and separate garments of
-the same colour count separately when they lie apart.
+between them merge).  The garment pixels of each region (the left area, the
+right area, and the *stray* cloth on the table outside both) fall into piles
+(connected components); a *unit* is the pixels of one colour class in one
+pile (each class mask opened first, to drop boundary specks).  Units of the
+same class in different regions that touch (within 2 grid pixels) are parts
+of one garment lying across a border, or across the strip of table between
+the areas; a garment counts once if its units hold at least ``min_area_m2``
+of visible pixels together, in the region holding most of them
+(:func:`count_regions`).  So a garment seen in several pieces (cut by
+another lying across it, or a corner poking through another) counts once,
+separate garments of the same colour count separately when they lie apart,
+and a garment wholly inside one area counts as the per-area rule
+(:func:`count_garments`) counts it.
 
 What this gets wrong (the POMDP's observation table absorbs it once
 calibrated in the twin):
 
 - two garments of the same colour class in one pile (touching, overlapping,
-  or both touching a third) count as one;
+  or both touching a third) count as one; so do two of the same class that
+  touch across the border between the areas (the twin's areas meet), each
+  lying wholly in its own area: they count once, in the area where more of
+  them is seen;
 - a garment fully hidden under others is not seen at all; one whose visible
   part is smaller than ``min_area_m2`` is not counted;
-- a garment lying across the border between the areas counts in both
-  areas (each visible part large enough); the parts on no area are ignored;
+- a garment across the border counts where most of its *visible* cloth
+  lies, which need not be where most of the garment lies (one partly
+  covered by another);
+- cloth outside both areas is looked at only within
+  ``ForegroundParams.stray_margin_m`` of their bounding rectangle; beyond
+  it, it is ignored;
 - a multi-coloured (striped, printed) garment counts once per colour;
 - strong shading can push a dark, weakly saturated garment into the
   achromatic class.
