@@ -1,5 +1,5 @@
 # Grasp and observation tables measured in the twin by `clothsep calibrate`
-# (behaviors/calibration.py): per trial a pile, one frame through the real
+# (behaviors/lab/calibration.py): per trial a pile, one frame through the real
 # perception, one action of the trial's kind (grasp, lift, leave on the other
 # area or in the basket, settle); garments taken = garments that left the
 # grasped area (ground truth).  Half the trials
@@ -14,10 +14,9 @@
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
-name: twin-seed2
-provenance: 'Measured in the twin (clothsep 0.1.0): 306 trials used, 1 discarded, 5 per cell, seed 2;
-  plus the 87 trials of calibration-seed1-partial.jsonl (sha256 f2048b3e79a36d52), garments from paper-5-partial.yaml;
-  actions and settings from paper.yaml.'
+name: twin-seed3
+provenance: 'Measured in the twin (clothsep 0.1.0): 1319 trials used, 1 discarded, 30 per cell, seed 3,
+  garments from paper-5-partial.yaml; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -37,252 +36,252 @@ observe:
   left: &id001
     units: counts
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
-    trials: 612
+    trials: 2638
     table:
-    - [305, 1, 0, 0, 0]
-    - [0, 82, 0, 0, 0]
-    - [0, 33, 41, 1, 0]
-    - [0, 21, 20, 33, 0]
-    - [0, 18, 11, 14, 32]
+    - [1319, 0, 0, 0, 0]
+    - [0, 326, 4, 0, 0]
+    - [0, 163, 167, 0, 0]
+    - [0, 124, 70, 136, 0]
+    - [0, 86, 66, 47, 130]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 60
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 14, 0, 0, 0]
-    - [0, 4, 11, 0, 0]
-    - [0, 2, 1, 12, 0]
-    - [0, 0, 0, 0, 15]
+    - [0, 30, 0, 0, 0]
+    - [0, 4, 26, 0, 0]
+    - [0, 1, 0, 29, 0]
+    - [0, 0, 0, 2, 28]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 60
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 15, 0, 0, 0]
-    - [0, 3, 12, 0, 0]
-    - [0, 0, 0, 15, 0]
-    - [0, 0, 0, 0, 15]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 2, 1, 27, 0]
+    - [0, 0, 0, 1, 29]
   move R->L highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 27
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 12, 0, 0, 0]
-    - [0, 1, 4, 0, 0]
-    - [0, 0, 0, 5, 0]
-    - [0, 0, 0, 0, 5]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 0, 0, 1]
   move R->L highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [1, 4, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 28, 1, 0, 1]
   move R->L wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 0, 5, 0, 0]
-    - [0, 0, 0, 5, 0]
-    - [0, 0, 0, 0, 5]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 1, 1, 28]
   move R->L wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 19
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 0, 5, 0, 0]
-    - [0, 0, 0, 4, 0]
-    - [0, 0, 0, 0, 5]
+    - [0, 30, 0, 0, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 2, 27]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 0, 5, 0, 0]
-    - [0, 0, 0, 5, 0]
-    - [0, 0, 0, 2, 3]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 1, 29]
   move R->L wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 2, 2, 0, 1]
+    - [0, 30, 0, 0, 0]
+    - [0, 27, 3, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 25, 2, 3, 0]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 4, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 29, 0, 1, 0]
+    - [0, 24, 6, 0, 0]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 60
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 14, 0, 0, 0]
-    - [0, 4, 11, 0, 0]
-    - [0, 2, 1, 12, 0]
-    - [0, 0, 0, 0, 15]
+    - [0, 30, 0, 0, 0]
+    - [0, 4, 26, 0, 0]
+    - [0, 1, 0, 29, 0]
+    - [0, 0, 0, 2, 28]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 60
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 15, 0, 0, 0]
-    - [0, 3, 12, 0, 0]
-    - [0, 0, 0, 15, 0]
-    - [0, 0, 0, 0, 15]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 2, 1, 27, 0]
+    - [0, 0, 0, 1, 29]
   move L->R highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 27
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 12, 0, 0, 0]
-    - [0, 1, 4, 0, 0]
-    - [0, 0, 0, 5, 0]
-    - [0, 0, 0, 0, 5]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 0, 0, 1]
   move L->R highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [1, 4, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 28, 1, 0, 1]
   move L->R wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 0, 5, 0, 0]
-    - [0, 0, 0, 5, 0]
-    - [0, 0, 0, 0, 5]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 1, 1, 28]
   move L->R wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 19
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 0, 5, 0, 0]
-    - [0, 0, 0, 4, 0]
-    - [0, 0, 0, 0, 5]
+    - [0, 30, 0, 0, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 2, 27]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 0, 5, 0, 0]
-    - [0, 0, 0, 5, 0]
-    - [0, 0, 0, 2, 3]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 1, 29]
   move L->R wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 2, 2, 0, 1]
+    - [0, 30, 0, 0, 0]
+    - [0, 27, 3, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 25, 2, 3, 0]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 4, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 29, 0, 1, 0]
+    - [0, 24, 6, 0, 0]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 27, 3, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 30, 0, 0, 0]
   remove R:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 20
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 4, 1, 0, 0]
-    - [0, 5, 0, 0, 0]
-    - [0, 5, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 27, 3, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 30, 0, 0, 0]
