@@ -237,6 +237,22 @@ def twin_config(scenario: Scenario, seed: int) -> TwinConfig:
     )
 
 
+def seeded_pile(
+    garments: Sequence[Garment], occlusion: str, seed: int, depth_noise_m: float, source: str
+) -> tuple[TwinConfig, np.random.Generator]:
+    """A lab pile's twin configuration and its perception noise generator, both drawn
+    from one ``seed`` (calibration trials, counting piles)."""
+    twin_seq, perception_seq = np.random.SeedSequence(seed).spawn(2)
+    config = TwinConfig(
+        garments=garment_specs(garments),
+        occlusion=Occlusion(occlusion),
+        seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
+        depth_noise_m=depth_noise_m,
+        source=source,
+    )
+    return config, np.random.default_rng(perception_seq)
+
+
 # -- perception ----------------------------------------------------------------------------
 
 

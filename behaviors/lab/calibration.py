@@ -237,16 +237,14 @@ def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
 
 def run_trial(spec: TrialSpec) -> TrialResult:
     """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
-    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, garment_specs
-    from twin.config import Occlusion, TwinConfig
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, seeded_pile
 
-    twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
-    config = TwinConfig(
-        garments=garment_specs(spec.garments),
-        occlusion=Occlusion(spec.occlusion),
-        seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
-        depth_noise_m=spec.depth_noise_m,
-        source=f"calibration trial {spec.index}",
+    config, perception_rng = seeded_pile(
+        spec.garments,
+        spec.occlusion,
+        spec.seed,
+        spec.depth_noise_m,
+        f"calibration trial {spec.index}",
     )
 
     area: Area = "left" if spec.handled else "right"
@@ -272,7 +270,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     except PhysicsFault as fault:
         return result((-1, -1), None, f"discarded: pile: {fault}")
     try:
-        perception = PerceptionAdapter(np.random.default_rng(perception_seq))
+        perception = PerceptionAdapter(perception_rng)
         if spec.handled:
             _carry_pile_left(adapter, perception)
             truth = adapter.ground_truth()

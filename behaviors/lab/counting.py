@@ -159,18 +159,12 @@ def plan_piles(
 
 def run_pile(spec: PileSpec) -> PileResult:
     """Build the pile, perceive one frame, read both truths (run it in a fresh process)."""
-    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, garment_specs
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, seeded_pile
     from behaviors.executive.ports import PhysicsFault
-    from twin.config import Occlusion, TwinConfig
     from twin.visibility import twin_visibility
 
-    twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
-    config = TwinConfig(
-        garments=garment_specs(spec.garments),
-        occlusion=Occlusion(spec.occlusion),
-        seed=int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2)),
-        depth_noise_m=spec.depth_noise_m,
-        source=f"counting pile {spec.index}",
+    config, perception_rng = seeded_pile(
+        spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, f"counting pile {spec.index}"
     )
     n = len(spec.garments)
     try:
@@ -192,9 +186,7 @@ def run_pile(spec: PileSpec) -> PileResult:
             discarded=True,
         )
     try:
-        percept = PerceptionAdapter(np.random.default_rng(perception_seq)).perceive(
-            adapter.capture()
-        )
+        percept = PerceptionAdapter(perception_rng).perceive(adapter.capture())
         truth = adapter.twin.ground_truth()
         seen = twin_visibility(adapter.twin)
     finally:
