@@ -373,14 +373,14 @@ def leave(twin: Twin, target: Target) -> Motion:
     return Motion("leave", twin, _leave_body(twin, target), LEAVE_BUDGET)
 
 
-def _settle_body(twin: Twin, budget: int) -> Body:
+def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float) -> Body:
     calm = 0
     for _ in range(budget):
         twin.step()
         yield
         dog = twin.watchdog
         still = dog.p95_speed_m_s < pile.REST_SPEED_M_S
-        calm = calm + 1 if still and dog.centroid_speed_m_s < pile.REST_CENTROID_SPEED_M_S else 0
+        calm = calm + 1 if still and dog.centroid_speed_m_s < centroid_speed_m_s else 0
         if calm >= pile.REST_STEPS:
             return True, "at rest"
     return False, (
@@ -390,8 +390,12 @@ def _settle_body(twin: Twin, budget: int) -> Body:
     )
 
 
-def settle(twin: Twin, budget: int = pile.SETTLE_BUDGET_STEPS) -> Motion:
+def settle(
+    twin: Twin,
+    budget: int = pile.SETTLE_BUDGET_STEPS,
+    centroid_speed_m_s: float = pile.REST_CENTROID_SPEED_M_S,
+) -> Motion:
     """Step until the pile is at rest (twin/pile.py): nodes' 95th-percentile speed below
-    REST_SPEED_M_S and every garment's centre slower than REST_CENTROID_SPEED_M_S, for
+    REST_SPEED_M_S and every garment's centre slower than ``centroid_speed_m_s``, for
     REST_STEPS steps in a row, within ``budget`` steps."""
-    return Motion("settle", twin, _settle_body(twin, budget), budget + 1)
+    return Motion("settle", twin, _settle_body(twin, budget, centroid_speed_m_s), budget + 1)

@@ -67,6 +67,14 @@ TOP_LAYER_M = 0.002
 #: second; a jittering heap would otherwise hold the episode for 10 s per action.
 ACTION_SETTLE_STEPS = 720
 
+#: After an action the pile counts as at rest once no garment's centre moves faster
+#: than this (with the nodes' 95th-percentile speed below pile.REST_SPEED_M_S), m/s.
+#: Dropped cloth creeps at 4-10 mm/s for seconds on end (the deformable solver's
+#: contacts have no true static friction); waiting for pile.REST_CENTROID_SPEED_M_S
+#: (4 mm/s, the pile build's rule) made the settle half of an episode's steps
+#: (default scenario, seed 7: 4,693 of 8,892) for a creep of a few millimetres.
+ACTION_REST_CENTROID_SPEED_M_S = 0.01
+
 #: Internal physics substeps per ``Twin.step`` (each of ``time_step_s / PHYSICS_SUBSTEPS``).
 PHYSICS_SUBSTEPS = 2
 
@@ -359,8 +367,9 @@ class Twin:
 
     def settle(self, budget: int = ACTION_SETTLE_STEPS) -> Motion:
         """Step until every garment is at rest (SUCCESS) or ``budget`` steps have passed
-        (FAILURE: still moving; a heap of cloth can jitter for many seconds)."""
-        return settle(self, budget)
+        (FAILURE: still moving; a heap of cloth can jitter for many seconds).  At rest
+        here: centres slower than ACTION_REST_CENTROID_SPEED_M_S."""
+        return settle(self, budget, ACTION_REST_CENTROID_SPEED_M_S)
 
     # -- truth -------------------------------------------------------------------------
     def ground_truth(self) -> GroundTruth:

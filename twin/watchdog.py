@@ -31,7 +31,8 @@ class Watchdog:
 
     def __init__(self, time_step_s: float) -> None:
         self.dt = time_step_s
-        self._previous: list[NDArray[np.float64]] | None = None
+        self._previous: NDArray[np.float64] | None = None
+        self._previous_sizes: tuple[int, ...] = ()
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
         self.centroid_speed_m_s = 0.0
@@ -39,6 +40,7 @@ class Watchdog:
     def reset(self) -> None:
         """Forget the previous step (after garments are created or removed)."""
         self._previous = None
+        self._previous_sizes = ()
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
         self.centroid_speed_m_s = 0.0
@@ -48,38 +50,55 @@ class Watchdog:
 
         Updates ``max_speed_m_s`` (fastest node), ``p95_speed_m_s`` (95th
         percentile of all nodes' speeds) and ``centroid_speed_m_s`` (fastest
-        garment centroid), m/s, over this step.
+        garment centroid), m/s, over this step.  All garments are checked in one
+        array; the garment is looked up only when a check fails.
         """
+        if not nodes:
+            self.reset()
+            return
+        sizes = tuple(len(p) for p in nodes)
+        pts = np.concatenate(nodes)
+        starts = np.cumsum((0, *sizes[:-1]))
+
+        def owner(flags: NDArray[np.bool_]) -> int:
+            first = int(np.argmax(flags))
+            return bodies[int(np.searchsorted(starts, first, side="right")) - 1]
+
+        finite = np.asarray(np.isfinite(pts).all(axis=1))
+        if not finite.all():
+            raise ExplodingNodesFault(step, owner(~finite), "node position is NaN or infinite")
+        far = np.abs(pts).max(axis=1)
+        if far.max() > MAX_COORD_M:
+            body = owner(far > MAX_COORD_M)
+            raise ExplodingNodesFault(step, body, f"a node is {far.max():.2f} m from the origin")
         x0, x1, y0, y1 = layout.TABLE_EXTENT
-        fastest = 0.0
-        centroid = 0.0
-        speeds: list[NDArray[np.float64]] = []
-        for k, (body, pts) in enumerate(zip(bodies, nodes, strict=True)):
-            if not np.all(np.isfinite(pts)):
-                raise ExplodingNodesFault(step, body, "node position is NaN or infinite")
-            far = float(np.abs(pts).max())
-            if far > MAX_COORD_M:
-                raise ExplodingNodesFault(step, body, f"a node is {far:.2f} m from the origin")
-            over = (pts[:, 0] > x0) & (pts[:, 0] < x1) & (pts[:, 1] > y0) & (pts[:, 1] < y1)
-            sunk = over & (pts[:, 2] < layout.TABLE_TOP_Z - THROUGH_TABLE_M)
-            if np.any(sunk):
-                z = float(pts[sunk, 2].min())
-                raise ThroughTableFault(
-                    step, body, f"{int(sunk.sum())} nodes below the table top (lowest z={z:.3f} m)"
-                )
-            if self._previous is not None and len(self._previous[k]) == len(pts):
-                node_speed = np.linalg.norm(pts - self._previous[k], axis=1) / self.dt
-                speeds.append(node_speed)
-                speed = float(node_speed.max())
-                moved = pts.mean(axis=0) - self._previous[k].mean(axis=0)
-                centroid = max(centroid, float(np.linalg.norm(moved)) / self.dt)
-                if speed > MAX_NODE_SPEED_M_S:
-                    raise ExplodingNodesFault(step, body, f"a node moved at {speed:.1f} m/s")
-                fastest = max(fastest, speed)
-        self._previous = [p.copy() for p in nodes]
+        x, y, z = pts[:, 0], pts[:, 1], pts[:, 2]
+        over = (x > x0) & (x < x1) & (y > y0) & (y < y1)
+        sunk = over & (z < layout.TABLE_TOP_Z - THROUGH_TABLE_M)
+        if sunk.any():
+            body = owner(sunk)
+            k = bodies.index(body)
+            mine = sunk[starts[k] : starts[k] + sizes[k]]
+            lowest = float(nodes[k][mine, 2].min())
+            raise ThroughTableFault(
+                step, body, f"{int(mine.sum())} nodes below the table top (lowest z={lowest:.3f} m)"
+            )
+        fastest = centroid = p95 = 0.0
+        previous = self._previous
+        if previous is not None and sizes == self._previous_sizes:
+            node_speed = np.sqrt(((pts - previous) ** 2).sum(axis=1)) / self.dt
+            fastest = float(node_speed.max())
+            if fastest > MAX_NODE_SPEED_M_S:
+                body = owner(node_speed > MAX_NODE_SPEED_M_S)
+                raise ExplodingNodesFault(step, body, f"a node moved at {fastest:.1f} m/s")
+            moved = np.add.reduceat(pts - previous, starts, axis=0) / np.array(sizes)[:, None]
+            centroid = float(np.sqrt((moved**2).sum(axis=1)).max()) / self.dt
+            p95 = float(np.percentile(node_speed, 95))
+        self._previous = pts
+        self._previous_sizes = sizes
         self.max_speed_m_s = fastest
         self.centroid_speed_m_s = centroid
-        self.p95_speed_m_s = float(np.percentile(np.concatenate(speeds), 95)) if speeds else 0.0
+        self.p95_speed_m_s = p95
 
 
 def check_budget(step: int, body: int, motion: str, steps: int, budget: int) -> None:

@@ -8,11 +8,15 @@ steps, one per tick) and its other calls (camera captures, motion starts,
 ground truth).  The tree's share is what remains of the episode's wall time
 after every port call (it includes the runner, the blackboard and the
 timing wrappers' own overhead); the goal compares tree + planner with the
-physics step.  Figures are medians over the repeats.
+physics step.  Figures are medians over the repeats.  Each repeat of the real
+episode runs in a fresh process: PyBullet carries state from one physics client
+to the next within a process (a second pile built in the same process settles
+differently), and only a fresh process gives the seed's logged episode.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import statistics
 import time
 from collections.abc import Callable
@@ -160,17 +164,28 @@ def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
     }
 
 
-def run_with(repeats: int, scenario: Scenario, build: Builder) -> dict[str, Any]:
-    """Medians of :func:`measure_episode` over ``repeats`` episodes."""
-    runs = [measure_episode(scenario, build) for _ in range(max(repeats, 1))]
+def medians(runs: list[dict[str, float]], scenario: Scenario) -> dict[str, Any]:
+    """The repeat count, the scenario's name and the median of every figure."""
     figures: dict[str, Any] = {"repeats": len(runs), "scenario": scenario.name}
     for key in runs[0]:
         figures[f"{key}_median"] = statistics.median(r[key] for r in runs)
     return figures
 
 
-def run(repeats: int) -> dict[str, Any]:
-    """Benchmark whole episodes of the default scenario with the real parts."""
+def run_with(repeats: int, scenario: Scenario, build: Builder) -> dict[str, Any]:
+    """Medians of :func:`measure_episode` over ``repeats`` episodes, in this process."""
+    return medians([measure_episode(scenario, build) for _ in range(max(repeats, 1))], scenario)
+
+
+def _measure_default(_: int) -> dict[str, float]:
     from behaviors.episodes.wiring import build_real
 
-    return run_with(repeats, load_scenario(DEFAULT_SCENARIO), build_real)
+    return measure_episode(load_scenario(DEFAULT_SCENARIO), build_real)
+
+
+def run(repeats: int) -> dict[str, Any]:
+    """Benchmark whole episodes of the default scenario with the real parts, one
+    fresh process per repeat, one at a time (so that they do not share the CPU)."""
+    with multiprocessing.get_context("spawn").Pool(1, maxtasksperchild=1) as pool:
+        runs = pool.map(_measure_default, range(max(repeats, 1)))
+    return medians(runs, load_scenario(DEFAULT_SCENARIO))
