@@ -7,10 +7,13 @@ import dataclasses
 import json
 import statistics
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.batch import add_batch_options
+
+if TYPE_CHECKING:
+    from behaviors.lab.experiments import EpisodeJob
 
 
 def register(subparsers: argparse._SubParsersAction[Any]) -> None:
@@ -37,18 +40,9 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
 
 
 def _experiment(args: argparse.Namespace) -> int:
-    from behaviors.episodes.episode_log import EpisodeLogWriter, package_version
     from behaviors.episodes.scenario import load_scenario
-    from behaviors.lab.batch import run_batch
-    from behaviors.lab.experiments import (
-        WALL_KEY,
-        EpisodeJob,
-        render_table,
-        run_episode_job,
-        table_iii,
-    )
-    from behaviors.lab.progress import Progress
-    from behaviors.lab.resume import finished_row
+    from behaviors.lab.experiments import EpisodeJob
+    from behaviors.lab.folder_lock import hold_folder
 
     if args.episodes < 1:
         raise ExecutiveInputError(f"experiment: --episodes: expected >= 1, found {args.episodes}")
@@ -60,7 +54,17 @@ def _experiment(args: argparse.Namespace) -> int:
         for path, name in zip(args.scenarios, names, strict=True)
         for seed in range(args.first_seed, args.first_seed + args.episodes)
     ]
-    args.out.mkdir(parents=True, exist_ok=True)
+    with hold_folder(args.out):
+        return _run_jobs(args, jobs)
+
+
+def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
+    from behaviors.episodes.episode_log import EpisodeLogWriter, package_version
+    from behaviors.lab.batch import run_batch
+    from behaviors.lab.experiments import WALL_KEY, render_table, run_episode_job, table_iii
+    from behaviors.lab.progress import Progress
+    from behaviors.lab.resume import finished_row
+
     rows: dict[int, dict[str, Any]] = {}
     if args.resume:
         for index, job in enumerate(jobs):
