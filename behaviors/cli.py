@@ -34,6 +34,7 @@ COMMAND_MODULES = (
     "behaviors.commands.calibrate",
     "behaviors.commands.experiment",
     "behaviors.commands.report",
+    "behaviors.commands.learn",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.

@@ -115,11 +115,21 @@ def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
     return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
 
 
+def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.Node:
+    style = "|" if "\n" in data else None  # several lines (a learned provenance) as a block
+    return dumper.represent_scalar("tag:yaml.org,2002:str", data, style=style)
+
+
 _FlowRowsDumper.add_representer(list, _represent_list)
+_FlowRowsDumper.add_representer(str, _represent_str)
+
+
+def render_statistics(doc: Mapping[str, Any], comment: str) -> str:
+    """The statistics file's text: ``comment`` as its header (``# `` lines), then ``doc``."""
+    header = "".join(f"# {line}".rstrip() + "\n" for line in comment.splitlines())
+    return header + yaml.dump(dict(doc), Dumper=_FlowRowsDumper, sort_keys=False, width=100)
 
 
 def write_statistics(path: str | Path, doc: Mapping[str, Any], comment: str) -> None:
     """Write the statistics file atomically, ``comment`` as its header (``# `` lines)."""
-    header = "".join(f"# {line}".rstrip() + "\n" for line in comment.splitlines())
-    body = yaml.dump(dict(doc), Dumper=_FlowRowsDumper, sort_keys=False, width=100)
-    write_text_atomic(path, header + body, make_parents=True)
+    write_text_atomic(path, render_statistics(doc, comment), make_parents=True)
