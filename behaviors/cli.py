@@ -35,6 +35,7 @@ COMMAND_MODULES = (
     "behaviors.commands.experiment",
     "behaviors.commands.report",
     "behaviors.commands.learn",
+    "behaviors.commands.improve",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.

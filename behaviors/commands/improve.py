@@ -1,0 +1,104 @@
+"""``clothsep improve``: experiment → learn → solve → experiment, resumable, one row per round.
+
+The loop is :mod:`behaviors.lab.improve`; here it gets the real parts: the
+experiment command's batch (``--resume`` semantics: complete logs in a
+round's folder are kept) and the point-based solver with ``--solve-timeout``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from behaviors.lab.batch import add_batch_options
+
+
+def register(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Add ``improve``."""
+    p = subparsers.add_parser(
+        "improve",
+        help="rounds of experiment -> learn -> solve -> experiment (resumable), "
+        "printing each round's Table III row",
+    )
+    p.add_argument("scenario", type=Path, metavar="SCENARIO", help="scenario YAML file")
+    p.add_argument("--rounds", type=int, default=3, help="learning rounds after round 0")
+    p.add_argument("--episodes", type=int, default=20, help="episodes per round")
+    p.add_argument("--first-seed", type=int, default=1, help="round r runs seeds first+r*M ...")
+    p.add_argument(
+        "--solve-timeout", type=float, default=120.0, help="seconds per solve (default 120)"
+    )
+    add_batch_options(p)
+    p.add_argument("--out", type=Path, required=True, help="folder for the rounds")
+    p.add_argument("--quiet", action="store_true", help="no per-episode lines, no progress")
+    p.set_defaults(func=_improve)
+
+
+def _experiment(args: argparse.Namespace) -> Any:
+    """The real round: the experiment command's batch on the round's folder, resumed."""
+
+    def run(scenario: Path, seeds: Sequence[int], folder: Path) -> list[dict[str, Any]]:
+        from behaviors.commands.experiment import _run_jobs
+        from behaviors.episodes.scenario import load_scenario
+        from behaviors.lab.experiments import EpisodeJob
+        from behaviors.lab.report import read_rows
+
+        name = load_scenario(scenario).name
+        jobs = [EpisodeJob(str(scenario), s, str(folder / f"{name}-seed{s}.jsonl")) for s in seeds]
+        batch = argparse.Namespace(
+            resume=True, quiet=args.quiet, json=False, workers=args.workers, cluster=args.cluster
+        )
+        batch.out = folder
+        _run_jobs(batch, jobs)
+        return read_rows(folder)
+
+    return run
+
+
+def _solve(timeout: float) -> Any:
+    def run(model_path: Path, policy_path: Path) -> None:
+        from behaviors.lab.improve_solve import solve_policy
+
+        solve_policy(model_path, policy_path, timeout)
+
+    return run
+
+
+def _improve(args: argparse.Namespace) -> int:
+    from behaviors.errors import ExecutiveInputError
+    from behaviors.lab.experiments import render_table, table_iii
+    from behaviors.lab.folder_lock import hold_folder
+    from behaviors.lab.improve import Round, improve
+
+    if args.workers < 1:
+        raise ExecutiveInputError(f"improve: --workers: expected >= 1, found {args.workers}")
+    if not args.solve_timeout > 0:
+        raise ExecutiveInputError(
+            f"improve: --solve-timeout: expected a positive number, found {args.solve_timeout}"
+        )
+
+    def on_round(r: Round) -> None:
+        if r.learned is not None:
+            t = r.learned.total
+            kept = "solved" if r.solved else "policy kept (model unchanged)"
+            print(
+                f"round {r.index}: learned {t.grasp_samples} grasp and {t.observation_samples} "
+                f"observation samples from {len(r.learned.logs)} logs; {kept}",
+                flush=True,
+            )
+
+    with hold_folder(args.out):
+        rounds = improve(
+            args.scenario,
+            rounds=args.rounds,
+            episodes=args.episodes,
+            out=args.out,
+            first_seed=args.first_seed,
+            experiment=_experiment(args),
+            solve=_solve(args.solve_timeout),
+            on_round=on_round,
+        )
+    print("rounds:")
+    print(render_table(table_iii([row for r in rounds for row in r.rows])))
+    return 0
