@@ -34,6 +34,8 @@ COMMAND_MODULES = (
     "behaviors.commands.calibrate",
     "behaviors.commands.experiment",
     "behaviors.commands.report",
+    "behaviors.commands.learn",
+    "behaviors.commands.improve",
 )
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
