@@ -102,13 +102,17 @@ def foreground(
     labels: NDArray[np.int8],
     stray: NDArray[np.bool_],
     params: ForegroundParams,
+    smoothed: NDArray[np.float32] | None = None,
 ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
     """Garment pixels on the areas and in the stray region, each ``(H, W)`` bool.
 
     The first is exactly :func:`garment_mask`; the second is the same test
     (height, then opening) inside ``stray`` (:func:`stray_region`), opened on
-    its own so the areas' mask does not depend on it.
+    its own so the areas' mask does not depend on it.  ``smoothed``: the
+    :func:`smooth_heights` of ``heights`` if already computed.
     """
-    above = smooth_heights(heights, params.median_px) > params.min_height_m
+    if smoothed is None:
+        smoothed = smooth_heights(heights, params.median_px)
+    above = smoothed > params.min_height_m
     on_areas = _opened(above & (labels != Area.OFF), params.open_px)
     return on_areas, _opened(above & stray, params.open_px)

@@ -5,7 +5,9 @@ The frame is :func:`perception.synthetic.demo_frame` (2 garments left, 4 right,
 runs of one step, with its inputs computed beforehand.  The wrinkledness is
 computed only around the garments (their bounding box plus the window
 margin), so it is also timed with the whole table taken as garment (the
-worst case).
+worst case).  The garment count is timed as ``perceive`` runs it (foreground,
+colour classes, the depth split) and without the depth split (the colour
+count alone).
 """
 
 from __future__ import annotations
@@ -17,7 +19,14 @@ from typing import Any
 
 import numpy as np
 
-from perception.areas import Area, area_labels, foreground, garment_mask, stray_region
+from perception.areas import (
+    Area,
+    area_labels,
+    foreground,
+    garment_mask,
+    smooth_heights,
+    stray_region,
+)
 from perception.cloud import organised_points, sample_world_points
 from perception.garments import colour_classes, count_regions, min_component_pixels
 from perception.highest import highest_point, robust_heights
@@ -67,14 +76,16 @@ def run(repeats: int) -> dict[str, Any]:
         robust = robust_heights(heights, garments, params.highest)
         return [highest_point(robust, m, heights, pts) for m in masks]
 
-    def seen() -> object:
+    def seen(depth_split: bool = True) -> object:
         near = stray_region(pts.world, labels, frame.table, params.foreground.stray_margin_m)
-        g, stray = foreground(heights, labels, near, params.foreground)
+        smoothed = smooth_heights(heights, params.foreground.median_px)
+        g, stray = foreground(heights, labels, near, params.foreground, smoothed)
         classes = colour_classes(frame.color, g | stray, params.count)
         k = frame.intrinsics
         min_px = min_component_pixels(frame.depth, g | stray, k.fx, k.fy, params.count)
         regions = [g & (labels == a) for a in (Area.LEFT, Area.RIGHT)]
-        return count_regions(classes, [*regions, stray], min_px, params.count)
+        depth = smoothed if depth_split else None
+        return count_regions(classes, [*regions, stray], min_px, params.count, heights=depth)
 
     return {
         "frame": f"{frame.shape[1]}x{frame.shape[0]} synthetic, 2 + 4 garments",
@@ -84,5 +95,6 @@ def run(repeats: int) -> dict[str, Any]:
         "wrinkle_map_and_max_whole_table_ms_median": _median_ms(wrinkles_whole_table, repeats),
         "highest_point_ms_median": _median_ms(highest, repeats),
         "garments_seen_ms_median": _median_ms(seen, repeats),
+        "garments_seen_colour_only_ms_median": _median_ms(lambda: seen(False), repeats),
         "perceive_total_ms_median": _median_ms(lambda: perceive(frame, params), repeats),
     }

@@ -49,6 +49,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
+from perception.layers import contacts, fragments, garment_groups, step_edges
 from perception.params import CountParams
 
 #: Class label of achromatic pixels in :attr:`ColourClasses.labels`.
@@ -288,6 +289,7 @@ def count_regions(
     regions: Sequence[NDArray[np.bool_]],
     min_pixels: float,
     params: CountParams,
+    heights: NDArray[np.float32] | None = None,
 ) -> tuple[int, ...]:
     """Garments seen in each region, each garment counted once, where most of it is seen.
 
@@ -300,6 +302,12 @@ def count_regions(
     its units hold at least ``min_pixels`` (``stride`` grid) together, and
     only in the region holding most of them (the first on a tie).  A garment
     wholly inside one region counts exactly as :func:`count_garments` counts it.
+
+    With ``heights`` (``(H, W)`` float32, metres above the table, median
+    filtered, full resolution) and ``params.depth_split``, depth splits the
+    units further (:mod:`perception.layers`): pieces of one colour separated
+    by a step of at least ``params.step_m`` (one lying on the other) are
+    different garments; pieces joined across a border must lie at one level.
 
     Returns:
         ``(len(regions),)`` raw counts.
@@ -319,12 +327,62 @@ def count_regions(
         region[kept] = r
         region_of.append(np.full(n_ids, r, dtype=np.intp))
         base += n_ids
-    sizes = np.bincount(unit[unit >= 0], minlength=base)
-    garment = _garment_of(base, _cross_links(unit, region, n_cls))
     n_reg = len(regions)
-    per = np.bincount(
-        garment * n_reg + np.concatenate(region_of), weights=sizes, minlength=base * n_reg
-    ).reshape(base, n_reg)
+    if heights is not None and params.depth_split:
+        per = _per_depth_garment(unit, region, n_reg, n_cls, heights[::s, ::s], min_pixels, params)
+    else:
+        sizes = np.bincount(unit[unit >= 0], minlength=base)
+        garment = _garment_of(base, _cross_links(unit, region, n_cls))
+        per = (
+            np.bincount(
+                garment * n_reg + np.concatenate(region_of), weights=sizes, minlength=base * n_reg
+            )
+            .reshape(base, n_reg)
+            .astype(np.float64)
+        )
+    return _counted(per, min_pixels, n_reg)
+
+
+def _per_depth_garment(
+    unit: NDArray[np.int32],
+    region: NDArray[np.int8],
+    n_reg: int,
+    n_cls: int,
+    heights: NDArray[np.float32],
+    min_pixels: float,
+    params: CountParams,
+) -> NDArray[np.float64]:
+    """``(G, n_regions)`` grid pixels of each depth-split garment in each region.
+
+    ``unit``, ``region``: ``(h, w)`` ids on the grid (−1 none); ``heights``
+    ``(h, w)`` metres on the grid.  Works on the bounding box of the units
+    (plus the 5×5 window's reach).
+    """
+    rows = np.flatnonzero((unit >= 0).any(axis=1))
+    if rows.size == 0:
+        return np.zeros((0, n_reg))
+    cols = np.flatnonzero((unit >= 0).any(axis=0))
+    r0, r1 = max(int(rows[0]) - 3, 0), int(rows[-1]) + 4
+    c0, c1 = max(int(cols[0]) - 3, 0), int(cols[-1]) + 4
+    box_unit = unit[r0:r1, c0:c1]
+    box_region = region[r0:r1, c0:c1]
+    h = np.ascontiguousarray(np.nan_to_num(heights[r0:r1, c0:c1], nan=0.0), dtype=np.float32)
+    edge = step_edges(h, box_unit >= 0, params.step_m, params.step_sharpness)
+    frags = fragments(box_unit, edge, h)
+    pairs, steps = contacts(frags.labels, frags.unit % n_cls, h)
+    min_fragment_px = min_pixels * params.min_fragment_m2 / params.min_area_m2
+    garment = garment_groups(frags, pairs, steps, params.step_m, min_fragment_px)
+    lab = frags.labels
+    ok = lab >= 0
+    n = frags.unit.size
+    counts = np.bincount(garment[lab[ok]] * n_reg + box_region[ok], minlength=n * n_reg).reshape(
+        n, n_reg
+    )
+    return counts.astype(np.float64)
+
+
+def _counted(per: NDArray[np.float64], min_pixels: float, n_reg: int) -> tuple[int, ...]:
+    """Count each row of ``per`` (a garment's pixels per region) in its largest region."""
     total = per.sum(axis=1)
     counted = (total >= min_pixels) & (total > 0)
     where = np.argmax(per[counted], axis=1)

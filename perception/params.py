@@ -145,6 +145,19 @@ class CountParams:
             is not a garment.
         open_px: morphological opening of each class mask (full-res pixels).
         cap: counts above this are reported as ``cap + 1`` (meaning ">cap").
+        depth_split: also split the colour units by depth steps
+            (:mod:`perception.layers`), so same-coloured garments lying on
+            each other count apart.
+        step_m: least height step (metres) of one garment's edge lying on
+            another; also the most a level contact may differ.  The twin's
+            layers are 12 mm apart, a real cloth 1-3 mm; 4 mm is ≥ 8 σ of the
+            5×5-median height noise of a Kinect at 1 m.
+        step_sharpness: least ratio of a step to the sum of the two height
+            differences beside it along the same axis (the wrinkle guard: a
+            plane of any slope gives 0.5, a fold's kink or crest at most 1, a
+            step on a flat garment ≫ 1).
+        min_fragment_m2: a piece smaller than this (on the table) cannot
+            keep two pieces apart (slivers along a step are not evidence).
     """
 
     stride: int = 2
@@ -156,6 +169,10 @@ class CountParams:
     min_area_m2: float = 0.003
     open_px: int = 5
     cap: int = 3
+    depth_split: bool = True
+    step_m: float = 0.004
+    step_sharpness: float = 1.5
+    min_fragment_m2: float = 0.0005
 
 
 @dataclass(frozen=True)

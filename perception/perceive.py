@@ -14,7 +14,15 @@ import numpy as np
 import open3d as o3d
 from numpy.typing import NDArray
 
-from perception.areas import AREAS, Area, area_labels, foreground, stray_region, xy_labels
+from perception.areas import (
+    AREAS,
+    Area,
+    area_labels,
+    foreground,
+    smooth_heights,
+    stray_region,
+    xy_labels,
+)
 from perception.cloud import (
     OrganisedPoints,
     organised_points,
@@ -161,7 +169,8 @@ def perceive(
     heights = plane.heights(pts.world)
     labels = area_labels(pts.world, frame.table)
     near = stray_region(pts.world, labels, frame.table, p.foreground.stray_margin_m)
-    garments, stray = foreground(heights, labels, near, p.foreground)
+    smoothed = smooth_heights(heights, p.foreground.median_px)
+    garments, stray = foreground(heights, labels, near, p.foreground, smoothed)
     wmap = frame_wrinkles(frame, garments, plane.normal, p.wrinkle)
     robust = robust_heights(heights, garments, p.highest)
     cloth = garments | stray
@@ -169,7 +178,9 @@ def perceive(
     k = frame.intrinsics
     min_px = min_component_pixels(frame.depth, cloth, k.fx, k.fy, p.count)
     masks = [garments & (labels == area) for area in AREAS]
-    *raw_counts, stray_seen = count_regions(classes, [*masks, stray], min_px, p.count)
+    *raw_counts, stray_seen = count_regions(
+        classes, [*masks, stray], min_px, p.count, heights=smoothed
+    )
     views = [
         AreaView(
             area=area,

@@ -99,16 +99,62 @@ def empty_table(spacing: float = 0.001, table: TableGeometry = TABLE) -> HeightF
     return HeightField(np.zeros((ny, nx)), colors, x0, y0, spacing)
 
 
+#: How far (metres) a garment laid on the scene takes to drape down over an
+#: edge beneath it (:func:`drape`): a real cloth bends over a hidden edge as a
+#: ramp, not a wall (the twin's cloth, nodes 1.4-1.7 cm apart, ramps over about
+#: one node spacing), so only a garment's *own* edge is a step.
+DRAPE_M = 0.01
+
+
+def drape(
+    heights: NDArray[np.float64], cover: NDArray[np.bool_], reach_px: float
+) -> NDArray[np.float64]:
+    """``(ny, nx)`` the surface a cloth covering ``cover`` follows: steps beneath become ramps.
+
+    The heights under the cloth (``cover`` shrunk by 2 samples, so a cloth
+    merely touching another is not lifted onto it) grey-dilated by a disc of
+    radius ``reach_px`` (grid samples), Gaussian-smoothed with σ =
+    ``reach_px / 2``, never below ``heights``: where the cloth crosses the
+    edge of something beneath it, the ramp starts at the top of the step and
+    reaches its foot about ``2·reach_px`` out; on a plane (the bare table)
+    nothing changes.
+    """
+    r = max(1, round(reach_px))
+    inside = cv2.erode(cover.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+    disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    grown = cv2.dilate(np.where(inside, heights, 0.0), disc)
+    smooth = cv2.GaussianBlur(grown, (0, 0), sigmaX=r / 2)
+    out: NDArray[np.float64] = np.maximum(heights, smooth)
+    return out
+
+
 def add_layer(
-    field: HeightField, shape: NDArray[np.float64], rgb: tuple[int, int, int]
+    field: HeightField,
+    shape: NDArray[np.float64],
+    rgb: tuple[int, int, int],
+    drape_m: float = DRAPE_M,
 ) -> HeightField:
     """Lay a garment of height ``shape`` ``(ny, nx)`` (metres, 0 = absent) on top of the scene.
 
-    Where ``shape > 0`` the new surface is the old one plus ``shape`` and takes
-    colour ``rgb`` (a garment drapes over what lies beneath).
+    Where ``shape > 0`` the new surface is what lies beneath, draped over
+    ``drape_m`` (:func:`drape`; 0: the exact surface beneath, walls and
+    all), plus ``shape``, and takes colour ``rgb``.  So the garment's own
+    edge is a step of its thickness where it lies on another garment, and a
+    ramp where it crosses an edge beneath it.
     """
     on = shape > 0
-    heights = np.where(on, field.heights + shape, field.heights)
+    under = field.heights
+    if drape_m > 0 and on.any():
+        reach = drape_m / field.spacing
+        pad = int(3 * reach) + 2
+        rows, cols = np.flatnonzero(on.any(axis=1)), np.flatnonzero(on.any(axis=0))
+        r0, r1 = max(int(rows[0]) - pad, 0), int(rows[-1]) + pad + 1
+        c0, c1 = max(int(cols[0]) - pad, 0), int(cols[-1]) + pad + 1
+        under = field.heights.copy()
+        under[r0:r1, c0:c1] = drape(
+            np.ascontiguousarray(field.heights[r0:r1, c0:c1]), on[r0:r1, c0:c1], reach
+        )
+    heights = np.where(on, under + shape, field.heights)
     colors = np.where(on[..., None], np.array(rgb, np.uint8), field.colors).astype(np.uint8)
     return replace(field, heights=heights, colors=colors)
 

@@ -56,6 +56,7 @@ def test_bench_reports_every_figure() -> None:
         "wrinkle_map_and_max_ms_median",
         "highest_point_ms_median",
         "garments_seen_ms_median",
+        "garments_seen_colour_only_ms_median",
         "perceive_total_ms_median",
     ):
         assert isinstance(figures[key], float) and figures[key] > 0

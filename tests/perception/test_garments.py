@@ -34,12 +34,19 @@ def test_garments_of_different_grey_levels_are_one_achromatic_class() -> None:
         field = add_layer(field, shape, rgb)
     separate = perceive(shoot(field))
     assert separate.right.raw_count == 2
-    # Touching: one blob of one (achromatic) class.
+    # Side by side at one level, touching: one blob of one (achromatic) class,
+    # and no depth step between them.
     field = table()
     for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
-        shape = rectangle(field, (0.25 + 0.13 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
+        shape = rectangle(field, (0.25 + 0.14 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
         field = add_layer(field, shape, rgb)
     assert perceive(shoot(field)).right.raw_count == 1
+    # One lying on the other: the depth step tells them apart.
+    field = table()
+    for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
+        shape = rectangle(field, (0.25 + 0.10 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
+        field = add_layer(field, shape, rgb)
+    assert perceive(shoot(field)).right.raw_count == 2
 
 
 def test_touching_garments_of_different_hues_are_told_apart() -> None:
@@ -52,12 +59,20 @@ def test_touching_garments_of_different_hues_are_told_apart() -> None:
     assert perceive(shoot(field)).right.raw_count == 3
 
 
-def test_documented_failure_same_colour_garments_touching_count_as_one() -> None:
+def test_documented_failure_same_colour_garments_side_by_side_count_as_one() -> None:
+    field = table()
+    for n in range(2):
+        shape = rectangle(field, (0.25 + 0.14 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
+        field = add_layer(field, shape, PALETTE[1])
+    assert perceive(shoot(field)).right.raw_count == 1
+
+
+def test_same_colour_garments_one_on_the_other_count_apart() -> None:
     field = table()
     for n in range(2):
         shape = rectangle(field, (0.25 + 0.12 * n, 0.0), (0.14, 0.12), 0.0, 0.01 + 0.005 * n)
         field = add_layer(field, shape, PALETTE[1])
-    assert perceive(shoot(field)).right.raw_count == 1
+    assert perceive(shoot(field)).right.raw_count == 2
 
 
 def test_a_garment_cut_in_two_by_another_lying_across_it_counts_once() -> None:

@@ -91,10 +91,19 @@ def test_garments_of_different_colours_across_the_border_count_each_once() -> No
 
 
 def test_documented_failure_same_colour_garments_touching_across_the_border_count_once() -> None:
+    # Side by side at one level: no depth step between them.
     field = strip(table(), -0.20, 0.0, colour=3, thickness=0.01)
-    field = strip(field, 0.0, 0.15, colour=3, thickness=0.014)
+    field = strip(field, 0.0, 0.15, colour=3, thickness=0.01)
     result = perceive(shoot(field, table=MEETING))
     assert (result.left.raw_count, result.right.raw_count) == (1, 0)
+
+
+def test_same_colour_garments_one_on_the_other_across_the_border_count_each_once() -> None:
+    # The right one's edge lies 3 cm over the left one, 6 mm up: a depth step.
+    field = strip(table(), -0.20, 0.03, colour=3, thickness=0.006)
+    field = strip(field, 0.0, 0.18, width=0.14, colour=3, thickness=0.006)
+    result = perceive(shoot(field, np.random.default_rng(3), noisy=True, table=MEETING))
+    assert (result.left.raw_count, result.right.raw_count) == (1, 1)
 
 
 # -- cloth outside the areas ---------------------------------------------------------------
