@@ -28,7 +28,7 @@ from perception.areas import (
     stray_region,
 )
 from perception.cloud import organised_points, sample_world_points
-from perception.garments import colour_classes, count_regions, min_component_pixels
+from perception.garments import colour_classes, count_regions, frame_nadir, min_component_pixels
 from perception.highest import highest_point, robust_heights
 from perception.params import PerceptionParams
 from perception.perceive import perceive, table_cloud
@@ -85,7 +85,14 @@ def run(repeats: int) -> dict[str, Any]:
         min_px = min_component_pixels(frame.depth, g | stray, k.fx, k.fy, params.count)
         regions = [g & (labels == a) for a in (Area.LEFT, Area.RIGHT)]
         depth = smoothed if depth_split else None
-        return count_regions(classes, [*regions, stray], min_px, params.count, heights=depth)
+        return count_regions(
+            classes,
+            [*regions, stray],
+            min_px,
+            params.count,
+            heights=depth,
+            nadir=frame_nadir(frame),
+        )
 
     return {
         "frame": f"{frame.shape[1]}x{frame.shape[0]} synthetic, 2 + 4 garments",

@@ -49,7 +49,8 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from perception.layers import contacts, fragments, garment_groups, step_edges
+from perception.frame import Frame
+from perception.layers import contacts, fragments, garment_groups, nadir_pixel, step_edges
 from perception.params import CountParams
 
 #: Class label of achromatic pixels in :attr:`ColourClasses.labels`.
@@ -290,6 +291,7 @@ def count_regions(
     min_pixels: float,
     params: CountParams,
     heights: NDArray[np.float32] | None = None,
+    nadir: tuple[float, float] | None = None,
 ) -> tuple[int, ...]:
     """Garments seen in each region, each garment counted once, where most of it is seen.
 
@@ -308,6 +310,8 @@ def count_regions(
     units further (:mod:`perception.layers`): pieces of one colour separated
     by a step of at least ``params.step_m`` (one lying on the other) are
     different garments; pieces joined across a border must lie at one level.
+    ``nadir``: ``(row, col)`` full-resolution pixel below the camera
+    (:func:`perception.layers.nadir_pixel`), for the step test.
 
     Returns:
         ``(len(regions),)`` raw counts.
@@ -329,7 +333,10 @@ def count_regions(
         base += n_ids
     n_reg = len(regions)
     if heights is not None and params.depth_split:
-        per = _per_depth_garment(unit, region, n_reg, n_cls, heights[::s, ::s], min_pixels, params)
+        grid_nadir = None if nadir is None else (nadir[0] / s, nadir[1] / s)
+        per = _per_depth_garment(
+            unit, region, n_reg, n_cls, heights[::s, ::s], min_pixels, params, grid_nadir
+        )
     else:
         sizes = np.bincount(unit[unit >= 0], minlength=base)
         garment = _garment_of(base, _cross_links(unit, region, n_cls))
@@ -351,6 +358,7 @@ def _per_depth_garment(
     heights: NDArray[np.float32],
     min_pixels: float,
     params: CountParams,
+    nadir: tuple[float, float] | None,
 ) -> NDArray[np.float64]:
     """``(G, n_regions)`` grid pixels of each depth-split garment in each region.
 
@@ -367,11 +375,14 @@ def _per_depth_garment(
     box_unit = unit[r0:r1, c0:c1]
     box_region = region[r0:r1, c0:c1]
     h = np.ascontiguousarray(np.nan_to_num(heights[r0:r1, c0:c1], nan=0.0), dtype=np.float32)
-    edge = step_edges(h, box_unit >= 0, params.step_m, params.step_sharpness)
+    box_nadir = None if nadir is None else (nadir[0] - r0, nadir[1] - c0)
+    edge = step_edges(h, box_unit >= 0, params.step_m, params.step_sharpness, box_nadir)
     frags = fragments(box_unit, edge, h)
-    pairs, steps = contacts(frags.labels, frags.unit % n_cls, h)
+    pairs, steps = contacts(frags.labels, h)
     min_fragment_px = min_pixels * params.min_fragment_m2 / params.min_area_m2
-    garment = garment_groups(frags, pairs, steps, params.step_m, min_fragment_px)
+    garment = garment_groups(
+        frags, frags.unit % n_cls, pairs, steps, params.step_m, min_fragment_px
+    )
     lab = frags.labels
     ok = lab >= 0
     n = frags.unit.size
@@ -388,6 +399,12 @@ def _counted(per: NDArray[np.float64], min_pixels: float, n_reg: int) -> tuple[i
     where = np.argmax(per[counted], axis=1)
     counts = np.bincount(where, minlength=n_reg)
     return tuple(int(c) for c in counts)
+
+
+def frame_nadir(frame: Frame) -> tuple[float, float] | None:
+    """``(row, col)`` full-resolution pixel of the table point below ``frame``'s camera."""
+    k = frame.intrinsics
+    return nadir_pixel(frame.camera_pose, k.fx, k.fy, k.cx, k.cy, frame.table.top_z)
 
 
 def min_component_pixels(

@@ -6,47 +6,62 @@ is a *step* of a cloth thickness in the height image, while a wrinkle or a
 garment draping over a hidden edge is a *ramp*.  On the count's ``stride``
 grid (default 2: one grid pixel ≈ 3-3.7 mm at 0.9-1.1 m):
 
-1. **Step edges** (:func:`step_edges`).  Along each image axis a step
-   between neighbouring pixels is a height difference of at least ``step_m``
-   that is also at least ``step_sharpness`` (default 1.5) times the sum of
-   the two differences beside it.  On a plane of any slope that ratio is
-   0.5; at a fold's kink or crest (any piecewise-linear wrinkle) at most 1;
-   across a jump ``J`` on a slope rising ``g`` per pixel ``(J + g) / 2g``
-   (so a 12 mm step is found on slopes up to 4.8 mm per grid pixel, about
-   55°).  The second test is the wrinkle guard, whatever the fold's height.
-   A step edge is a band two grid pixels wide (both sides of it).
+1. **Step edges** (:func:`step_edges`).  Along each image axis, over a
+   baseline of one grid pixel, a step is a height difference of at least
+   ``step_m`` that is also at least ``step_sharpness`` (default 1.25) times
+   the sum of the two differences beside it over the same baseline.  On a
+   plane of any slope that ratio is 0.5; at a fold's kink or crest (any
+   piecewise-linear wrinkle) at most 1; across a jump ``J`` on a slope
+   rising ``g`` per pixel ``(J + g) / 2g`` (a 12 mm step is found on slopes
+   up to 8 mm per grid pixel).  This ratio is the wrinkle guard, whatever
+   the fold's height.  Over two pixels as well (a step seen obliquely shows
+   its wall in one pixel between the two levels), but only where the step
+   rises away from the camera's nadir: a visible wall faces the camera,
+   while a steep fold's far flank, squeezed into a pixel or two at a grazing
+   view, rises towards it (without this rule the demo scenes' 3 cm folds
+   over-counted 3 frames in 10).  A step edge is a band 2-3 pixels wide.
 2. **Fragments** (:func:`fragments`): 4-connected components of each colour
    unit's pixels with the step edges (and the pixels where two units meet)
    taken out, so that an upper garment's edge cuts a same-coloured garment
    beneath it off; the removed pixels then join the neighbouring fragment of
    their own unit whose height is nearest theirs (two passes).
-3. **Contacts** (:func:`contacts`): fragments of one colour class whose
-   pixels come within 2 grid pixels (across a step band, or a border between
-   regions) are compared by the mean height difference over their touching
+3. **Contacts** (:func:`contacts`): fragments whose pixels come within 2
+   grid pixels (across a step band, a colour boundary, or a border between
+   regions) are compared by the mean height difference over their nearby
    pixel pairs: below ``step_m`` they lie at one layer (*level*), otherwise
    one lies on the other (*stepped*).
-4. **Garments** (:func:`garment_groups`): level contacts join fragments
-   (also across region borders: a garment across the border between the
-   areas); stepped contacts between fragments of at least
-   ``min_fragment_m2`` forbid them to be one garment; the other fragments of
-   one colour in one pile (e.g. a garment cut in pieces by another lying
-   across it) are one garment, as in the colour count, unless depth forbids
-   it.  So merging is the colour count's rule and a split needs positive
-   depth evidence: a step between two pieces of one colour.
+4. **Garments** (:func:`garment_groups`): level contacts join fragments of
+   one colour (also across region borders: a garment across the border
+   between the areas).  Two fragments of one colour, each at least
+   ``min_fragment_m2``, are kept apart when one lies above the other through
+   a chain of steps, directly or through garments of other colours between
+   them (one garment cannot lie both under and over another).  The other
+   fragments of one colour in one pile (e.g. a garment cut in pieces by
+   another lying across it: both pieces lie *under* it) are one garment, as
+   in the colour count.  So merging is the colour count's rule and a split
+   needs positive depth evidence.
 
-Measured (see the README's perception section): in the twin a garment lying
-on another shows a 12 mm step (cloth rests a collision margin, 6 mm, above
-what it lies on: 2 × 6 mm between two cloth surfaces); inside a garment the
-height changes ≤ 2-3 mm over 6 mm (99th percentile), and ``S`` on a garment's
-inside is < 0.5 mm for 90 % of its pixels.  ``step_m`` = 4 mm sits between
-(≥ 8 σ of the 5×5-median-filtered height noise of a Kinect at 1 m).
+Measured: in the twin a garment lying on another shows a 12 mm step (cloth
+rests a collision margin, 6 mm, above what it lies on: 2 × 6 mm between two
+cloth surfaces; the 3 fixture frames in ``tests/perception/data``: the
+colour-boundary height differences are 0 or 11.9-13.8 mm); inside a garment
+the height changes by ≤ 0.5 mm between neighbouring pixels for 99 % of
+pixel pairs.  ``step_m`` = 4 mm lies between (and is ≥ 8 σ of the
+5×5-median height noise of a Kinect at 1 m).  On the synthetic
+:func:`perception.synthetic.same_colour_pile` (wrinkled, 1.5 mm depth noise,
+8 seeds each): 12 mm layers are counted right for 8/8 piles of 2 and 7/8 of
+3; 8 mm layers 6/8 and 5/8; 6 mm layers 2/8 and 0/8 (the step is then
+within noise and blur of the fold slopes); 40 wrinkled demo frames (up to
+12 garments, 3 cm folds) all count right.
 
 What depth cannot do: two same-coloured garments side by side at one level
 (touching, not overlapping) have no step between them and count as one; two
-of one colour not touching each other but both touching a third garment are
-one garment by the colour rule; a real garment 1-2 mm thick would need a
-lower ``step_m`` than a Kinect's noise allows; a garment folded so that its
-own edge lies on itself counts twice if the fold line is hidden.
+of one colour not touching each other but both *under* a third garment are
+one garment by the colour rule; layers thinner than ~8 mm (a real garment
+is 1-3 mm) are missed more often than found, so on a real Kinect this adds
+little; a garment folded so that its own edge lies on itself counts twice
+if the fold line is hidden; a garment whose corner pokes up through another
+of other colour counts twice if that corner shows ≥ ``min_area_m2``.
 """
 
 from __future__ import annotations
@@ -65,35 +80,77 @@ _RING8 = tuple((dy, dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if (dy, dx) !=
 _HALF5 = tuple((dy, dx) for dy in range(0, 3) for dx in range(-2, 3) if (dy, dx) > (0, 0))
 
 
+def nadir_pixel(
+    camera_pose: NDArray[np.float64], fx: float, fy: float, cx: float, cy: float, table_z: float
+) -> tuple[float, float] | None:
+    """``(row, col)`` full-resolution pixel of the table point straight below the camera.
+
+    ``camera_pose``: ``(4, 4)`` world_from_camera (OpenCV axes), metres;
+    ``table_z``: world height of the table top.  None if that point is not
+    in front of the camera.
+    """
+    centre = camera_pose[:3, 3]
+    foot = np.array([centre[0], centre[1], table_z])
+    cam = camera_pose[:3, :3].T @ (foot - centre)
+    if cam[2] <= 1e-9:
+        return None
+    return (float(fy * cam[1] / cam[2] + cy), float(fx * cam[0] / cam[2] + cx))
+
+
 def _axis_steps(
-    h: NDArray[np.float32], cloth: NDArray[np.bool_], step_m: float, sharpness: float
+    h: NDArray[np.float32],
+    cloth: NDArray[np.bool_],
+    step_m: float,
+    sharpness: float,
+    k: int,
+    nadir_col: float | None,
 ) -> NDArray[np.bool_]:
-    """Step edges along axis 1 (between columns x and x + 1); see :func:`step_edges`."""
-    both = cloth[:, 1:] & cloth[:, :-1]
-    d = np.where(both, h[:, 1:] - h[:, :-1], np.float32(0.0))  # (h, w - 1)
+    """Step edges along axis 1 over a baseline of ``k`` pixels; see :func:`step_edges`."""
+    rows, w = h.shape
+    if w <= k:
+        return np.zeros(h.shape, dtype=bool)
+    # run[x]: cloth at x, x+1, ..., x+k (a step within the cloth, not down to the table)
+    run = cloth[:, : w - k].copy()
+    for j in range(1, k + 1):
+        run &= cloth[:, j : w - k + j]
+    d = np.where(run, h[:, k:] - h[:, : w - k], np.float32(0.0))  # (rows, w - k): h(x+k) - h(x)
     side = np.abs(d)
-    pad = np.zeros((h.shape[0], 1), np.float32)
-    before = np.concatenate([pad, side[:, :-1]], axis=1)  # |h(x) - h(x-1)|
-    after = np.concatenate([side[:, 1:], pad], axis=1)  # |h(x+2) - h(x+1)|
-    jump = both & (side >= step_m) & (side >= sharpness * (before + after))
+    pad = np.zeros((rows, k), np.float32)
+    before = np.concatenate([pad, side[:, : w - 2 * k]], axis=1) if w > 2 * k else 0 * side
+    after = np.concatenate([side[:, k:], pad], axis=1) if w > 2 * k else 0 * side
+    jump = run & (side >= step_m) & (side >= sharpness * (before + after))
+    if k > 1 and nadir_col is not None:
+        # Only a step whose wall faces the camera spreads over k pixels: it rises
+        # away from the nadir.  (A fold's far flank, seen grazing, rises towards it.)
+        away = np.sign(np.arange(w - k, dtype=np.float32) + k / 2 - np.float32(nadir_col))
+        jump &= (np.sign(d) * away[None, :]) >= 0
     out = np.zeros(h.shape, dtype=bool)
-    out[:, :-1] |= jump
-    out[:, 1:] |= jump
+    for j in range(k + 1):
+        out[:, j : w - k + j] |= jump
     return out
 
 
 def step_edges(
-    heights: NDArray[np.float32], cloth: NDArray[np.bool_], step_m: float, sharpness: float
+    heights: NDArray[np.float32],
+    cloth: NDArray[np.bool_],
+    step_m: float,
+    sharpness: float,
+    nadir: tuple[float, float] | None = None,
 ) -> NDArray[np.bool_]:
     """``(h, w)`` bool: cloth pixels on either side of a height step within the cloth.
 
-    Along each image axis, between neighbouring cloth pixels x and x + 1,
-    the difference ``b = h(x+1) − h(x)`` is a step if ``|b| ≥ step_m`` and
-    ``|b| ≥ sharpness · (|h(x) − h(x−1)| + |h(x+2) − h(x+1)|)``, a difference
-    with a table pixel counting 0.  A plane of any slope gives the ratio 0.5,
-    a fold's kink or crest at most 1, a jump ``J`` on a slope of ``g`` per
-    pixel ``(J + g) / 2g``: the second test is the wrinkle guard, whatever
-    the fold's height.
+    Along each image axis, over a baseline of ``k`` = 1 pixel, the difference
+    ``b = h(x+k) − h(x)`` between cloth pixels is a step if ``|b| ≥ step_m``
+    and ``|b| ≥ sharpness · (|h(x) − h(x−k)| + |h(x+2k) − h(x+k)|)``, a
+    difference reaching off the cloth counting 0.  A plane of any slope gives
+    the ratio 0.5, a fold's kink or crest at most 1, a jump ``J`` on a slope
+    rising ``g`` per baseline ``(J + g) / 2g``: the second test is the wrinkle
+    guard, whatever the fold's height.  The same over ``k`` = 2 pixels finds a
+    step whose wall the camera sees obliquely (one pixel between the two
+    levels), but only where it rises *away* from the ``nadir`` (the image of
+    the table point below the camera): a step's visible wall faces the camera,
+    while a steep fold's far flank, squeezed into a pixel or two at a grazing
+    view, rises towards it.  The pixels from x to x + k are marked.
 
     Args:
         heights: ``(h, w)`` float32, metres above the table (already median
@@ -102,11 +159,16 @@ def step_edges(
             table is not a step within the cloth).
         step_m: least step height, metres.
         sharpness: least ratio of the step to the two differences beside it.
+        nadir: ``(row, col)`` of the nadir on this grid; None: the two-pixel
+            test in every direction.
     """
     h = np.ascontiguousarray(heights, dtype=np.float32)
-    along_rows = _axis_steps(h, cloth, step_m, sharpness)
-    along_cols = _axis_steps(h.T, cloth.T, step_m, sharpness).T
-    out: NDArray[np.bool_] = along_rows | along_cols
+    ht, ct = np.ascontiguousarray(h.T), np.ascontiguousarray(cloth.T)
+    row, col = nadir if nadir is not None else (None, None)
+    out = np.zeros(h.shape, dtype=bool)
+    for k in (1, 2):
+        out |= _axis_steps(h, cloth, step_m, sharpness, k, col)
+        out |= _axis_steps(ht, ct, step_m, sharpness, k, row).T
     return out
 
 
@@ -183,14 +245,12 @@ def fragments(
 
 
 def contacts(
-    labels: NDArray[np.int32], same: NDArray[np.int64], heights: NDArray[np.float32]
+    labels: NDArray[np.int32], heights: NDArray[np.float32]
 ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
-    """Pairs of fragments of one kind whose pixels come within 2 grid pixels, and their step.
+    """Pairs of fragments whose pixels come within 2 grid pixels, and the step between them.
 
     Args:
         labels: ``(h, w)`` int32 fragment of each pixel, −1 none.
-        same: ``(n,)`` int64 kind of each fragment (its colour class): only
-            fragments of one kind are paired.
         heights: ``(h, w)`` float32, metres.
 
     Returns:
@@ -208,14 +268,13 @@ def contacts(
     hh, ww = labels.shape
     own, own_h = labels[rows, cols].astype(np.int64), heights[rows, cols]
     keys, steps = [], []
-    n = same.size
+    n = int(labels.max()) + 1
     for dy, dx in _HALF5:
         r, c = rows + dy, cols + dx
         inside = (r >= 0) & (r < hh) & (c >= 0) & (c < ww)
-        r, c = np.clip(r, 0, hh - 1), np.clip(cols + dx, 0, ww - 1)
+        r, c = np.clip(r, 0, hh - 1), np.clip(c, 0, ww - 1)
         other = labels[r, c].astype(np.int64)
         ok = inside & (other >= 0) & (other != own)
-        ok[ok] = same[other[ok]] == same[own[ok]]
         if not ok.any():
             continue
         a, b = own[ok], other[ok]
@@ -229,8 +288,39 @@ def contacts(
     return np.stack([key // n, key % n], axis=1), mean
 
 
+def _above(
+    pairs: NDArray[np.int64], steps: NDArray[np.float64], big: NDArray[np.bool_], step_m: float
+) -> NDArray[np.bool_]:
+    """``(n, n)`` bool: ``[a, b]`` if fragment ``b`` lies above ``a`` through a chain of steps.
+
+    Each link is a stepped contact (``|step| ≥ step_m``) between fragments
+    of at least the minimum size (``big``), of any colour; the chains are
+    the transitive closure (boolean matrix squaring, over the big fragments).
+    """
+    n = big.size
+    out = np.zeros((n, n), dtype=bool)
+    idx = np.flatnonzero(big)
+    if idx.size == 0:
+        return out
+    at = np.full(n, -1, np.intp)
+    at[idx] = np.arange(idx.size)
+    m = np.zeros((idx.size, idx.size), dtype=bool)
+    for (a, b), dh in zip(pairs, steps, strict=True):
+        if abs(dh) >= step_m and big[a] and big[b]:
+            lower, upper = (a, b) if dh > 0 else (b, a)
+            m[at[lower], at[upper]] = True
+    while True:
+        grown = m | ((m.astype(np.int32) @ m.astype(np.int32)) > 0)
+        if np.array_equal(grown, m):
+            break
+        m = grown
+    out[np.ix_(idx, idx)] = m
+    return out
+
+
 def garment_groups(
     frags: Fragments,
+    kind: NDArray[np.int64],
     pairs: NDArray[np.int64],
     steps: NDArray[np.float64],
     step_m: float,
@@ -238,11 +328,14 @@ def garment_groups(
 ) -> NDArray[np.intp]:
     """``(n,)`` one representative fragment per garment.
 
-    Level contacts (``|step| < step_m``) join fragments; stepped ones between
-    fragments of at least ``min_fragment_px`` grid pixels keep their
-    garments apart; the remaining fragments of one unit then join, largest
-    garment first, the first garment of that unit that nothing keeps apart
-    from them.  Loops run over contacts and fragments, never pixels.
+    Level contacts (``|step| < step_m``) between fragments of one ``kind``
+    (``(n,)``, the colour class) join them.  Two fragments of one kind, both
+    of at least ``min_fragment_px`` grid pixels, are kept apart when one lies
+    above the other through a chain of steps (:func:`_above`: directly, or
+    through garments of any colour between them: one garment cannot lie both
+    under and over another).  The remaining fragments of one unit then join,
+    largest garment first, the first garment of that unit that nothing keeps
+    apart from them.  Loops run over contacts and fragments, never pixels.
     """
     n = frags.unit.size
     root = np.arange(n, dtype=np.intp)
@@ -253,13 +346,17 @@ def garment_groups(
             u = int(root[u])
         return u
 
+    same = kind[pairs[:, 0]] == kind[pairs[:, 1]] if pairs.size else np.zeros(0, bool)
     level = np.abs(steps) < step_m
-    for a, b in pairs[level]:
+    for a, b in pairs[level & same]:
         ra, rb = find(int(a)), find(int(b))
         if ra != rb:
             root[max(ra, rb)] = min(ra, rb)
     big = frags.sizes >= min_fragment_px
-    apart = [(int(a), int(b)) for a, b in pairs[~level] if big[a] and big[b] and find(a) != find(b)]
+    above = _above(pairs, steps, big, step_m)
+    lower, upper = np.nonzero(above & (kind[:, None] == kind[None, :]))
+    both = zip(lower.tolist(), upper.tolist(), strict=True)
+    apart = [(a, b) for a, b in both if find(a) != find(b)]
 
     def kept_apart(ra: int, rb: int) -> bool:
         return any({find(a), find(b)} == {ra, rb} for a, b in apart)

@@ -171,7 +171,7 @@ class CountParams:
     cap: int = 3
     depth_split: bool = True
     step_m: float = 0.004
-    step_sharpness: float = 1.5
+    step_sharpness: float = 1.25
     min_fragment_m2: float = 0.0005
 
 

@@ -35,6 +35,7 @@ from perception.garments import (
     colour_classes,
     count_label,
     count_regions,
+    frame_nadir,
     min_component_pixels,
     visible_area_m2,
 )
@@ -179,7 +180,7 @@ def perceive(
     min_px = min_component_pixels(frame.depth, cloth, k.fx, k.fy, p.count)
     masks = [garments & (labels == area) for area in AREAS]
     *raw_counts, stray_seen = count_regions(
-        classes, [*masks, stray], min_px, p.count, heights=smoothed
+        classes, [*masks, stray], min_px, p.count, heights=smoothed, nadir=frame_nadir(frame)
     )
     views = [
         AreaView(

@@ -202,6 +202,68 @@ def bump(
     return out
 
 
+def wrinkled_sheet(
+    field: HeightField,
+    rng: np.random.Generator,
+    center: tuple[float, float],
+    size: tuple[float, float],
+    angle_rad: float,
+    thickness: float = 0.005,
+    folds: int = 3,
+    fold_height_m: tuple[float, float] = (0.004, 0.015),
+    fold_sigma_m: tuple[float, float] = (0.006, 0.015),
+) -> NDArray[np.float64]:
+    """``(ny, nx)`` a rotated rectangle ``thickness`` thick with ``folds`` smooth folds on it.
+
+    Each fold is a straight ridge through a random point of the sheet, in a
+    random direction, with a Gaussian profile across it (height drawn from
+    ``fold_height_m``, σ from ``fold_sigma_m``, metres); folds add up.  A
+    fold is a smooth ramp however high: only the sheet's own edge is a step.
+    """
+    base = rectangle(field, center, size, angle_rad, thickness)
+    x, y = field.grid()
+    extra = np.zeros_like(base)
+    for _ in range(folds):
+        px = center[0] + rng.uniform(-0.3, 0.3) * size[0]
+        py = center[1] + rng.uniform(-0.3, 0.3) * size[1]
+        ang = rng.uniform(0.0, np.pi)
+        height = rng.uniform(*fold_height_m)
+        sigma = rng.uniform(*fold_sigma_m)
+        d = -np.sin(ang) * (x - px) + np.cos(ang) * (y - py)
+        extra = extra + height * np.exp(-(d**2) / (2 * sigma**2))
+    out: NDArray[np.float64] = np.where(base > 0, base + extra, 0.0)
+    return out
+
+
+def same_colour_pile(
+    rng: np.random.Generator,
+    garments: int,
+    rgb: tuple[int, int, int] = PALETTE[0],
+    center: tuple[float, float] = (0.28, 0.0),
+    offset_m: tuple[float, float] = (0.07, 0.035),
+    thickness: float = 0.005,
+    folds: int = 2,
+    field: HeightField | None = None,
+) -> HeightField:
+    """``garments`` wrinkled sheets of one colour, each lying partly on the one before.
+
+    Sheet k (from 0, bottom first) is centred at ``center + (k − (n−1)/2) ·
+    offset_m``, about 16 × 13 cm, turned by a random angle up to ±0.3 rad,
+    ``thickness`` thick with ``folds`` :func:`wrinkled_sheet` folds, and
+    laid with :func:`add_layer` (draped over the sheets beneath).  So every
+    upper sheet's edge is a step of ``thickness`` (plus its folds) on the
+    one beneath, and the pile is one blob of one colour.
+    """
+    out = field if field is not None else empty_table()
+    mid = (garments - 1) / 2
+    for k in range(garments):
+        c = (center[0] + (k - mid) * offset_m[0], center[1] + (k - mid) * offset_m[1])
+        size = (float(rng.uniform(0.15, 0.17)), float(rng.uniform(0.12, 0.14)))
+        sheet = wrinkled_sheet(out, rng, c, size, float(rng.uniform(-0.3, 0.3)), thickness, folds)
+        out = add_layer(out, sheet, rgb)
+    return out
+
+
 def _shade(field: HeightField) -> NDArray[np.float64]:
     gy, gx = np.gradient(field.heights, field.spacing)
     gx = np.clip(gx, -20, 20)
