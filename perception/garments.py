@@ -23,10 +23,11 @@ What this gets wrong (the POMDP's observation table absorbs it once
 calibrated in the twin):
 
 - two garments of the same colour class in one pile (touching, overlapping,
-  or both touching a third) count as one; so do two of the same class that
-  touch across the border between the areas (the twin's areas meet), each
-  lying wholly in its own area: they count once, in the area where more of
-  them is seen;
+  or both touching a third) count as one by colour alone; with the depth
+  image (``heights`` of :func:`count_regions`, :mod:`perception.layers`)
+  those lying on each other with a step of at least ``step_m`` count apart,
+  while side by side at one level they still count as one, also across the
+  border between the areas (once, in the area where more of them is seen);
 - a garment fully hidden under others is not seen at all; one whose visible
   part is smaller than ``min_area_m2`` is not counted;
 - a garment across the border counts where most of its *visible* cloth
