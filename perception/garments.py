@@ -375,7 +375,9 @@ def _per_depth_garment(
     c0, c1 = max(int(cols[0]) - 3, 0), int(cols[-1]) + 4
     box_unit = unit[r0:r1, c0:c1]
     box_region = region[r0:r1, c0:c1]
-    h = np.ascontiguousarray(np.nan_to_num(heights[r0:r1, c0:c1], nan=0.0), dtype=np.float32)
+    h = np.array(heights[r0:r1, c0:c1], dtype=np.float32)  # a copy
+    if not np.isfinite(h).all():
+        h = np.nan_to_num(h, nan=0.0)
     box_nadir = None if nadir is None else (nadir[0] - r0, nadir[1] - c0)
     edge = step_edges(h, box_unit >= 0, params.step_m, params.step_sharpness, box_nadir)
     frags = fragments(box_unit, edge, h)

@@ -97,37 +97,40 @@ def nadir_pixel(
     return (float(fy * cam[1] / cam[2] + cy), float(fx * cam[0] / cam[2] + cx))
 
 
-def _axis_steps(
-    h: NDArray[np.float32],
-    cloth: NDArray[np.bool_],
-    step_m: float,
-    sharpness: float,
-    k: int,
-    nadir_col: float | None,
-) -> NDArray[np.bool_]:
-    """Step edges along axis 1 over a baseline of ``k`` pixels; see :func:`step_edges`."""
-    rows, w = h.shape
-    if w <= k:
-        return np.zeros(h.shape, dtype=bool)
-    # run[x]: cloth at x, x+1, ..., x+k (a step within the cloth, not down to the table)
-    run = cloth[:, : w - k].copy()
-    for j in range(1, k + 1):
-        run &= cloth[:, j : w - k + j]
-    d = np.where(run, h[:, k:] - h[:, : w - k], np.float32(0.0))  # (rows, w - k): h(x+k) - h(x)
-    side = np.abs(d)
-    pad = np.zeros((rows, k), np.float32)
-    before = np.concatenate([pad, side[:, : w - 2 * k]], axis=1) if w > 2 * k else 0 * side
-    after = np.concatenate([side[:, k:], pad], axis=1) if w > 2 * k else 0 * side
-    jump = run & (side >= step_m) & (side >= sharpness * (before + after))
-    if k > 1 and nadir_col is not None:
-        # Only a step whose wall faces the camera spreads over k pixels: it rises
-        # away from the nadir.  (A fold's far flank, seen grazing, rises towards it.)
-        away = np.sign(np.arange(w - k, dtype=np.float32) + k / 2 - np.float32(nadir_col))
-        jump &= (np.sign(d) * away[None, :]) >= 0
-    out = np.zeros(h.shape, dtype=bool)
-    for j in range(k + 1):
-        out[:, j : w - k + j] |= jump
-    return out
+def _steps_within(
+    h: NDArray[np.float32], cloth: NDArray[np.bool_], step_m: float
+) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], NDArray[np.intp]]:
+    """Every ``|h(x+k) − h(x)| ≥ step_m`` with cloth at x..x+k, along each axis, k = 1, 2.
+
+    ``h``, ``cloth``: C-contiguous ``(rows, cols)``.  Returns, as flat arrays,
+    the flat pixel index of ``x``, the flat offset of one pixel along the axis
+    (``cols`` or 1), ``k``, and ``x``'s coordinate along the axis: a few per
+    cent of the pixels, so the rest of the test runs on these alone.
+    """
+    rows, cols = h.shape
+    parts = []
+    for k in (1, 2):
+        if rows > k:
+            big = cv2.absdiff(h[k:], h[: rows - k]) >= step_m
+            for t in range(k + 1):
+                big &= cloth[t : rows - k + t]
+            p = np.flatnonzero(big)
+            parts.append((p, cols, k, p // cols))
+        if cols > k:
+            big = cv2.absdiff(h[:, k:], h[:, : cols - k]) >= step_m
+            for t in range(k + 1):
+                big &= cloth[:, t : cols - k + t]
+            row, col = np.divmod(np.flatnonzero(big), cols - k)
+            parts.append((row * cols + col, 1, k, col))
+    if not parts:
+        empty = np.zeros(0, np.intp)
+        return empty, empty, empty, empty
+    return (
+        np.concatenate([q for q, _, _, _ in parts]),
+        np.concatenate([np.full(q.size, s, np.intp) for q, s, _, _ in parts]),
+        np.concatenate([np.full(q.size, k, np.intp) for q, _, k, _ in parts]),
+        np.concatenate([x for _, _, _, x in parts]),
+    )
 
 
 def step_edges(
@@ -163,12 +166,39 @@ def step_edges(
             test in every direction.
     """
     h = np.ascontiguousarray(heights, dtype=np.float32)
-    ht, ct = np.ascontiguousarray(h.T), np.ascontiguousarray(cloth.T)
-    row, col = nadir if nadir is not None else (None, None)
+    c = np.ascontiguousarray(cloth, dtype=bool)
+    hf, cf = h.ravel(), c.ravel()
+    p, stride, k, pos = _steps_within(h, c, step_m)
+    axis = (stride == 1).astype(np.intp)  # 0: down the rows, 1: along a row
+    size = np.array(h.shape, np.intp)[axis]
+
+    def within(q: NDArray[np.intp]) -> NDArray[np.bool_]:
+        """Cloth at ``q``, ``q + 1``, ..., ``q + k`` pixels along the axis (k ≤ 2)."""
+        return cf[q] & cf[q + stride] & cf[q + k * stride]
+
+    zero = np.float32(0.0)
+
+    def beside(shift: NDArray[np.intp]) -> NDArray[np.float32]:
+        """``|h(x+shift+k) − h(x+shift)|``: 0 where it leaves the cloth or the image."""
+        valid = (pos + shift >= 0) & (pos + shift < size - k)
+        q = np.where(valid, p + shift * stride, p)
+        valid &= within(q)
+        return np.where(valid, np.abs(hf[q + k * stride] - hf[q]), zero)
+
+    d = hf[p + k * stride] - hf[p]
+    jump = np.abs(d) >= sharpness * (beside(-k) + beside(k))
+    if nadir is not None:
+        # Only a step whose wall faces the camera spreads over k pixels: it rises
+        # away from the nadir.  (A fold's far flank, seen grazing, rises towards it.)
+        centre = np.array(nadir, np.float32)[axis]
+        away = np.sign(pos.astype(np.float32) + (k / 2).astype(np.float32) - centre)
+        jump &= (k == 1) | ((np.sign(d) * away) >= 0)
+    p, stride, k = p[jump], stride[jump], k[jump]
     out = np.zeros(h.shape, dtype=bool)
-    for k in (1, 2):
-        out |= _axis_steps(h, cloth, step_m, sharpness, k, col)
-        out |= _axis_steps(ht, ct, step_m, sharpness, k, row).T
+    of = out.ravel()
+    of[p] = True
+    of[p + stride] = True
+    of[p + k * stride] = True
     return out
 
 
@@ -187,20 +217,28 @@ class Fragments:
     sizes: NDArray[np.int64]
 
 
+#: The 4-neighbourhood with the pixel itself (unit borders).
+_CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
+
+
+def _as_float(ids: NDArray[np.int32]) -> NDArray[np.floating]:
+    """``ids`` (−1 none) as floats for OpenCV's grey morphology: float32 if exact, else float64."""
+    exact32 = ids.size == 0 or int(ids.max()) < 2**24
+    return ids.astype(np.float32 if exact32 else np.float64)
+
+
 def _unit_borders(unit: NDArray[np.int32]) -> NDArray[np.bool_]:
-    """``(h, w)`` bool: unit pixels with a 4-neighbour in another unit."""
-    out = np.zeros(unit.shape, dtype=bool)
-    for a, b in (
-        (unit[1:, :], unit[:-1, :]),
-        (unit[:, 1:], unit[:, :-1]),
-    ):
-        differ = (a >= 0) & (b >= 0) & (a != b)
-        if a.shape[0] != unit.shape[0]:
-            out[1:, :] |= differ
-            out[:-1, :] |= differ
-        else:
-            out[:, 1:] |= differ
-            out[:, :-1] |= differ
+    """``(h, w)`` bool: unit pixels with a 4-neighbour in another unit.
+
+    A 4-neighbourhood's largest id above the pixel's own, or its smallest
+    unit id below it (grey dilation and erosion; outside the image counts
+    as neither).
+    """
+    ids = _as_float(unit)
+    member = unit >= 0
+    higher = cv2.dilate(ids, _CROSS) > ids
+    lower = cv2.erode(np.where(member, ids, np.inf).astype(ids.dtype), _CROSS) < ids
+    out: NDArray[np.bool_] = member & (higher | lower)
     return out
 
 
@@ -211,37 +249,49 @@ def fragments(
 
     Pixels taken out (step edges, unit borders) join, over ``passes``
     rounds, the 8-neighbouring fragment of their own unit whose height
-    (``heights``, ``(h, w)`` metres) is nearest theirs; those that find none
-    stay −1.
+    (``heights``, ``(h, w)`` metres) is nearest theirs (the first in
+    ``_RING8`` order on a tie; outside the image a neighbour is the nearest
+    pixel inside); those that find none stay −1.  The rounds work on the
+    removed pixels alone, by flat index.
     """
     member = unit >= 0
     keep = member & ~edge & ~_unit_borders(unit)
     n, comp = cv2.connectedComponents(keep.astype(np.uint8), connectivity=4)
+    labels = (comp - 1).astype(np.int32)  # −1 off the kept pixels (component 0)
     frag_unit = np.zeros(n, dtype=np.int64)
-    frag_unit[comp[keep]] = unit[keep]
-    labels = np.where(keep, comp - 1, -1).astype(np.int32)
-    frag_unit = frag_unit[1:]
-    hh, ww = unit.shape
+    kept = np.flatnonzero(keep)
+    frag_unit[comp.ravel()[kept]] = unit.ravel()[kept]
+    # Fragment → unit, with −1 → an id no unit has (the last entry).
+    unit_of = np.append(frag_unit[1:], -1)
+    ww = unit.shape[1]
+    width = ww + 2  # the padded arrays: one pixel of edge replicas all round
+    ring = np.array([dy * width + dx for dy, dx in _RING8], np.intp)[:, None]
+    padded_h = cv2.copyMakeBorder(
+        np.ascontiguousarray(heights, dtype=np.float32), 1, 1, 1, 1, cv2.BORDER_REPLICATE
+    ).ravel()
+    removed = np.flatnonzero(member & ~keep)
+    rows, cols = np.divmod(removed, ww)
+    added = []
     for _ in range(passes):
-        rows, cols = np.nonzero(member & (labels < 0))
         if rows.size == 0:
             break
-        own_unit, own_h = unit[rows, cols], heights[rows, cols]
-        best = np.full(rows.size, np.inf, np.float32)
-        best_label = np.full(rows.size, -1, np.int32)
-        for dy, dx in _RING8:
-            r, c = np.clip(rows + dy, 0, hh - 1), np.clip(cols + dx, 0, ww - 1)
-            lab = labels[r, c]
-            ok = lab >= 0
-            ok[ok] = frag_unit[lab[ok]] == own_unit[ok]
-            gap = np.abs(heights[r, c] - own_h)
-            better = ok & (gap < best)
-            best[better] = gap[better]
-            best_label[better] = lab[better]
-        found = best_label >= 0
-        labels[rows[found], cols[found]] = best_label[found]
-    sizes = np.bincount(labels[labels >= 0], minlength=frag_unit.size).astype(np.int64)
-    return Fragments(labels, frag_unit, sizes)
+        padded = cv2.copyMakeBorder(labels, 1, 1, 1, 1, cv2.BORDER_REPLICATE).ravel()
+        at = (rows + 1) * width + (cols + 1)
+        own_unit, own_h = unit[rows, cols], padded_h[at]
+        around = at[None, :] + ring  # (8, n): the ring of each removed pixel
+        lab = padded[around]
+        gap = np.abs(padded_h[around] - own_h[None, :])
+        ok = (unit_of[lab] == own_unit[None, :]) & (gap < np.inf)
+        gap = np.where(ok, gap, np.float32(np.inf))
+        first = np.argmin(gap, axis=0)  # the first nearest in ring order
+        pick = np.arange(rows.size)
+        found = gap[first, pick] < np.inf
+        best = lab[first, pick][found]
+        labels[rows[found], cols[found]] = best
+        added.append(best)
+        rows, cols = rows[~found], cols[~found]
+    sizes = np.bincount(np.concatenate([comp.ravel()[kept] - 1, *added]), minlength=n - 1)
+    return Fragments(labels, frag_unit[1:], sizes.astype(np.int64))
 
 
 def contacts(
@@ -257,34 +307,34 @@ def contacts(
         ``(E, 2)`` pairs ``a < b`` and ``(E,)`` the mean of ``h(b pixel) − h(a pixel)``
         over their pixel pairs within reach, metres (> 0: ``b`` lies higher).
     """
-    lab = labels.astype(np.float32)
+    lab = _as_float(labels)
     hi = cv2.dilate(lab, _K5)
-    lo = cv2.erode(np.where(labels >= 0, lab, np.float32(np.inf)), _K5)
-    near = (labels >= 0) & ((hi > lab) | (lo < lab))
-    rows, cols = np.nonzero(near)
+    lo = cv2.erode(np.where(labels >= 0, lab, np.inf).astype(lab.dtype), _K5)
+    near = np.flatnonzero((labels >= 0) & ((hi > lab) | (lo < lab)))
     empty = (np.zeros((0, 2), np.int64), np.zeros(0, np.float64))
-    if rows.size == 0:
+    if near.size == 0:
         return empty
-    hh, ww = labels.shape
-    own, own_h = labels[rows, cols].astype(np.int64), heights[rows, cols]
-    keys, steps = [], []
-    n = int(labels.max()) + 1
-    for dy, dx in _HALF5:
-        r, c = rows + dy, cols + dx
-        inside = (r >= 0) & (r < hh) & (c >= 0) & (c < ww)
-        r, c = np.clip(r, 0, hh - 1), np.clip(c, 0, ww - 1)
-        other = labels[r, c].astype(np.int64)
-        ok = inside & (other >= 0) & (other != own)
-        if not ok.any():
-            continue
-        a, b = own[ok], other[ok]
-        dh = (heights[r[ok], c[ok]] - own_h[ok]).astype(np.float64)
-        keys.append(np.minimum(a, b) * n + np.maximum(a, b))
-        steps.append(np.where(a < b, dh, -dh))
-    if not keys:
+    ww = labels.shape[1]
+    width = ww + 4  # the padded arrays: two pixels of −1 (heights 0) all round
+    padded = cv2.copyMakeBorder(labels, 2, 2, 2, 2, cv2.BORDER_CONSTANT, value=-1).ravel()
+    padded_h = cv2.copyMakeBorder(
+        np.ascontiguousarray(heights, dtype=np.float32), 2, 2, 2, 2, cv2.BORDER_CONSTANT, value=0
+    ).ravel()
+    rows, cols = np.divmod(near, ww)
+    at = (rows + 2) * width + (cols + 2)
+    half = np.array([dy * width + dx for dy, dx in _HALF5], np.intp)[:, None]
+    around = at[None, :] + half  # (12, n): each unordered pair of pixels once
+    own = np.broadcast_to(labels.ravel()[near].astype(np.int64), around.shape)
+    other = padded[around].astype(np.int64)
+    ok = (other >= 0) & (other != own)
+    if not ok.any():
         return empty
-    key, inverse = np.unique(np.concatenate(keys), return_inverse=True)
-    mean = np.bincount(inverse, weights=np.concatenate(steps)) / np.bincount(inverse)
+    # Offset-major, then pixel order (the order of the mean's sums).
+    a, b = own[ok], other[ok]
+    dh = (padded_h[around[ok]] - np.broadcast_to(padded_h[at], around.shape)[ok]).astype(np.float64)
+    n = int(max(a.max(), b.max())) + 1
+    key, inverse = np.unique(np.minimum(a, b) * n + np.maximum(a, b), return_inverse=True)
+    mean = np.bincount(inverse, weights=np.where(a < b, dh, -dh)) / np.bincount(inverse)
     return np.stack([key // n, key % n], axis=1), mean
 
 
