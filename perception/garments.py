@@ -124,16 +124,25 @@ def _merge_shallow(hist: NDArray[np.float64], peaks: list[int], ratio: float) ->
 def colour_classes(
     color: NDArray[np.uint8], garments: NDArray[np.bool_], params: CountParams
 ) -> ColourClasses:
-    """Split the garment pixels of ``color`` ``(H, W, 3)`` RGB into colour classes."""
+    """Split the garment pixels of ``color`` ``(H, W, 3)`` RGB into colour classes.
+
+    Only the garment pixels of the ``stride`` grid are converted to HSV (a
+    per-pixel conversion, gathered by flat index).
+    """
     s = params.stride
-    rgb = np.ascontiguousarray(color[::s, ::s])
     g = garments[::s, ::s]
-    hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
-    hue, sat, val = hsv[..., 0], hsv[..., 1], hsv[..., 2]
-    chroma = g & (sat >= params.min_saturation) & (val >= params.min_value)
     labels = np.full(g.shape, -1, dtype=np.int16)
-    labels[g & ~chroma] = ACHROMATIC
-    total = int(g.sum())
+    at = np.flatnonzero(g)  # flat index on the grid
+    if at.size == 0:
+        return ColourClasses(labels, (), s)
+    rows, cols = np.divmod(at, g.shape[1])
+    rgb = color.reshape(-1, 3)[rows * (s * color.shape[1]) + cols * s]
+    hsv = cv2.cvtColor(rgb[:, None, :], cv2.COLOR_RGB2HSV)[:, 0, :]
+    hue, sat, val = hsv[:, 0], hsv[:, 1], hsv[:, 2]
+    chroma = (sat >= params.min_saturation) & (val >= params.min_value)
+    flat = labels.ravel()
+    flat[at[~chroma]] = ACHROMATIC
+    total = at.size
     if not chroma.any():
         return ColourClasses(labels, (), s)
     hist = np.bincount(hue[chroma], minlength=180).astype(np.float64)[:180]
@@ -144,7 +153,9 @@ def colour_classes(
     peak_of = _hill_climb(hist)
     peaks = [int(p) for p in np.unique(peak_of) if hist[p] > 0]
     rep = _merge_shallow(hist, peaks, params.valley_ratio)
-    class_of = np.array([rep.get(int(p), -1) for p in peak_of])
+    rep_of = np.full(hist.size, -1, dtype=np.int64)
+    rep_of[list(rep)] = list(rep.values())
+    class_of = rep_of[peak_of]
     reps = sorted(set(rep.values()))
     lut = np.full(180, -1, dtype=np.int16)
     kept: list[int] = []
@@ -153,13 +164,13 @@ def colour_classes(
         if hist[bins].sum() >= params.min_class_fraction * total:
             kept.append(r)
             lut[bins] = len(kept)
-    labels[chroma] = lut[hue[chroma]]
+    flat[at[chroma]] = lut[hue[chroma]]
     return ColourClasses(labels, tuple(kept), s)
 
 
 def _units(
     classes: ColourClasses, region: NDArray[np.bool_], params: CountParams
-) -> tuple[NDArray[np.int32], int]:
+) -> tuple[NDArray[np.int32], int, tuple[int, int, int, int]]:
     """Cloth *units* of one region: the pixels of one colour class in one of its piles.
 
     Args:
@@ -169,36 +180,49 @@ def _units(
 
     Returns:
         ``(h, w)`` int32 unit of each kept pixel, ``pile * n_classes + class``
-        (piles numbered from 1), −1 elsewhere; and the number of unit ids
-        (``n_piles * n_classes``, pile 0 being the background).
+        (piles numbered from 1), −1 elsewhere; the number of unit ids
+        (``n_piles * n_classes``, pile 0 being the background); and the box
+        ``(r0, r1, c0, c1)`` outside which there is no unit.
     """
     n_cls = len(classes.hue_peaks) + 1
     unit = np.full(region.shape, -1, dtype=np.int32)
-    rows = np.flatnonzero(region.any(axis=1))
-    if rows.size == 0:
-        return unit, n_cls
-    cols = np.flatnonzero(region.any(axis=0))
+    inside_all = np.ascontiguousarray(region, dtype=bool)
+    x, y, w, h = cv2.boundingRect(inside_all.view(np.uint8))
+    if w == 0:
+        return unit, n_cls, (0, 0, 0, 0)
     # Work on the bounding box (plus a pixel, so borders stay borders).
-    r0, r1 = max(int(rows[0]) - 1, 0), int(rows[-1]) + 2
-    c0, c1 = max(int(cols[0]) - 1, 0), int(cols[-1]) + 2
-    inside = region[r0:r1, c0:c1]
-    labels = classes.labels[r0:r1, c0:c1]
+    r0, r1 = max(y - 1, 0), min(y + h + 1, region.shape[0])
+    c0, c1 = max(x - 1, 0), min(x + w + 1, region.shape[1])
+    inside = inside_all[r0:r1, c0:c1]
+    labels = np.where(inside, classes.labels[r0:r1, c0:c1], np.int16(-1))
     open_k = max(1, round(params.open_px / classes.stride))
     kernel = np.ones((open_k, open_k), np.uint8)
     cleaned = np.full(labels.shape, -1, dtype=np.int32)
     for cls in range(n_cls):
-        mask = ((labels == cls) & inside).astype(np.uint8)
-        if not mask.any():
+        mask = labels == cls
+        bx, by, bw, bh = cv2.boundingRect(mask.view(np.uint8))
+        if bw == 0:
             continue
         if open_k > 1:
-            mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
-        cleaned[mask.astype(bool)] = cls
-    n_piles, pile = cv2.connectedComponents(inside.astype(np.uint8), connectivity=8)
+            # The opening on the class's box grown by the kernel: the same as on
+            # the whole box (nothing to erode or to dilate into beyond it).
+            y0, y1, x0, x1 = (
+                max(by - open_k, 0),
+                by + bh + open_k,
+                max(bx - open_k, 0),
+                bx + bw + open_k,
+            )
+            part = mask[y0:y1, x0:x1].view(np.uint8)
+            opened = cv2.morphologyEx(part, cv2.MORPH_OPEN, kernel).astype(bool)
+            cleaned[y0:y1, x0:x1][opened] = cls
+        else:
+            cleaned[mask] = cls
+    n_piles, pile = cv2.connectedComponents(inside.view(np.uint8), connectivity=8)
     # An even opening kernel shifts a mask by up to a pixel (OpenCV does not
     # reflect it for the dilation), so a kept pixel can fall outside the region
     # (pile 0): it is dropped, as the count always did.
     unit[r0:r1, c0:c1] = np.where((cleaned >= 0) & (pile > 0), pile * n_cls + cleaned, -1)
-    return unit, n_piles * n_cls
+    return unit, n_piles * n_cls, (r0, r1, c0, c1)
 
 
 def count_garments(
@@ -326,10 +350,12 @@ def count_regions(
     region_of: list[NDArray[np.intp]] = []
     base = 0
     for r, mask in enumerate(regions):
-        local, n_ids = _units(classes, mask[::s, ::s], params)
-        kept = local >= 0
-        unit[kept] = local[kept] + base  # base is a multiple of n_cls: class = id % n_cls
-        region[kept] = r
+        local, n_ids, (r0, r1, c0, c1) = _units(classes, mask[::s, ::s], params)
+        part = local[r0:r1, c0:c1]
+        kept = part >= 0
+        # base is a multiple of n_cls: class = id % n_cls
+        unit[r0:r1, c0:c1][kept] = part[kept] + base
+        region[r0:r1, c0:c1][kept] = r
         region_of.append(np.full(n_ids, r, dtype=np.intp))
         base += n_ids
     n_reg = len(regions)
@@ -367,21 +393,20 @@ def _per_depth_garment(
     ``(h, w)`` metres on the grid.  Works on the bounding box of the units
     (plus the 5×5 window's reach).
     """
-    rows = np.flatnonzero((unit >= 0).any(axis=1))
-    if rows.size == 0:
+    x, y, w, h = cv2.boundingRect((unit >= 0).view(np.uint8))
+    if w == 0:
         return np.zeros((0, n_reg))
-    cols = np.flatnonzero((unit >= 0).any(axis=0))
-    r0, r1 = max(int(rows[0]) - 3, 0), int(rows[-1]) + 4
-    c0, c1 = max(int(cols[0]) - 3, 0), int(cols[-1]) + 4
+    r0, r1 = max(y - 3, 0), y + h + 3
+    c0, c1 = max(x - 3, 0), x + w + 3
     box_unit = unit[r0:r1, c0:c1]
     box_region = region[r0:r1, c0:c1]
-    h = np.array(heights[r0:r1, c0:c1], dtype=np.float32)  # a copy
-    if not np.isfinite(h).all():
-        h = np.nan_to_num(h, nan=0.0)
+    box_h = np.array(heights[r0:r1, c0:c1], dtype=np.float32)  # a copy
+    if not np.isfinite(box_h).all():
+        box_h = np.nan_to_num(box_h, nan=0.0)
     box_nadir = None if nadir is None else (nadir[0] - r0, nadir[1] - c0)
-    edge = step_edges(h, box_unit >= 0, params.step_m, params.step_sharpness, box_nadir)
-    frags = fragments(box_unit, edge, h)
-    pairs, steps = contacts(frags.labels, h)
+    edge = step_edges(box_h, box_unit >= 0, params.step_m, params.step_sharpness, box_nadir)
+    frags = fragments(box_unit, edge, box_h)
+    pairs, steps = contacts(frags.labels, box_h)
     min_fragment_px = min_pixels * params.min_fragment_m2 / params.min_area_m2
     garment = garment_groups(
         frags, frags.unit % n_cls, pairs, steps, params.step_m, min_fragment_px
