@@ -103,9 +103,9 @@ def _steps_within(
     """Every ``|h(x+k) − h(x)| ≥ step_m`` with cloth at x..x+k, along each axis, k = 1, 2.
 
     ``h``, ``cloth``: C-contiguous ``(rows, cols)``.  Returns, as flat arrays,
-    the flat pixel index of ``x``, the flat offset of one pixel along the axis
-    (``cols`` or 1), ``k``, and ``x``'s coordinate along the axis: a few per
-    cent of the pixels, so the rest of the test runs on these alone.
+    the flat pixel index of ``x``, the axis (0: down a column, 1: along a
+    row), ``k``, and ``x``'s coordinate along the axis: a few per cent of the
+    pixels, so the rest of the test runs on these alone.
     """
     rows, cols = h.shape
     parts = []
@@ -115,7 +115,7 @@ def _steps_within(
             for t in range(k + 1):
                 big &= cloth[t : rows - k + t]
             p = np.flatnonzero(big)
-            parts.append((p, cols, k, p // cols))
+            parts.append((p, 0, k, p // cols))
         if cols > k:
             big = cv2.absdiff(h[:, k:], h[:, : cols - k]) >= step_m
             for t in range(k + 1):
@@ -127,7 +127,7 @@ def _steps_within(
         return empty, empty, empty, empty
     return (
         np.concatenate([q for q, _, _, _ in parts]),
-        np.concatenate([np.full(q.size, s, np.intp) for q, s, _, _ in parts]),
+        np.concatenate([np.full(q.size, a, np.intp) for q, a, _, _ in parts]),
         np.concatenate([np.full(q.size, k, np.intp) for q, _, k, _ in parts]),
         np.concatenate([x for _, _, _, x in parts]),
     )
@@ -153,7 +153,9 @@ def step_edges(
     levels), but only where it rises *away* from the ``nadir`` (the image of
     the table point below the camera): a step's visible wall faces the camera,
     while a steep fold's far flank, squeezed into a pixel or two at a grazing
-    view, rises towards it.  The pixels from x to x + k are marked.
+    view, rises towards it.  The pixels from x to x + k are marked.  Only the
+    differences of at least ``step_m`` within the cloth (a few per cent of the
+    pixels: the steps, steep fold flanks) are tested further, by flat index.
 
     Args:
         heights: ``(h, w)`` float32, metres above the table (already median
@@ -168,8 +170,8 @@ def step_edges(
     h = np.ascontiguousarray(heights, dtype=np.float32)
     c = np.ascontiguousarray(cloth, dtype=bool)
     hf, cf = h.ravel(), c.ravel()
-    p, stride, k, pos = _steps_within(h, c, step_m)
-    axis = (stride == 1).astype(np.intp)  # 0: down the rows, 1: along a row
+    p, axis, k, pos = _steps_within(h, c, step_m)
+    stride = np.where(axis == 0, h.shape[1], 1)  # flat offset of one pixel along the axis
     size = np.array(h.shape, np.intp)[axis]
 
     def within(q: NDArray[np.intp]) -> NDArray[np.bool_]:
@@ -221,24 +223,32 @@ class Fragments:
 _CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
 
 
-def _as_float(ids: NDArray[np.int32]) -> NDArray[np.floating]:
-    """``ids`` (−1 none) as floats for OpenCV's grey morphology: float32 if exact, else float64."""
-    exact32 = ids.size == 0 or int(ids.max()) < 2**24
-    return ids.astype(np.float32 if exact32 else np.float64)
+def _lower_higher(ids: NDArray[np.int32], kernel: NDArray[np.uint8]) -> NDArray[np.bool_]:
+    """``(h, w)`` bool: an id ≥ 0 within ``kernel`` other than the pixel's own (also on −1 pixels).
+
+    Grey dilation finds a larger id, erosion a smaller one ≥ 0 (−1 read as
+    the largest value: int16 ids viewed as uint16, or +inf for floats);
+    outside the image counts as neither.
+    """
+    top = int(ids.max()) if ids.size else -1
+    if top < 2**15 - 1:
+        small = ids.astype(np.int16)
+        unsigned = small.view(np.uint16)  # −1 → 65535: above every id
+        higher = cv2.dilate(small, kernel) > small
+        lower = cv2.erode(unsigned, kernel) < unsigned
+    else:
+        exact = np.float32 if top < 2**24 else np.float64
+        as_float = ids.astype(exact)
+        higher = cv2.dilate(as_float, kernel) > as_float
+        lifted = np.where(ids >= 0, as_float, np.inf).astype(exact)
+        lower = cv2.erode(lifted, kernel) < as_float
+    out: NDArray[np.bool_] = higher | lower
+    return out
 
 
 def _unit_borders(unit: NDArray[np.int32]) -> NDArray[np.bool_]:
-    """``(h, w)`` bool: unit pixels with a 4-neighbour in another unit.
-
-    A 4-neighbourhood's largest id above the pixel's own, or its smallest
-    unit id below it (grey dilation and erosion; outside the image counts
-    as neither).
-    """
-    ids = _as_float(unit)
-    member = unit >= 0
-    higher = cv2.dilate(ids, _CROSS) > ids
-    lower = cv2.erode(np.where(member, ids, np.inf).astype(ids.dtype), _CROSS) < ids
-    out: NDArray[np.bool_] = member & (higher | lower)
+    """``(h, w)`` bool: unit pixels with a 4-neighbour in another unit."""
+    out: NDArray[np.bool_] = (unit >= 0) & _lower_higher(unit, _CROSS)
     return out
 
 
@@ -260,7 +270,8 @@ def fragments(
     labels = (comp - 1).astype(np.int32)  # −1 off the kept pixels (component 0)
     frag_unit = np.zeros(n, dtype=np.int64)
     kept = np.flatnonzero(keep)
-    frag_unit[comp.ravel()[kept]] = unit.ravel()[kept]
+    kept_frag = comp.ravel()[kept]
+    frag_unit[kept_frag] = unit.ravel()[kept]
     # Fragment → unit, with −1 → an id no unit has (the last entry).
     unit_of = np.append(frag_unit[1:], -1)
     ww = unit.shape[1]
@@ -290,7 +301,7 @@ def fragments(
         labels[rows[found], cols[found]] = best
         added.append(best)
         rows, cols = rows[~found], cols[~found]
-    sizes = np.bincount(np.concatenate([comp.ravel()[kept] - 1, *added]), minlength=n - 1)
+    sizes = np.bincount(np.concatenate([kept_frag - 1, *added]), minlength=n - 1)
     return Fragments(labels, frag_unit[1:], sizes.astype(np.int64))
 
 
@@ -307,10 +318,7 @@ def contacts(
         ``(E, 2)`` pairs ``a < b`` and ``(E,)`` the mean of ``h(b pixel) − h(a pixel)``
         over their pixel pairs within reach, metres (> 0: ``b`` lies higher).
     """
-    lab = _as_float(labels)
-    hi = cv2.dilate(lab, _K5)
-    lo = cv2.erode(np.where(labels >= 0, lab, np.inf).astype(lab.dtype), _K5)
-    near = np.flatnonzero((labels >= 0) & ((hi > lab) | (lo < lab)))
+    near = np.flatnonzero((labels >= 0) & _lower_higher(labels, _K5))
     empty = (np.zeros((0, 2), np.int64), np.zeros(0, np.float64))
     if near.size == 0:
         return empty
