@@ -220,7 +220,7 @@ class Fragments:
 
 
 #: The 4-neighbourhood with the pixel itself (unit borders).
-_CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
+_CROSS: NDArray[np.uint8] = np.asarray(cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3)), np.uint8)
 
 
 def _lower_higher(ids: NDArray[np.int32], kernel: NDArray[np.uint8]) -> NDArray[np.bool_]:
@@ -237,10 +237,9 @@ def _lower_higher(ids: NDArray[np.int32], kernel: NDArray[np.uint8]) -> NDArray[
         higher = cv2.dilate(small, kernel) > small
         lower = cv2.erode(unsigned, kernel) < unsigned
     else:
-        exact = np.float32 if top < 2**24 else np.float64
-        as_float = ids.astype(exact)
+        as_float: NDArray[np.floating] = ids.astype(np.float32 if top < 2**24 else np.float64)
         higher = cv2.dilate(as_float, kernel) > as_float
-        lifted = np.where(ids >= 0, as_float, np.inf).astype(exact)
+        lifted: NDArray[np.floating] = np.where(ids >= 0, as_float, np.inf).astype(as_float.dtype)
         lower = cv2.erode(lifted, kernel) < as_float
     out: NDArray[np.bool_] = higher | lower
     return out
