@@ -41,7 +41,12 @@ def area_labels(world: NDArray[np.float32], table: TableGeometry) -> NDArray[np.
 def xy_labels(
     x: NDArray[np.floating], y: NDArray[np.floating], table: TableGeometry
 ) -> NDArray[np.int8]:
-    """:class:`Area` of world points given by their x and y arrays (any equal shapes)."""
+    """:class:`Area` of world points given by their x and y arrays (any equal shapes).
+
+    Strided views (``world[..., 0]``) are copied first: eight comparisons on
+    contiguous arrays are several times faster than on strided ones.
+    """
+    x, y = np.ascontiguousarray(x), np.ascontiguousarray(y)
     with np.errstate(invalid="ignore"):
         left = table.left.contains(x, y)  # type: ignore[arg-type]
         right = table.right.contains(x, y)  # type: ignore[arg-type]
@@ -85,7 +90,7 @@ def stray_region(
     ``labels``: :func:`area_labels` of the same pixels.
     """
     a, b = table.left, table.right
-    x, y = world[..., 0], world[..., 1]
+    x, y = np.ascontiguousarray(world[..., 0]), np.ascontiguousarray(world[..., 1])  # see xy_labels
     with np.errstate(invalid="ignore"):
         box = (
             (x >= min(a.x_min, b.x_min) - margin_m)
