@@ -41,7 +41,12 @@ def area_labels(world: NDArray[np.float32], table: TableGeometry) -> NDArray[np.
 def xy_labels(
     x: NDArray[np.floating], y: NDArray[np.floating], table: TableGeometry
 ) -> NDArray[np.int8]:
-    """:class:`Area` of world points given by their x and y arrays (any equal shapes)."""
+    """:class:`Area` of world points given by their x and y arrays (any equal shapes).
+
+    Strided views (``world[..., 0]``) are copied first: eight comparisons on
+    contiguous arrays are several times faster than on strided ones.
+    """
+    x, y = np.ascontiguousarray(x), np.ascontiguousarray(y)
     with np.errstate(invalid="ignore"):
         left = table.left.contains(x, y)  # type: ignore[arg-type]
         right = table.right.contains(x, y)  # type: ignore[arg-type]
@@ -85,7 +90,7 @@ def stray_region(
     ``labels``: :func:`area_labels` of the same pixels.
     """
     a, b = table.left, table.right
-    x, y = world[..., 0], world[..., 1]
+    x, y = np.ascontiguousarray(world[..., 0]), np.ascontiguousarray(world[..., 1])  # see xy_labels
     with np.errstate(invalid="ignore"):
         box = (
             (x >= min(a.x_min, b.x_min) - margin_m)
@@ -102,13 +107,17 @@ def foreground(
     labels: NDArray[np.int8],
     stray: NDArray[np.bool_],
     params: ForegroundParams,
+    smoothed: NDArray[np.float32] | None = None,
 ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
     """Garment pixels on the areas and in the stray region, each ``(H, W)`` bool.
 
     The first is exactly :func:`garment_mask`; the second is the same test
     (height, then opening) inside ``stray`` (:func:`stray_region`), opened on
-    its own so the areas' mask does not depend on it.
+    its own so the areas' mask does not depend on it.  ``smoothed``: the
+    :func:`smooth_heights` of ``heights`` if already computed.
     """
-    above = smooth_heights(heights, params.median_px) > params.min_height_m
+    if smoothed is None:
+        smoothed = smooth_heights(heights, params.median_px)
+    above = smoothed > params.min_height_m
     on_areas = _opened(above & (labels != Area.OFF), params.open_px)
     return on_areas, _opened(above & stray, params.open_px)

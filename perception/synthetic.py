@@ -99,16 +99,62 @@ def empty_table(spacing: float = 0.001, table: TableGeometry = TABLE) -> HeightF
     return HeightField(np.zeros((ny, nx)), colors, x0, y0, spacing)
 
 
+#: How far (metres) a garment laid on the scene takes to drape down over an
+#: edge beneath it (:func:`drape`): a real cloth bends over a hidden edge as a
+#: ramp, not a wall (the twin's cloth, nodes 1.4-1.7 cm apart, ramps over about
+#: one node spacing), so only a garment's *own* edge is a step.
+DRAPE_M = 0.01
+
+
+def drape(
+    heights: NDArray[np.float64], cover: NDArray[np.bool_], reach_px: float
+) -> NDArray[np.float64]:
+    """``(ny, nx)`` the surface a cloth covering ``cover`` follows: steps beneath become ramps.
+
+    The heights under the cloth (``cover`` shrunk by 2 samples, so a cloth
+    merely touching another is not lifted onto it) grey-dilated by a disc of
+    radius ``reach_px`` (grid samples), Gaussian-smoothed with σ =
+    ``reach_px / 2``, never below ``heights``: where the cloth crosses the
+    edge of something beneath it, the ramp starts at the top of the step and
+    reaches its foot about ``2·reach_px`` out; on a plane (the bare table)
+    nothing changes.
+    """
+    r = max(1, round(reach_px))
+    inside = cv2.erode(cover.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+    disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    grown = cv2.dilate(np.where(inside, heights, 0.0), disc)
+    smooth = cv2.GaussianBlur(grown, (0, 0), sigmaX=r / 2)
+    out: NDArray[np.float64] = np.maximum(heights, smooth)
+    return out
+
+
 def add_layer(
-    field: HeightField, shape: NDArray[np.float64], rgb: tuple[int, int, int]
+    field: HeightField,
+    shape: NDArray[np.float64],
+    rgb: tuple[int, int, int],
+    drape_m: float = DRAPE_M,
 ) -> HeightField:
     """Lay a garment of height ``shape`` ``(ny, nx)`` (metres, 0 = absent) on top of the scene.
 
-    Where ``shape > 0`` the new surface is the old one plus ``shape`` and takes
-    colour ``rgb`` (a garment drapes over what lies beneath).
+    Where ``shape > 0`` the new surface is what lies beneath, draped over
+    ``drape_m`` (:func:`drape`; 0: the exact surface beneath, walls and
+    all), plus ``shape``, and takes colour ``rgb``.  So the garment's own
+    edge is a step of its thickness where it lies on another garment, and a
+    ramp where it crosses an edge beneath it.
     """
     on = shape > 0
-    heights = np.where(on, field.heights + shape, field.heights)
+    under = field.heights
+    if drape_m > 0 and on.any():
+        reach = drape_m / field.spacing
+        pad = int(3 * reach) + 2
+        rows, cols = np.flatnonzero(on.any(axis=1)), np.flatnonzero(on.any(axis=0))
+        r0, r1 = max(int(rows[0]) - pad, 0), int(rows[-1]) + pad + 1
+        c0, c1 = max(int(cols[0]) - pad, 0), int(cols[-1]) + pad + 1
+        under = field.heights.copy()
+        under[r0:r1, c0:c1] = drape(
+            np.ascontiguousarray(field.heights[r0:r1, c0:c1]), on[r0:r1, c0:c1], reach
+        )
+    heights = np.where(on, under + shape, field.heights)
     colors = np.where(on[..., None], np.array(rgb, np.uint8), field.colors).astype(np.uint8)
     return replace(field, heights=heights, colors=colors)
 
@@ -153,6 +199,68 @@ def bump(
     x, y = field.grid()
     r2 = (x - center[0]) ** 2 + (y - center[1]) ** 2
     out: NDArray[np.float64] = height * np.exp(-r2 / (2 * sigma**2))
+    return out
+
+
+def wrinkled_sheet(
+    field: HeightField,
+    rng: np.random.Generator,
+    center: tuple[float, float],
+    size: tuple[float, float],
+    angle_rad: float,
+    thickness: float = 0.005,
+    folds: int = 3,
+    fold_height_m: tuple[float, float] = (0.004, 0.015),
+    fold_sigma_m: tuple[float, float] = (0.006, 0.015),
+) -> NDArray[np.float64]:
+    """``(ny, nx)`` a rotated rectangle ``thickness`` thick with ``folds`` smooth folds on it.
+
+    Each fold is a straight ridge through a random point of the sheet, in a
+    random direction, with a Gaussian profile across it (height drawn from
+    ``fold_height_m``, σ from ``fold_sigma_m``, metres); folds add up.  A
+    fold is a smooth ramp however high: only the sheet's own edge is a step.
+    """
+    base = rectangle(field, center, size, angle_rad, thickness)
+    x, y = field.grid()
+    extra = np.zeros_like(base)
+    for _ in range(folds):
+        px = center[0] + rng.uniform(-0.3, 0.3) * size[0]
+        py = center[1] + rng.uniform(-0.3, 0.3) * size[1]
+        ang = rng.uniform(0.0, np.pi)
+        height = rng.uniform(*fold_height_m)
+        sigma = rng.uniform(*fold_sigma_m)
+        d = -np.sin(ang) * (x - px) + np.cos(ang) * (y - py)
+        extra = extra + height * np.exp(-(d**2) / (2 * sigma**2))
+    out: NDArray[np.float64] = np.where(base > 0, base + extra, 0.0)
+    return out
+
+
+def same_colour_pile(
+    rng: np.random.Generator,
+    garments: int,
+    rgb: tuple[int, int, int] = PALETTE[0],
+    center: tuple[float, float] = (0.28, 0.0),
+    offset_m: tuple[float, float] = (0.07, 0.035),
+    thickness: float = 0.005,
+    folds: int = 2,
+    field: HeightField | None = None,
+) -> HeightField:
+    """``garments`` wrinkled sheets of one colour, each lying partly on the one before.
+
+    Sheet k (from 0, bottom first) is centred at ``center + (k − (n−1)/2) ·
+    offset_m``, about 16 × 13 cm, turned by a random angle up to ±0.3 rad,
+    ``thickness`` thick with ``folds`` :func:`wrinkled_sheet` folds, and
+    laid with :func:`add_layer` (draped over the sheets beneath).  So every
+    upper sheet's edge is a step of ``thickness`` (plus its folds) on the
+    one beneath, and the pile is one blob of one colour.
+    """
+    out = field if field is not None else empty_table()
+    mid = (garments - 1) / 2
+    for k in range(garments):
+        c = (center[0] + (k - mid) * offset_m[0], center[1] + (k - mid) * offset_m[1])
+        size = (float(rng.uniform(0.15, 0.17)), float(rng.uniform(0.12, 0.14)))
+        sheet = wrinkled_sheet(out, rng, c, size, float(rng.uniform(-0.3, 0.3)), thickness, folds)
+        out = add_layer(out, sheet, rgb)
     return out
 
 
