@@ -102,13 +102,12 @@ def _positive(value: float, name: str) -> None:
 
 
 def _solve(args: argparse.Namespace) -> int:
-    import numpy as np
 
     from planning.loading import load_model
-    from planning.policy import AlphaVectorPolicy, save_policy
+    from planning.policy import save_policy
     from planning.sarsop_policy import write_sarsop_policy
-    from planning.simulate import compact_vectors
-    from planning.solver import SolverSettings, solve
+    from planning.solved_policy import solve_to_policy
+    from planning.solver import SolverSettings
 
     _positive(args.precision, "--precision")
     _positive(args.timeout, "--timeout")
@@ -118,18 +117,11 @@ def _solve(args: argparse.Namespace) -> int:
         timeout=args.timeout,
         progress_every=0.0 if args.quiet else 5.0,
     )
-    result = solve(model, settings)
-    keep = np.arange(len(result.alphas))
-    if args.compact_episodes > 0:
-        keep = compact_vectors(model, result.alphas, result.actions, args.compact_episodes)
-    policy = AlphaVectorPolicy.for_model(
+    policy, result = solve_to_policy(
         model,
-        result.alphas[keep],
-        result.actions[keep],
-        lower=result.lower,
-        upper=result.upper,
-        solve_seconds=result.seconds,
-        provenance=f"clothsep solve {Path(args.model).name} --precision {args.precision:g} "
+        settings,
+        args.compact_episodes,
+        f"clothsep solve {Path(args.model).name} --precision {args.precision:g} "
         f"--timeout {args.timeout:g} --compact-episodes {args.compact_episodes}",
     )
     if args.format == "sarsop":
@@ -143,7 +135,7 @@ def _solve(args: argparse.Namespace) -> int:
         "upper": result.upper,
         "gap": result.upper - result.lower,
         "seconds": result.seconds,
-        "vectors": len(keep),
+        "vectors": len(policy.alphas),
         "vectors_solved": len(result.alphas),
         "converged": result.converged,
         "trials": result.trials,
@@ -156,7 +148,7 @@ def _solve(args: argparse.Namespace) -> int:
             f"{args.model}: lower {result.lower:.6f}  upper {result.upper:.6f}  "
             f"gap {result.upper - result.lower:.6f} after {result.seconds:.1f} s "
             f"({'precision reached' if result.converged else 'timeout'}); "
-            f"{len(keep)} of {len(result.alphas)} vectors -> {args.output}"
+            f"{len(policy.alphas)} of {len(result.alphas)} vectors -> {args.output}"
         )
     return 0
 

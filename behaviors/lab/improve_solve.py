@@ -5,9 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from planning.loading import load_model
-from planning.policy import AlphaVectorPolicy, save_policy
-from planning.simulate import compact_vectors
-from planning.solver import SolverSettings, solve
+from planning.policy import save_policy
+from planning.solved_policy import solve_to_policy
+from planning.solver import SolverSettings
 from planning.solver.threads import single_threaded_blas
 
 #: Simulated episodes per round of vector compaction (``clothsep solve``'s default).
@@ -22,17 +22,12 @@ def solve_policy(model_path: Path, policy_path: Path, timeout_s: float) -> tuple
     """
     model = load_model(model_path)
     with single_threaded_blas():
-        result = solve(model, SolverSettings(precision=1e-3, timeout=timeout_s, progress_every=0))
-        keep = compact_vectors(model, result.alphas, result.actions, COMPACT_EPISODES)
-    policy = AlphaVectorPolicy.for_model(
-        model,
-        result.alphas[keep],
-        result.actions[keep],
-        lower=result.lower,
-        upper=result.upper,
-        solve_seconds=result.seconds,
-        provenance=f"clothsep improve: solve {model_path.name} --precision 0.001 "
-        f"--timeout {timeout_s:g} --compact-episodes {COMPACT_EPISODES}",
-    )
+        policy, result = solve_to_policy(
+            model,
+            SolverSettings(precision=1e-3, timeout=timeout_s, progress_every=0),
+            COMPACT_EPISODES,
+            f"clothsep improve: solve {model_path.name} --precision 0.001 "
+            f"--timeout {timeout_s:g} --compact-episodes {COMPACT_EPISODES}",
+        )
     save_policy(policy, policy_path)
     return result.lower, result.upper
