@@ -59,55 +59,24 @@ def _experiment(args: argparse.Namespace) -> int:
 
 
 def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
-    from behaviors.episodes.episode_log import EpisodeLogWriter, package_version
-    from behaviors.lab.batch import run_batch
-    from behaviors.lab.experiments import WALL_KEY, render_table, run_episode_job, table_iii
-    from behaviors.lab.progress import Progress
-    from behaviors.lab.resume import finished_row
+    from behaviors.lab.episode_batch import episode_line, run_episode_batch
+    from behaviors.lab.experiments import render_table, table_iii
 
-    rows: dict[int, dict[str, Any]] = {}
-    if args.resume:
-        for index, job in enumerate(jobs):
-            row = finished_row(job)
-            if row is not None:
-                rows[index] = row
-    todo = [i for i in range(len(jobs)) if i not in rows]
-    progress = Progress(len(jobs), quiet=args.quiet or args.json)
-    progress.resumed(bool(row["separated"]) for row in rows.values())
-    written = 0
-    walls: list[float] = []
-    with (args.out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
-        log = EpisodeLogWriter(stream)
-        log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
+    def print_row(row: dict[str, Any]) -> None:
+        if not (args.json or args.quiet):
+            print(episode_line(row), flush=True)
 
-        def write_ready() -> None:
-            nonlocal written
-            while written in rows:  # episodes.jsonl keeps job order
-                log.write({"type": "episode", **rows[written]})
-                written += 1
-
-        def on_result(position: int, row: dict[str, Any]) -> None:
-            walls.append(float(row.pop(WALL_KEY)))
-            rows[todo[position]] = row
-            if not (args.json or args.quiet):
-                print(
-                    f"{row['scenario']} seed {row['seed']}: {row['outcome']}, "
-                    f"{row['actions']} actions, {row['garments_removed']} of "
-                    f"{row['garments_total']} removed",
-                    flush=True,
-                )
-            progress.finished(bool(row["separated"]))
-            write_ready()
-
-        write_ready()
-        run_batch(
-            run_episode_job,
-            [jobs[i] for i in todo],
-            workers=args.workers,
-            on_result=on_result,
-            cluster=args.cluster,
-        )
-    table = table_iii([rows[i] for i in range(len(jobs))])
+    result = run_episode_batch(
+        jobs,
+        args.out,
+        resume=args.resume,
+        workers=args.workers,
+        cluster=args.cluster,
+        quiet=args.quiet or args.json,
+        on_row=print_row,
+    )
+    table = table_iii(result.rows)
+    walls = result.walls_s
     if args.json:
         print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))
     else:

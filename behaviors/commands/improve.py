@@ -39,19 +39,21 @@ def _experiment(args: argparse.Namespace) -> Any:
     """The real round: the experiment command's batch on the round's folder, resumed."""
 
     def run(scenario: Path, seeds: Sequence[int], folder: Path) -> list[dict[str, Any]]:
-        from behaviors.commands.experiment import _run_jobs
         from behaviors.episodes.scenario import load_scenario
+        from behaviors.lab.episode_batch import episode_line, run_episode_batch
         from behaviors.lab.experiments import EpisodeJob
-        from behaviors.lab.report import read_rows
 
         name = load_scenario(scenario).name
         jobs = [EpisodeJob(str(scenario), s, str(folder / f"{name}-seed{s}.jsonl")) for s in seeds]
-        batch = argparse.Namespace(
-            resume=True, quiet=args.quiet, json=False, workers=args.workers, cluster=args.cluster
-        )
-        batch.out = folder
-        _run_jobs(batch, jobs)
-        return read_rows(folder)
+        return run_episode_batch(
+            jobs,
+            folder,
+            resume=True,
+            workers=args.workers,
+            cluster=args.cluster,
+            quiet=args.quiet,
+            on_row=None if args.quiet else lambda row: print(episode_line(row), flush=True),
+        ).rows
 
     return run
 

@@ -1,0 +1,96 @@
+"""One batch of episode jobs into one folder: resumed, run on a pool or Ray, summarised.
+
+``clothsep experiment`` and each round of ``clothsep improve`` run their
+episodes through :func:`run_episode_batch`: it keeps the rows of episodes whose
+complete log is already in the folder (when resuming), runs the others, and
+writes ``FOLDER/episodes.jsonl`` line by line in job order as results arrive,
+so a killed batch leaves a valid prefix behind.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from behaviors.lab.experiments import EpisodeJob
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """Every job's summary row (job order) and the wall times of the episodes run here (s)."""
+
+    rows: list[dict[str, Any]]
+    walls_s: list[float]
+
+
+def episode_line(row: dict[str, Any]) -> str:
+    """One finished episode in a line: scenario, seed, outcome, actions, garments removed."""
+    return (
+        f"{row['scenario']} seed {row['seed']}: {row['outcome']}, "
+        f"{row['actions']} actions, {row['garments_removed']} of "
+        f"{row['garments_total']} removed"
+    )
+
+
+def run_episode_batch(
+    jobs: Sequence[EpisodeJob],
+    out: Path,
+    *,
+    resume: bool,
+    workers: int,
+    cluster: str | None,
+    quiet: bool,
+    on_row: Callable[[dict[str, Any]], None] | None = None,
+) -> BatchResult:
+    """Run ``jobs`` (their logs inside ``out``) and write ``out/episodes.jsonl``.
+
+    ``on_row`` sees each newly finished episode's row; ``quiet`` hides the
+    progress line on stderr.
+    """
+    from behaviors.episodes.episode_log import EpisodeLogWriter, package_version
+    from behaviors.lab.batch import run_batch
+    from behaviors.lab.experiments import WALL_KEY, run_episode_job
+    from behaviors.lab.progress import Progress
+    from behaviors.lab.resume import finished_row
+
+    rows: dict[int, dict[str, Any]] = {}
+    if resume:
+        for index, job in enumerate(jobs):
+            row = finished_row(job)
+            if row is not None:
+                rows[index] = row
+    todo = [i for i in range(len(jobs)) if i not in rows]
+    progress = Progress(len(jobs), quiet=quiet)
+    progress.resumed(bool(row["separated"]) for row in rows.values())
+    written = 0
+    walls: list[float] = []
+    out.mkdir(parents=True, exist_ok=True)
+    with (out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
+        log = EpisodeLogWriter(stream)
+        log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
+
+        def write_ready() -> None:
+            nonlocal written
+            while written in rows:  # episodes.jsonl keeps job order
+                log.write({"type": "episode", **rows[written]})
+                written += 1
+
+        def on_result(position: int, row: dict[str, Any]) -> None:
+            walls.append(float(row.pop(WALL_KEY)))
+            rows[todo[position]] = row
+            if on_row is not None:
+                on_row(row)
+            progress.finished(bool(row["separated"]))
+            write_ready()
+
+        write_ready()
+        run_batch(
+            run_episode_job,
+            [jobs[i] for i in todo],
+            workers=workers,
+            on_result=on_result,
+            cluster=cluster,
+        )
+    return BatchResult([rows[i] for i in range(len(jobs))], walls)
