@@ -1,4 +1,4 @@
-"""``clothsep report``: Table III, Fig. 4 and one contact sheet per outcome kind of a batch."""
+"""``clothsep report``: Table III, Fig. 4 and one contact sheet per outcome kind of batches."""
 
 from __future__ import annotations
 
@@ -14,7 +14,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "report",
         help="write an experiment's report: Table III (Markdown), Fig. 4, contact sheets",
     )
-    p.add_argument("results", type=Path, metavar="RESULTS_DIR", help="an experiment's --out")
+    p.add_argument(
+        "results",
+        type=Path,
+        nargs="+",
+        metavar="RESULTS_DIR",
+        help="an experiment's --out (several: one table, e.g. a folder per row)",
+    )
     p.add_argument("-o", "--out", type=Path, required=True, metavar="REPORT_DIR")
     p.add_argument(
         "--workers", type=int, default=os.cpu_count() or 1, help="replays at a time (sheets)"

@@ -1,6 +1,8 @@
-"""``clothsep report RESULTS_DIR -o REPORT_DIR``: the page a person opens after a batch.
+"""``clothsep report RESULTS_DIR... -o REPORT_DIR``: the page a person opens after a batch.
 
-From an experiment's folder (``episodes.jsonl`` and the episode logs) it writes:
+From one or more experiments' folders (each with ``episodes.jsonl`` and the
+episode logs; several folders make one table, e.g. one folder per Table III
+row) it writes:
 
 - ``table-iii.md``: Table III as Markdown, each scenario beside the paper's
   row it reproduces (if it names one), with n and the intervals;
@@ -97,14 +99,31 @@ def markdown_table(table: Sequence[TableRow]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def action_counts(results: Path, rows: Sequence[dict[str, Any]]) -> Counter[str]:
-    """How often each action name was chosen over the rows' episode logs."""
+def action_counts(rows: Sequence[tuple[Path, dict[str, Any]]]) -> Counter[str]:
+    """How often each action name was chosen over the episode logs of ``(folder, row)`` pairs."""
     counts: Counter[str] = Counter()
-    for row in rows:
+    for results, row in rows:
         for line in read_log(log_path(results, row)):
             if line["type"] == "step" and line.get("action_name"):
                 counts[str(line["action_name"])] += 1
     return counts
+
+
+def read_batches(folders: Sequence[Path]) -> list[tuple[Path, dict[str, Any]]]:
+    """Every episode row of the folders, with its folder, refusing one episode in two folders."""
+    pairs: list[tuple[Path, dict[str, Any]]] = []
+    seen: dict[tuple[str, int], Path] = {}
+    for folder in folders:
+        for row in read_rows(folder):
+            key = (str(row["scenario"]), int(row["seed"]))
+            if key in seen:
+                raise ExecutiveInputError(
+                    f"{folder / 'episodes.jsonl'}: scenario {key[0]} seed {key[1]}: "
+                    f"expected once, found also in {seen[key] / 'episodes.jsonl'}"
+                )
+            seen[key] = folder
+            pairs.append((folder, row))
+    return pairs
 
 
 def write_action_histogram(counts: Counter[str], title: str, path: Path) -> None:
@@ -149,38 +168,43 @@ def run_sheet_job(job: SheetJob) -> str:
     return str(recording.recorder.finish())
 
 
-def write_report(results: Path, out: Path, workers: int, sheets: bool = True) -> list[Path]:
-    """Write the report of the experiment in ``results`` to ``out``; the files written."""
-    rows = read_rows(results)
-    table = table_iii(rows)
+def write_report(
+    results: Path | Sequence[Path], out: Path, workers: int, sheets: bool = True
+) -> list[Path]:
+    """Write the report of the experiments in ``results`` (one folder or several) to ``out``;
+    the files written."""
+    folders = [results] if isinstance(results, Path) else list(results)
+    pairs = read_batches(folders)
+    table = table_iii([row for _, row in pairs])
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "table-iii.md"]
     write_text_atomic(written[0], markdown_table(table))
-    by_scenario: dict[str, list[dict[str, Any]]] = {}
-    for row in rows:
-        by_scenario.setdefault(str(row["scenario"]), []).append(row)
+    by_scenario: dict[str, list[tuple[Path, dict[str, Any]]]] = {}
+    for folder, row in pairs:
+        by_scenario.setdefault(str(row["scenario"]), []).append((folder, row))
     figures = []
     for name, group in by_scenario.items():
         path = out / f"fig4-{name}.png"
         title = f"{name}: actions chosen over {len(group)} episodes (paper Fig. 4)"
-        write_action_histogram(action_counts(results, group), title, path)
+        write_action_histogram(action_counts(group), title, path)
         figures.append(path)
     jobs: list[SheetJob] = []
     if sheets:
         for name, group in by_scenario.items():
-            firsts: dict[str, dict[str, Any]] = {}
-            for row in group:
-                firsts.setdefault(outcome_kind(row), row)
-            for kind, row in firsts.items():
+            firsts: dict[str, tuple[Path, dict[str, Any]]] = {}
+            for folder, row in group:
+                firsts.setdefault(outcome_kind(row), (folder, row))
+            for kind, (folder, row) in firsts.items():
                 directory = out / "frames" / f"{name}-{kind}-seed{row['seed']}"
-                jobs.append(SheetJob(str(log_path(results, row)), str(directory)))
+                jobs.append(SheetJob(str(log_path(folder, row)), str(directory)))
     made = run_batch(run_sheet_job, jobs, workers=workers) if jobs else []
     sheet_links = []
     for job, sheet in zip(jobs, made, strict=True):
         target = out / (Path(job.directory).name + ".png")
         write_bytes_atomic(target, Path(sheet).read_bytes())
         sheet_links.append(target)
-    index = ["# Experiment report", "", f"From `{results}` ({len(rows)} episodes).", ""]
+    sources = ", ".join(f"`{folder}`" for folder in folders)
+    index = ["# Experiment report", "", f"From {sources} ({len(pairs)} episodes).", ""]
     index += ["## Table III", "", markdown_table(table), "## Actions chosen (Fig. 4)", ""]
     index += [f"![{p.stem}]({p.name})" for p in figures]
     if sheet_links:

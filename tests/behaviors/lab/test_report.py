@@ -22,19 +22,28 @@ def _row(seed: int, outcome: str, separated: bool, removed: int) -> dict[str, ob
     }  # fmt: skip
 
 
-def _results(tmp_path: Path) -> Path:
-    results = tmp_path / "batch"
+def _results(
+    tmp_path: Path,
+    name: str = "batch",
+    scenario: str = "twin-3",
+    seeds: tuple[int, ...] = (1, 2, 3),
+) -> Path:
+    results = tmp_path / name
     results.mkdir()
-    rows = [_row(1, "goal", True, 3), _row(2, "goal", False, 2), _row(3, "truncated", False, 0)]
-    lines = [{"type": "header", "jobs": 3}, *rows]
+    kinds = [("goal", True, 3), ("goal", False, 2), ("truncated", False, 0)]
+    rows = [
+        {**_row(seed, *kinds[i % 3]), "scenario": scenario, "log": f"x/{scenario}-seed{seed}.jsonl"}
+        for i, seed in enumerate(seeds)
+    ]
+    lines = [{"type": "header", "jobs": len(rows)}, *rows]
     (results / "episodes.jsonl").write_text("".join(dumps(r) + "\n" for r in lines))
     header = {"type": "header", "format": FORMAT, "scenario": {}, "seed": 1}
     header.update({"model_sha256": None, "policy_sha256": None})
-    for seed in (1, 2, 3):  # the logs lie beside episodes.jsonl, not where the rows say
+    for seed in seeds:  # the logs lie beside episodes.jsonl, not where the rows say
         steps = [{"type": "step", "action_name": name} for name in ("move R->L", "remove L")]
         steps.append({"type": "step", "action_name": ""})  # the last step: no action
         log = [header, *steps, {"type": "summary"}]
-        (results / f"twin-3-seed{seed}.jsonl").write_text("".join(dumps(x) + "\n" for x in log))
+        (results / f"{scenario}-seed{seed}.jsonl").write_text("".join(dumps(x) + "\n" for x in log))
     return results
 
 
@@ -48,6 +57,31 @@ def test_report_writes_the_table_beside_the_paper_and_fig4(tmp_path: Path) -> No
     assert table[3].startswith("| *paper: POMDP, 3 garments, partial occlusion* | | 90 | 12.1 |")
     assert (tmp_path / "report" / "fig4-twin-3.png").read_bytes()[:4] == b"\x89PNG"
     assert "![fig4-twin-3](fig4-twin-3.png)" in (tmp_path / "report" / "index.md").read_text()
+
+
+def test_several_folders_make_one_table_with_a_row_each(tmp_path: Path) -> None:
+    first = _results(tmp_path, "row-a", "twin-3", (1, 2, 3))
+    second = _results(tmp_path, "row-b", "twin-5", (1, 2))
+    written = write_report([first, second], tmp_path / "report", workers=1, sheets=False)
+    assert [p.name for p in written] == [
+        "table-iii.md", "fig4-twin-3.png", "fig4-twin-5.png", "index.md"
+    ]  # fmt: skip
+    table = (tmp_path / "report" / "table-iii.md").read_text()
+    assert "| twin-3 | 3 | 33 (6–79) |" in table
+    assert "| twin-5 | 2 | 50 (9–91) |" in table
+    assert "(5 episodes)" in (tmp_path / "report" / "index.md").read_text()
+
+
+def test_one_episode_in_two_folders_is_refused_with_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    first = _results(tmp_path, "row-a", "twin-3", (1, 2, 3))
+    second = _results(tmp_path, "row-b", "twin-3", (3, 4))
+    assert main(["report", str(first), str(second), "-o", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert "row-b/episodes.jsonl: scenario twin-3 seed 3: expected once" in err[0]
+    assert not (tmp_path / "r").exists()
 
 
 def test_outcome_kinds_tell_a_planner_goal_with_garments_left_apart() -> None:
