@@ -59,6 +59,8 @@ BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
     "seed": ("counting",),
     "workers": ("counting",),
     "png": ("counting",),
+    "frames": ("counting",),
+    "from_frames": ("counting",),
 }
 DEFAULT_REPEATS = 7
 
@@ -80,7 +82,7 @@ def _bench(args: argparse.Namespace) -> int:
         value = getattr(args, option)
         if value is not None and args.part not in parts:
             raise ExecutiveInputError(
-                f"bench {args.part}: --{option}: only for bench {', '.join(parts)}"
+                f"bench {args.part}: --{option.replace('_', '-')}: only for bench {', '.join(parts)}"
             )
         if args.part in parts:
             options[option] = value
@@ -136,6 +138,18 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bench.add_argument(
         "--png", type=Path, metavar="PATH", help="counting: also draw the matrices to this PNG"
+    )
+    bench.add_argument(
+        "--frames",
+        type=Path,
+        metavar="DIR",
+        help="counting: also keep every pile's frame and truths in DIR",
+    )
+    bench.add_argument(
+        "--from-frames",
+        type=Path,
+        metavar="DIR",
+        help="counting: build no pile, count again from the frames --frames kept in DIR",
     )
     bench.set_defaults(func=_bench)
     return parser

@@ -26,9 +26,10 @@ whose build faults (no accepted draw, physics) is counted as discarded.
 
 from __future__ import annotations
 
+import json
 import os
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -37,9 +38,13 @@ import numpy as np
 from behaviors.episodes.paper import PAPER_TABLE_II_RIGHT_PERCENT
 from behaviors.episodes.scenario import SCENARIO_DIR, Garment, Scenario, load_scenario
 from behaviors.errors import ExecutiveInputError
+from behaviors.executive.ports import Percept
 from behaviors.lab.batch import run_batch
 from behaviors.lab.confusion import confusion, row_accuracy
 from behaviors.lab.progress import Progress
+from perception.errors import PerceptionInputError
+from perception.files import write_text_atomic
+from perception.frame import Frame, load_frame, save_frame
 from perception.params import CountParams
 
 #: The scenario whose garments and camera noise the piles use (calibration's default).
@@ -74,6 +79,8 @@ class PileSpec:
         occlusion: ``partial`` or ``total``.
         seed: the pile's seed (the twin's and perception's streams spawn from it).
         depth_noise_m: camera depth noise, standard deviation at 1 m, metres.
+        frames: "" or a folder to keep the pile's frame and truths in
+            (:func:`pile_files`), for :func:`rescore_pile` to count again.
     """
 
     index: int
@@ -81,6 +88,7 @@ class PileSpec:
     occlusion: str
     seed: int
     depth_noise_m: float
+    frames: str = ""
 
 
 @dataclass(frozen=True)
@@ -157,13 +165,29 @@ def plan_piles(
     return specs
 
 
+def pile_files(folder: Path, index: int) -> tuple[Path, Path]:
+    """Where pile ``index``'s frame (``.npz``) and its result without the counts (``.json``)
+    are kept in ``folder``."""
+    return folder / f"pile-{index:04d}.npz", folder / f"pile-{index:04d}.json"
+
+
+def _perceive(spec: PileSpec, frame: Frame) -> Percept:
+    """The executive's perception call on the pile's frame, with the pile's own noise stream."""
+    from behaviors.episodes.wiring import PerceptionAdapter, seeded_pile
+
+    _, perception_rng = seeded_pile(
+        spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, f"counting pile {spec.index}"
+    )
+    return PerceptionAdapter(perception_rng).perceive(frame)
+
+
 def run_pile(spec: PileSpec) -> PileResult:
     """Build the pile, perceive one frame, read both truths (run it in a fresh process)."""
-    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, seeded_pile
+    from behaviors.episodes.wiring import TwinAdapter, seeded_pile
     from behaviors.executive.ports import PhysicsFault
     from twin.visibility import twin_visibility
 
-    config, perception_rng = seeded_pile(
+    config, _ = seeded_pile(
         spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, f"counting pile {spec.index}"
     )
     n = len(spec.garments)
@@ -173,7 +197,7 @@ def run_pile(spec: PileSpec) -> PileResult:
         unknown = dict.fromkeys(
             ("present_left", "present_right", "visible_left", "visible_right"), -1
         )
-        return PileResult(
+        result = PileResult(
             spec.index,
             spec.occlusion,
             spec.seed,
@@ -185,14 +209,17 @@ def run_pile(spec: PileSpec) -> PileResult:
             note=f"discarded: {fault}",
             discarded=True,
         )
+        _keep(spec, None, result)
+        return result
     try:
-        percept = PerceptionAdapter(perception_rng).perceive(adapter.capture())
+        frame = adapter.capture()
+        percept = _perceive(spec, frame)
         truth = adapter.twin.ground_truth()
         seen = twin_visibility(adapter.twin)
     finally:
         adapter.close()
     astray = sorted(truth.stray + truth.elsewhere)
-    return PileResult(
+    result = PileResult(
         spec.index,
         spec.occlusion,
         spec.seed,
@@ -206,6 +233,52 @@ def run_pile(spec: PileSpec) -> PileResult:
         visible_right_m2=tuple(round(a, 6) for a in seen.right_m2),
         note=f"garments in no area: {astray}" if astray else "",
     )
+    _keep(spec, frame, result)
+    return result
+
+
+def _keep(spec: PileSpec, frame: Frame | None, result: PileResult) -> None:
+    """With ``spec.frames``: write the pile's frame and its truths (atomically)."""
+    if not spec.frames:
+        return
+    frame_path, truth_path = pile_files(Path(spec.frames), spec.index)
+    if frame is not None:
+        save_frame(frame_path, frame)
+    truths = {k: v for k, v in asdict(result).items() if k not in ("seen_left", "seen_right")}
+    write_text_atomic(truth_path, json.dumps(truths, sort_keys=True) + "\n", make_parents=True)
+
+
+def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
+    """Count pile ``spec`` again from the frame and truths kept in ``folder`` (no physics).
+
+    Raises:
+        ExecutiveInputError: the pile's files are missing, unreadable or of another pile.
+    """
+    frame_path, truth_path = pile_files(folder, spec.index)
+    try:
+        truths = json.loads(truth_path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ExecutiveInputError(
+            f"{truth_path}: no such file (was the batch run with --frames {folder} "
+            "and the same --piles and --seed?)"
+        ) from None
+    except json.JSONDecodeError:
+        raise ExecutiveInputError(f"{truth_path}: expected a JSON object") from None
+    if not isinstance(truths, dict) or truths.get("seed") != spec.seed:
+        found = truths.get("seed") if isinstance(truths, dict) else truths
+        raise ExecutiveInputError(
+            f"{truth_path}: seed: expected {spec.seed} (pile {spec.index} of this --seed), "
+            f"found {found}"
+        )
+    truths["visible_right_m2"] = tuple(truths["visible_right_m2"])
+    if truths["discarded"]:
+        return PileResult(**truths, seen_left=-1, seen_right=-1)
+    try:
+        frame = load_frame(frame_path)
+    except PerceptionInputError as error:
+        raise ExecutiveInputError(str(error)) from None
+    percept = _perceive(spec, frame)
+    return PileResult(**truths, seen_left=percept.seen_left, seen_right=percept.seen_right)
 
 
 def _group(results: Sequence[PileResult]) -> dict[str, Any]:
@@ -249,6 +322,8 @@ def run(
     seed: int | None = None,
     workers: int | None = None,
     png: Path | None = None,
+    frames: Path | None = None,
+    from_frames: Path | None = None,
 ) -> dict[str, Any]:
     """``clothsep bench counting``: build, perceive and score the piles; the figures.
 
@@ -257,6 +332,10 @@ def run(
         seed: the batch's one seed (>= 0; default 1).
         workers: processes at a time (>= 1; default the CPU count).
         png: also draw the matrices into this PNG file.
+        frames: also keep every pile's frame and truths in this folder.
+        from_frames: build no pile: count again from the frames and truths a batch
+            of the same ``piles`` and ``seed`` kept (``frames``), with today's
+            perception — the quick way to measure a change to the count.
 
     Raises:
         ExecutiveInputError: an option out of range (names it and what was expected).
@@ -273,12 +352,19 @@ def run(
             raise ExecutiveInputError(f"bench counting: {option}: expected >= {low}, found {value}")
     if png is not None:
         _check_writable(png)
+    if frames is not None and from_frames is not None:
+        raise ExecutiveInputError("bench counting: --frames: not with --from-frames")
     scenario = load_scenario(GARMENT_SCENARIO)
     specs = plan_piles(piles, seed, garment_pool(scenario), scenario.camera_noise.depth_std_m)
-    progress = Progress(len(specs), counted="", unit="piles")
-    results = run_batch(
-        run_pile, specs, workers=workers, on_result=lambda _, __: progress.finished()
-    )
+    if from_frames is not None:
+        results = [rescore_pile(spec, from_frames) for spec in specs]
+    else:
+        if frames is not None:
+            specs = [replace(spec, frames=str(frames)) for spec in specs]
+        progress = Progress(len(specs), counted="", unit="piles")
+        results = run_batch(
+            run_pile, specs, workers=workers, on_result=lambda _, __: progress.finished()
+        )
     figures = summarise(results, seed)
     if png is not None:
         from behaviors.lab.counting_report import write_png

@@ -137,22 +137,43 @@ def test_bad_options_are_one_line_naming_the_option(
     assert len(err.strip().splitlines()) == 1
 
 
+def test_counting_again_from_frames_that_are_not_there_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["bench", "counting", "--piles", "2", "--from-frames", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "pile-0000.json: no such file" in err[0]
+    (tmp_path / "pile-0000.json").write_text(json.dumps({"seed": 1}))
+    assert main(["bench", "counting", "--piles", "2", "--from-frames", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "pile-0000.json: seed: expected" in err[0] and "found 1" in err[0]
+    assert main(["bench", "counting", "--frames", "a", "--from-frames", "b"]) == 2
+    assert "--frames: not with --from-frames" in capsys.readouterr().err
+
+
 def test_other_benches_refuse_the_counting_options(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["bench", "twin", "--piles", "3"]) == 2
     assert "bench twin: --piles: only for bench counting" in capsys.readouterr().err
 
 
 @pytest.mark.physics
-def test_two_piles_twice_give_the_same_figures(capsys: pytest.CaptureFixture[str]) -> None:
+def test_two_piles_twice_give_the_same_figures_and_their_kept_frames_too(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    base = ["bench", "counting", "--piles", "2", "--seed", "5", "--workers", "1", "--json"]
     runs = []
-    for _ in range(2):
-        assert (
-            main(["bench", "counting", "--piles", "2", "--seed", "5", "--workers", "1", "--json"])
-            == 0
-        )
+    for extra in (
+        [],
+        ["--frames", str(tmp_path / "kept")],
+        ["--from-frames", str(tmp_path / "kept")],
+    ):
+        assert main([*base, *extra]) == 0
         runs.append(json.loads(capsys.readouterr().out))  # nothing but the JSON on stdout
-    first, second = runs
-    assert first == second
+    first, second, again = runs
+    assert first == second == again  # the last built no pile: it counted the kept frames
+    assert sorted(p.name for p in (tmp_path / "kept").iterdir()) == [
+        "pile-0000.json", "pile-0000.npz", "pile-0001.json", "pile-0001.npz"
+    ]  # fmt: skip
     assert (first["piles"], first["seed"], first["discarded"]) == (2, 5, 0)
     piles = first["pile_results"]
     assert [(p["garments"], p["occlusion"]) for p in piles] == [(1, "partial"), (2, "total")]
