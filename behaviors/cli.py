@@ -81,8 +81,9 @@ def _bench(args: argparse.Namespace) -> int:
     for option, parts in BENCH_OPTIONS.items():
         value = getattr(args, option)
         if value is not None and args.part not in parts:
+            flag = "--" + option.replace("_", "-")
             raise ExecutiveInputError(
-                f"bench {args.part}: --{option.replace('_', '-')}: only for bench {', '.join(parts)}"
+                f"bench {args.part}: {flag}: only for bench {', '.join(parts)}"
             )
         if args.part in parts:
             options[option] = value
