@@ -8,7 +8,8 @@ grey, black garments) and one class per peak of the circular hue histogram
 between them merge).  The garment pixels of each region (the left area, the
 right area, and the *stray* cloth on the table outside both) fall into piles
 (connected components); a *unit* is the pixels of one colour class in one
-pile (each class mask opened first, to drop boundary specks).  Units of the
+pile (each class mask opened first, to drop boundary specks, and then
+given back its own pixels next to what the opening kept).  Units of the
 same class in different regions that touch (within 2 grid pixels) are parts
 of one garment lying across a border, or across the strip of table between
 the areas; a garment counts once if its units hold at least ``min_area_m2``
@@ -176,7 +177,9 @@ def _units(
     Args:
         classes: colour classes on the ``stride`` grid.
         region: ``(h, w)`` bool on the ``stride`` grid: this region's garment pixels.
-        params: ``open_px`` (each class mask is opened, to drop boundary specks).
+        params: ``open_px`` (each class mask is opened, to drop boundary specks;
+            the class's pixels within ``open_px`` of what the opening kept are
+            kept too).
 
     Returns:
         ``(h, w)`` int32 unit of each kept pixel, ``pile * n_classes + class``
@@ -197,6 +200,7 @@ def _units(
     labels = np.where(inside, classes.labels[r0:r1, c0:c1], np.int16(-1))
     open_k = max(1, round(params.open_px / classes.stride))
     kernel = np.ones((open_k, open_k), np.uint8)
+    reach = np.ones((2 * open_k + 1, 2 * open_k + 1), np.uint8)
     cleaned = np.full(labels.shape, -1, dtype=np.int32)
     for cls in range(n_cls):
         mask = labels == cls
@@ -213,8 +217,13 @@ def _units(
                 bx + bw + open_k,
             )
             part = mask[y0:y1, x0:x1].view(np.uint8)
-            opened = cv2.morphologyEx(part, cv2.MORPH_OPEN, kernel).astype(bool)
-            cleaned[y0:y1, x0:x1][opened] = cls
+            opened = cv2.morphologyEx(part, cv2.MORPH_OPEN, kernel)
+            # The opening says where the class is; its own pixels next to what the
+            # opening kept are seen cloth too (a strip a few pixels wide, the edge
+            # of a garment peeping out from under another, loses them all to the
+            # opening otherwise).
+            near = cv2.dilate(opened, reach).astype(bool)
+            cleaned[y0:y1, x0:x1][near & part.astype(bool)] = cls
         else:
             cleaned[mask] = cls
     n_piles, pile = cv2.connectedComponents(inside.view(np.uint8), connectivity=8)
@@ -232,7 +241,8 @@ def count_garments(
 
     A *pile* is a connected component of the area's garment pixels; a colour
     class is present in a pile if its pixels there (each class mask opened
-    first, to drop boundary specks) number at least ``min_pixels``.
+    first, to drop boundary specks, its pixels next to what it kept given back)
+    number at least ``min_pixels``.
     ``area_mask`` is full resolution; ``min_pixels`` is on the ``stride`` grid.
     A garment reaching beyond the mask counts by its part inside it; see
     :func:`count_regions` for one count per garment over several regions.

@@ -143,7 +143,10 @@ class CountParams:
             garment pixels to be kept (the rest is ignored as noise).
         min_area_m2: a connected component smaller than this (on the table)
             is not a garment.
-        open_px: morphological opening of each class mask (full-res pixels).
+        open_px: morphological opening of each class mask (full-res pixels):
+            it says where a class is; the class's own pixels within this
+            distance of what it kept count as seen too, so a strip of a garment
+            a few pixels wide keeps its area.
         cap: counts above this are reported as ``cap + 1`` (meaning ">cap").
         depth_split: also split the colour units by depth steps
             (:mod:`perception.layers`), so same-coloured garments lying on
