@@ -52,11 +52,19 @@ def known_plane(table: TableGeometry) -> TablePlane:
     return TablePlane((0.0, 0.0, 1.0), table.top_z, "known", 0, float("nan"), float("nan"))
 
 
+#: A point triple spanning less than this (twice its triangle's area, m²) defines no
+#: plane: a point drawn twice, or three in a line.
+MIN_TRIPLE_SPAN_M2 = 1e-6
+
+
 def _plane_through(p: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Planes through point triples ``p`` ``(K, 3, 3)`` → unit normals (K, 3) up, offsets (K,)."""
+    """Planes through point triples ``p`` ``(K, 3, 3)`` → unit normals (K, 3) up, offsets (K,).
+
+    A degenerate triple (:data:`MIN_TRIPLE_SPAN_M2`) gets the normal ``(0, 0, 0)``.
+    """
     n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
     norm = np.linalg.norm(n, axis=1)
-    norm[norm == 0] = np.inf
+    norm[norm < MIN_TRIPLE_SPAN_M2] = np.inf
     n = n / norm[:, None]
     n[n[:, 2] < 0] *= -1
     return n, np.einsum("kj,kj->k", n, p[:, 0])
@@ -92,7 +100,12 @@ def fit_table_plane(
         + score_on[:, 2:3] * normals[:, 2]
         - offsets
     )
-    best = int(np.argmax((dist < params.inlier_m).sum(axis=0)))
+    # A degenerate triple's zero normal would put every point "on" it, and the
+    # refinement below would then fit all the points, garments too.
+    score = np.where(normals[:, 2] > 0, (dist < params.inlier_m).sum(axis=0), -1)
+    best = int(np.argmax(score))
+    if score[best] < 0:
+        return known_plane(table)
     inl = cand[np.abs(cand @ normals[best] - offsets[best]) < params.inlier_m]
     if inl.shape[0] < params.min_inliers:
         return known_plane(table)

@@ -8,7 +8,9 @@ import numpy as np
 
 from perception.areas import Area
 from perception.frame import Frame, TableGeometry
+from perception.params import PlaneParams
 from perception.perceive import table_cloud
+from perception.plane import fit_table_plane
 from perception.synthetic import TABLE, look_down_camera, render
 from tests.perception.scenes import table
 
@@ -85,3 +87,41 @@ def test_a_fit_far_from_the_known_table_falls_back_to_the_known_geometry() -> No
 def test_the_same_frame_gives_the_same_plane() -> None:
     frame = render(table(), *look_down_camera())
     assert table_cloud(frame).plane == table_cloud(frame).plane
+
+
+def _table_and_cloth(
+    rng: np.random.Generator, table_points: int, cloth_points: int, cloth_z: float
+) -> np.ndarray:
+    """Points of the synthetic table's top (1 mm noise) round a flat garment's points
+    ``cloth_z`` above it, on the right area."""
+    xy = rng.uniform([-0.55, -0.35], [0.55, 0.35], size=(8 * (table_points + cloth_points), 2))
+    on_cloth = (np.abs(xy[:, 0] - 0.3) < 0.2) & (np.abs(xy[:, 1]) < 0.2)
+    cloth = xy[on_cloth][:cloth_points]
+    bare = xy[~on_cloth][:table_points]
+    z_table = TABLE.top_z + rng.normal(0.0, 0.001, len(bare))
+    z_cloth = TABLE.top_z + cloth_z + rng.normal(0.0, 0.001, len(cloth))
+    return np.vstack([np.column_stack([bare, z_table]), np.column_stack([cloth, z_cloth])])
+
+
+class _FakeGeneratorDrawingOnePointTwiceFirst:
+    """Fake RNG: a real Generator whose first RANSAC triple repeats a point."""
+
+    def __init__(self, seed: int) -> None:
+        self._real = np.random.default_rng(seed)
+
+    def integers(self, low: int, high: int, size: tuple[int, int]) -> np.ndarray:
+        triples = self._real.integers(low, high, size=size)
+        triples[0] = (5, 5, 6)
+        return triples
+
+    def permutation(self, n: int) -> np.ndarray:
+        return self._real.permutation(n)
+
+
+def test_a_triple_that_repeats_a_point_is_no_plane_with_every_point_on_it() -> None:
+    world = _table_and_cloth(np.random.default_rng(3), 1500, 600, 0.008)
+    rng = _FakeGeneratorDrawingOnePointTwiceFirst(4)
+    plane = fit_table_plane(world, TABLE, PlaneParams(), rng)  # type: ignore[arg-type]
+    assert plane.source == "ransac"
+    assert abs(plane.offset_m) < 5e-4  # all points, cloth too, would put it ~2 mm up
+    assert plane.tilt_deg < 0.2
