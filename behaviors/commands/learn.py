@@ -29,11 +29,18 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "--base", type=Path, required=True, help="statistics file (units: counts) to add to"
     )
     p.add_argument("-o", "--out", type=Path, required=True, help="the learned statistics file")
+    p.add_argument(
+        "--prior-weight",
+        type=int,
+        metavar="N",
+        help="a base table in percent or probabilities counts as N trials per row "
+        "(without it such a base is refused)",
+    )
     p.set_defaults(func=_learn)
 
 
 def _learn(args: argparse.Namespace) -> int:
     from behaviors.lab.learner import learn, report
 
-    print(report(learn(args.logs, args.base, args.out)))
+    print(report(learn(args.logs, args.base, args.out, args.prior_weight)))
     return 0

@@ -60,14 +60,21 @@ class LearnResult:
     total: Tally
 
 
-def learn(paths: Sequence[Path], base_path: Path, out: Path) -> LearnResult:
+def learn(
+    paths: Sequence[Path], base_path: Path, out: Path, prior_weight: int | None = None
+) -> LearnResult:
     """Learn from the logs at ``paths`` (files or folders) on ``base_path``; write ``out``.
+
+    ``prior_weight``: a base table in percent or probabilities counts as this many
+    trials per row (the prior's weight); without it such a base is refused.
 
     Raises:
         ExecutiveInputError, PlanningInputError: bad input, named (nothing written).
     """
     base = read_statistics(base_path)
-    check_base_counts(base)
+    if prior_weight is not None and prior_weight < 1:
+        raise ExecutiveInputError(f"learn: --prior-weight: expected >= 1, found {prior_weight}")
+    check_base_counts(base, prior_weight)
     base_raw = load_data(base_path)
     base_sha = hashlib.sha256(base_path.read_bytes()).hexdigest()
     files, skipped = collect_logs(paths)
@@ -86,7 +93,11 @@ def learn(paths: Sequence[Path], base_path: Path, out: Path) -> LearnResult:
         total.add(log.tally)
     text = render_statistics(
         learned_document(
-            base_raw, base, total, provenance(base, base_sha, logs, total, package_version())
+            base_raw,
+            base,
+            total,
+            provenance(base, base_sha, logs, total, package_version()),
+            prior_weight,
         ),
         COMMENT,
     )

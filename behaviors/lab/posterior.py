@@ -27,20 +27,31 @@ from behaviors.lab.learning import IntTable, LogEvidence, Tally
 from planning.statistics import Statistics
 
 
-def check_base_counts(base: Statistics) -> None:
-    """Refuse a base whose tables are not counts (a probability table has no prior weight).
+def check_base_counts(base: Statistics, prior_weight: int | None = None) -> None:
+    """Refuse a base whose tables are not counts (a probability table has no prior weight),
+    unless ``prior_weight`` says how many trials one of its rows counts as.
 
     Raises:
         ExecutiveInputError: naming the file and the table.
     """
+    if prior_weight is not None:
+        return
     tables = [(f"grasp[{a.name}]", t) for a, t in zip(base.actions, base.grasp, strict=True)]
     tables += [(f"observe[{area}]", t) for area, t in base.observe.items()]
     for field, table in tables:
         if table.origin.units != "counts":
             raise ExecutiveInputError(
                 f"{base.path}: {field}.units: expected 'counts' (learning adds counts to the "
-                f"base's: a Dirichlet posterior), found {table.origin.units!r}"
+                f"base's: a Dirichlet posterior), found {table.origin.units!r} "
+                "(--prior-weight N counts each of its rows as N trials)"
             )
+
+
+def as_counts(raw: Mapping[str, Any], prior_weight: int) -> list[list[int]]:
+    """A percent or probability table's rows as ``prior_weight`` trials each (rounded)."""
+    cells = np.array(raw["table"], dtype=np.float64)
+    scale = 100.0 if raw["units"] == "percent" else 1.0
+    return _flow(np.rint(cells / scale * prior_weight).astype(np.int64))
 
 
 def check_not_learned(base: Statistics, logs: Sequence[LogEvidence]) -> None:
@@ -61,9 +72,18 @@ def _flow(table: IntTable) -> list[list[int]]:
     return [[int(c) for c in row] for row in table]
 
 
-def _learned_table(raw: Mapping[str, Any], added: IntTable | None) -> dict[str, Any]:
-    """A copy of a base table (counts) with ``added`` counted in."""
+def _learned_table(
+    raw: Mapping[str, Any], added: IntTable | None, prior_weight: int | None
+) -> dict[str, Any]:
+    """A copy of a base table (counts, or else counted as ``prior_weight`` trials per row)
+    with ``added`` counted in."""
     table = dict(copy.deepcopy(raw))
+    if table["units"] != "counts":
+        assert prior_weight is not None  # check_base_counts refused it otherwise
+        table["table"] = as_counts(raw, prior_weight)
+        note = f"{raw['units']} counted as {prior_weight} trials per row (--prior-weight)"
+        table["notes"] = f"{table['notes']}; {note}" if table.get("notes") else note
+        table["units"] = "counts"
     base = np.array(table["table"], dtype=np.float64).astype(np.int64)
     if added is None or not added.any():
         table["table"] = _flow(base)
@@ -106,17 +126,22 @@ def provenance(
 
 
 def learned_document(
-    base_raw: Mapping[str, Any], base: Statistics, total: Tally, provenance_text: str
+    base_raw: Mapping[str, Any],
+    base: Statistics,
+    total: Tally,
+    provenance_text: str,
+    prior_weight: int | None = None,
 ) -> dict[str, Any]:
-    """The learned statistics file as data (``base_raw``: the base file as loaded)."""
+    """The learned statistics file as data (``base_raw``: the base file as loaded;
+    ``prior_weight``: trials one row of a base table not in counts stands for)."""
     doc = {k: copy.deepcopy(v) for k, v in base_raw.items() if k not in ("grasp", "observe")}
     doc["provenance"] = provenance_text
     doc["grasp"] = {
-        a.name: _learned_table(base_raw["grasp"][a.name], total.grasp.get(a.name))
+        a.name: _learned_table(base_raw["grasp"][a.name], total.grasp.get(a.name), prior_weight)
         for a in base.actions
     }
     doc["observe"] = {
-        area: _learned_table(base_raw["observe"][area], total.observe.get(area))
+        area: _learned_table(base_raw["observe"][area], total.observe.get(area), prior_weight)
         for area in base.observe
     }
     ordered = ("format", "count_cap", "name", "provenance")

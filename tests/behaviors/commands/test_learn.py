@@ -105,3 +105,28 @@ def test_a_failed_learn_leaves_an_existing_output_untouched(
     bad = _log(tmp_path / "bad.jsonl", "move sideways")
     _fails([str(bad), "--base", str(zero_base(tmp_path / "zero.yaml")), "-o", str(out)], capsys)
     assert out.read_text() == "earlier\n"
+
+
+def test_a_percent_base_learns_with_a_prior_weight_per_row(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import yaml
+
+    log = _log(tmp_path / "a.jsonl")
+    out = tmp_path / "learned.yaml"
+    paper = ROOT / "models" / "paper.yaml"
+    args = ["learn", str(log), "--base", str(paper), "-o", str(out), "--prior-weight", "20"]
+    assert main(args) == 0
+    assert f"grasp[{MOVE}]: +1" in capsys.readouterr().out
+    learned = yaml.safe_load(out.read_text())
+    base = yaml.safe_load(paper.read_text())
+    table = learned["grasp"][MOVE]
+    assert table["units"] == "counts" and "20 trials per row" in table["notes"]
+    prior = [[round(p / 100 * 20) for p in row] for row in base["grasp"][MOVE]["table"]]
+    added = [[0] * 5 for _ in range(5)]
+    added[2][1] = 1  # the log's second move (its first has no truth before): 1 of 2 taken
+    total = [[a + b for a, b in zip(r, s, strict=True)] for r, s in zip(prior, added, strict=True)]
+    assert table["table"] == total
+    assert main(["model", "check", str(out)]) == 0
+    assert main([*args[:-1], "0"]) == 2
+    assert "--prior-weight: expected >= 1, found 0" in capsys.readouterr().err
