@@ -26,12 +26,13 @@ whose build faults (no accepted draw, physics) is counted as discarded.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -46,6 +47,9 @@ from perception.errors import PerceptionInputError
 from perception.files import write_text_atomic
 from perception.frame import Frame, load_frame, save_frame
 from perception.params import CountParams
+
+if TYPE_CHECKING:
+    from twin.config import TwinConfig
 
 #: The scenario whose garments and camera noise the piles use (calibration's default).
 GARMENT_SCENARIO = SCENARIO_DIR / "paper-5-partial.yaml"
@@ -171,25 +175,29 @@ def pile_files(folder: Path, index: int) -> tuple[Path, Path]:
     return folder / f"pile-{index:04d}.npz", folder / f"pile-{index:04d}.json"
 
 
-def _perceive(spec: PileSpec, frame: Frame) -> Percept:
-    """The executive's perception call on the pile's frame, with the pile's own noise stream."""
-    from behaviors.episodes.wiring import PerceptionAdapter, seeded_pile
+def _streams(spec: PileSpec) -> tuple[TwinConfig, np.random.Generator]:
+    """The pile's twin configuration and perception noise stream, both from its seed."""
+    from behaviors.episodes.wiring import seeded_pile
 
-    _, perception_rng = seeded_pile(
+    return seeded_pile(
         spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, f"counting pile {spec.index}"
     )
-    return PerceptionAdapter(perception_rng).perceive(frame)
+
+
+def _perceive(frame: Frame, rng: np.random.Generator) -> Percept:
+    """The executive's perception call on a pile's frame."""
+    from behaviors.episodes.wiring import PerceptionAdapter
+
+    return PerceptionAdapter(rng).perceive(frame)
 
 
 def run_pile(spec: PileSpec) -> PileResult:
     """Build the pile, perceive one frame, read both truths (run it in a fresh process)."""
-    from behaviors.episodes.wiring import TwinAdapter, seeded_pile
+    from behaviors.episodes.wiring import TwinAdapter
     from behaviors.executive.ports import PhysicsFault
     from twin.visibility import twin_visibility
 
-    config, _ = seeded_pile(
-        spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, f"counting pile {spec.index}"
-    )
+    config, perception_rng = _streams(spec)
     n = len(spec.garments)
     try:
         adapter = TwinAdapter(config)
@@ -213,7 +221,7 @@ def run_pile(spec: PileSpec) -> PileResult:
         return result
     try:
         frame = adapter.capture()
-        percept = _perceive(spec, frame)
+        percept = _perceive(frame, perception_rng)
         truth = adapter.twin.ground_truth()
         seen = twin_visibility(adapter.twin)
     finally:
@@ -270,6 +278,12 @@ def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
             f"{truth_path}: seed: expected {spec.seed} (pile {spec.index} of this --seed), "
             f"found {found}"
         )
+    fields = {f.name for f in dataclasses.fields(PileResult)} - {"seen_left", "seen_right"}
+    if set(truths) != fields:
+        raise ExecutiveInputError(
+            f"{truth_path}: expected the fields {', '.join(sorted(fields))}, "
+            f"found {', '.join(sorted(truths))}"
+        )
     truths["visible_right_m2"] = tuple(truths["visible_right_m2"])
     if truths["discarded"]:
         return PileResult(**truths, seen_left=-1, seen_right=-1)
@@ -277,7 +291,7 @@ def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
         frame = load_frame(frame_path)
     except PerceptionInputError as error:
         raise ExecutiveInputError(str(error)) from None
-    percept = _perceive(spec, frame)
+    percept = _perceive(frame, _streams(spec)[1])
     return PileResult(**truths, seen_left=percept.seen_left, seen_right=percept.seen_right)
 
 
