@@ -369,43 +369,71 @@ def count_regions(
         region_of.append(np.full(n_ids, r, dtype=np.intp))
         base += n_ids
     n_reg = len(regions)
+    sizes = np.bincount(unit[unit >= 0], minlength=base)
+    garment = _garment_of(base, _cross_links(unit, region, n_cls))
+    per = (
+        np.bincount(
+            garment * n_reg + np.concatenate(region_of), weights=sizes, minlength=base * n_reg
+        )
+        .reshape(base, n_reg)
+        .astype(np.float64)
+    )
     if heights is not None and params.depth_split:
         grid_nadir = None if nadir is None else (nadir[0] / s, nadir[1] / s)
-        per = _per_depth_garment(
-            unit, region, n_reg, n_cls, heights[::s, ::s], min_pixels, params, grid_nadir
+        depth_per, colour_of = _per_depth_garment(
+            unit, region, garment, n_reg, n_cls, heights[::s, ::s], min_pixels, params, grid_nadir
         )
-    else:
-        sizes = np.bincount(unit[unit >= 0], minlength=base)
-        garment = _garment_of(base, _cross_links(unit, region, n_cls))
-        per = (
-            np.bincount(
-                garment * n_reg + np.concatenate(region_of), weights=sizes, minlength=base * n_reg
-            )
-            .reshape(base, n_reg)
-            .astype(np.float64)
-        )
+        per = _keep_colour_garments(depth_per, colour_of, garment, per, min_pixels)
     return _counted(per, min_pixels, n_reg)
+
+
+def _keep_colour_garments(
+    depth_per: NDArray[np.float64],
+    colour_of: NDArray[np.intp],
+    garment: NDArray[np.intp],
+    colour_per: NDArray[np.float64],
+    min_pixels: float,
+) -> NDArray[np.float64]:
+    """The depth-split garments, plus every colour garment the split lost.
+
+    Depth can only add garments to what colour sees: a crumpled garment whose
+    folds lie on each other splits into pieces each below ``min_pixels``, and
+    without this rule it would count zero times although its colour shows
+    ``min_pixels`` and more (seen: a lone garment crumpled on the left area
+    counted 0, and the planner declared the table empty).  ``depth_per``:
+    ``(D, n_regions)`` pixels of each depth garment; ``colour_of``: ``(D,)``
+    the colour garment (a row of ``colour_per``) each belongs to (−1 none);
+    ``garment``: ``(units,)`` the colour garment of each unit.
+    """
+    counted = depth_per.sum(axis=1) >= min_pixels
+    covered = np.zeros(colour_per.shape[0], dtype=bool)
+    covered[colour_of[counted & (colour_of >= 0)]] = True
+    roots = np.unique(garment)
+    lost = roots[(colour_per[roots].sum(axis=1) >= min_pixels) & ~covered[roots]]
+    return np.vstack([depth_per, colour_per[lost]])
 
 
 def _per_depth_garment(
     unit: NDArray[np.int32],
     region: NDArray[np.int8],
+    colour_garment: NDArray[np.intp],
     n_reg: int,
     n_cls: int,
     heights: NDArray[np.float32],
     min_pixels: float,
     params: CountParams,
     nadir: tuple[float, float] | None,
-) -> NDArray[np.float64]:
-    """``(G, n_regions)`` grid pixels of each depth-split garment in each region.
+) -> tuple[NDArray[np.float64], NDArray[np.intp]]:
+    """``(G, n_regions)`` grid pixels of each depth-split garment in each region, and
+    ``(G,)`` the colour garment each lies in (an entry of ``colour_garment``, −1 none).
 
-    ``unit``, ``region``: ``(h, w)`` ids on the grid (−1 none); ``heights``
-    ``(h, w)`` metres on the grid.  Works on the bounding box of the units
-    (plus the 5×5 window's reach).
+    ``unit``, ``region``: ``(h, w)`` ids on the grid (−1 none); ``colour_garment``:
+    ``(units,)`` the colour garment of each unit; ``heights`` ``(h, w)`` metres on
+    the grid.  Works on the bounding box of the units (plus the 5×5 window's reach).
     """
     x, y, w, h = cv2.boundingRect((unit >= 0).view(np.uint8))
     if w == 0:
-        return np.zeros((0, n_reg))
+        return np.zeros((0, n_reg)), np.zeros(0, dtype=np.intp)
     r0, r1 = max(y - 3, 0), y + h + 3
     c0, c1 = max(x - 3, 0), x + w + 3
     box_unit = unit[r0:r1, c0:c1]
@@ -427,7 +455,9 @@ def _per_depth_garment(
     counts = np.bincount(garment[lab[ok]] * n_reg + box_region[ok], minlength=n * n_reg).reshape(
         n, n_reg
     )
-    return counts.astype(np.float64)
+    colour_of = np.full(n, -1, dtype=np.intp)
+    colour_of[garment] = colour_garment[frags.unit]
+    return counts.astype(np.float64), colour_of
 
 
 def _counted(per: NDArray[np.float64], min_pixels: float, n_reg: int) -> tuple[int, ...]:

@@ -114,6 +114,23 @@ def test_three_same_colour_garments_in_a_staircase_count_three(seed: int) -> Non
     assert perceive(frame).observation == (0, 3)
 
 
+@pytest.mark.parametrize("noisy", [False, True])
+def test_a_garment_folded_on_itself_into_pieces_each_too_small_still_counts_once(
+    noisy: bool,
+) -> None:
+    # A 6 x 6 cm garment with a 6 x 4 cm flap folded over half of it, a layer step
+    # up: the depth split cuts it into two pieces of ~24 cm2, each under the 30 cm2
+    # a garment must show, although its colour shows ~48 cm2.  (Seen in the twin:
+    # a crumpled lone garment counted 0 and the planner declared the table empty.)
+    field = table()
+    field = add_layer(field, rectangle(field, (0.28, 0.0), (0.06, 0.06), 0.0, 0.006), PALETTE[0])
+    flap = rectangle(field, (0.28, 0.03), (0.06, 0.04), 0.0, TWIN_LAYER_M)
+    field = add_layer(field, flap, PALETTE[0])
+    frame = shoot(field, np.random.default_rng(0), noisy=noisy)
+    assert perceive(frame, COLOUR_ONLY).observation == (0, 1)
+    assert perceive(frame).observation == (0, 1)
+
+
 @pytest.mark.parametrize("seed", [0, 1])
 def test_documented_failure_layers_much_thinner_than_the_step_count_as_one(seed: int) -> None:
     field = same_colour_pile(np.random.default_rng(seed), 2, thickness=0.002)
