@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from perception.frame import TableGeometry
+from perception.frame import AreaBounds, TableGeometry
 from perception.params import ForegroundParams
 
 
@@ -100,6 +100,29 @@ def stray_region(
         )
     out: NDArray[np.bool_] = box & (labels == Area.OFF)
     return out
+
+
+def _distance_sq(bounds: AreaBounds, x: NDArray[np.float32], y: NDArray[np.float32]) -> NDArray:
+    dx = np.maximum(np.maximum(bounds.x_min - x, x - bounds.x_max), 0.0)
+    dy = np.maximum(np.maximum(bounds.y_min - y, y - bounds.y_max), 0.0)
+    out: NDArray = dx * dx + dy * dy
+    return out
+
+
+def stray_by_area(
+    world: NDArray[np.float32], stray: NDArray[np.bool_], table: TableGeometry
+) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+    """The stray pixels nearer the left area, and those nearer the right (ties: left).
+
+    ``world``: ``(H, W, 3)`` world points, metres; ``stray``: ``(H, W)`` bool stray
+    cloth (:func:`foreground`).  Distances are to the areas' rectangles in x, y.
+    """
+    near_left = np.zeros(stray.shape, dtype=bool)
+    rows, cols = np.nonzero(stray)
+    if rows.size:
+        x, y = world[rows, cols, 0], world[rows, cols, 1]
+        near_left[rows, cols] = _distance_sq(table.left, x, y) <= _distance_sq(table.right, x, y)
+    return near_left, stray & ~near_left
 
 
 def foreground(

@@ -20,6 +20,7 @@ from perception.areas import (
     area_labels,
     foreground,
     smooth_heights,
+    stray_by_area,
     stray_region,
     xy_labels,
 )
@@ -93,6 +94,10 @@ class Perception:
         stray_area_m2: visible cloth outside both areas, m² (every stray
             garment pixel, also those of garments lying mostly on an area).
         stray_mask: ``(H, W)`` bool, the garment pixels outside both areas.
+        stray_near: ``(left, right)``: the stray garments nearer the left area
+            and those nearer the right one (they add up to ``stray_seen``).
+        stray_highest: ``(left, right)``: the highest point of the stray cloth
+            nearer each area, None where there is none.
     """
 
     left: AreaView
@@ -106,6 +111,8 @@ class Perception:
     stray_seen: int
     stray_area_m2: float
     stray_mask: NDArray[np.bool_]
+    stray_near: tuple[int, int] = (0, 0)
+    stray_highest: tuple[GraspPoint | None, GraspPoint | None] = (None, None)
 
     @property
     def observation(self) -> tuple[int, int]:
@@ -179,9 +186,18 @@ def perceive(
     k = frame.intrinsics
     min_px = min_component_pixels(frame.depth, cloth, k.fx, k.fy, p.count)
     masks = [garments & (labels == area) for area in AREAS]
-    *raw_counts, stray_seen = count_regions(
-        classes, [*masks, stray], min_px, p.count, heights=smoothed, nadir=frame_nadir(frame)
+    sides = stray_by_area(pts.world, stray, frame.table)
+    left_seen, right_seen, *stray_near = count_regions(
+        classes, [*masks, *sides], min_px, p.count, heights=smoothed, nadir=frame_nadir(frame)
     )
+    raw_counts = (left_seen, right_seen)
+    stray_highest: tuple[GraspPoint | None, GraspPoint | None] = (None, None)
+    if stray.any():
+        stray_robust = robust_heights(heights, stray, p.highest)
+        stray_highest = (
+            highest_point(stray_robust, sides[0], heights, pts),
+            highest_point(stray_robust, sides[1], heights, pts),
+        )
     views = [
         AreaView(
             area=area,
@@ -203,7 +219,9 @@ def perceive(
         garments=garments,
         wrinkles=wmap,
         points=pts,
-        stray_seen=stray_seen,
+        stray_seen=sum(stray_near),
         stray_area_m2=visible_area_m2(frame.depth, stray, k.fx, k.fy),
         stray_mask=stray,
+        stray_near=(stray_near[0], stray_near[1]),
+        stray_highest=stray_highest,
     )

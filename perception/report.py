@@ -42,6 +42,10 @@ def as_dict(result: Perception) -> dict[str, Any]:
             "seen": result.stray_seen,
             "area_m2": result.stray_area_m2,
             "garment_pixels": int(result.stray_mask.sum()),
+            "nearer_left": result.stray_near[0],
+            "nearer_right": result.stray_near[1],
+            "highest_nearer_left": _point(result.stray_highest[0]),
+            "highest_nearer_right": _point(result.stray_highest[1]),
         },
         "table_plane": {
             "source": pl.source,

@@ -44,6 +44,7 @@ from behaviors.executive.ports import (
 )
 from behaviors.executive.task import TaskAction, TaskModel
 from perception.frame import Frame
+from perception.grasp import GraspPoint as PerceivedPoint
 from perception.perceive import AreaView, perceive
 from planning.clothes import ClothesModel, load_clothes_model
 from planning.policy_files import read_policy
@@ -272,12 +273,23 @@ class PerceptionAdapter:
                 points[(area, "highest")] = GraspPoint(*view.highest.world)
             if view.wrinkled is not None:
                 points[(area, "wrinkle")] = GraspPoint(*view.wrinkled.world)
+        stray_points: dict[tuple[Area, PointKind], GraspPoint] = {}
+        nearer: list[tuple[Area, PerceivedPoint | None]] = [
+            ("left", seen.stray_highest[0]),
+            ("right", seen.stray_highest[1]),
+        ]
+        for area, point in nearer:
+            if point is not None:
+                stray_points[(area, "highest")] = GraspPoint(*point.world)
+                stray_points[(area, "wrinkle")] = GraspPoint(*point.world)
         return Percept(
             seen.left.raw_count,
             seen.right.raw_count,
             points,
             stray_seen=seen.stray_seen,
             stray_area_m2=seen.stray_area_m2,
+            stray_near=seen.stray_near,
+            stray_points=stray_points,
         )
 
 

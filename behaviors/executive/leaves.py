@@ -16,7 +16,15 @@ from py_trees.common import Access, Status
 
 from behaviors.executive import keys
 from behaviors.executive.fast_tick import FastBehaviour, FastEternalGuard, KeyReader
-from behaviors.executive.ports import PerceptionPort, PlannerPort, TwinPort
+from behaviors.executive.ports import (
+    Area,
+    GraspPoint,
+    Percept,
+    PerceptionPort,
+    PlannerPort,
+    PointKind,
+    TwinPort,
+)
 from behaviors.executive.task import TaskModel, state_label
 
 
@@ -48,8 +56,30 @@ class _Leaf(FastBehaviour):
         self.board.set(keys.REASON, reason)
 
 
+def told_to_planner(
+    percept: Percept,
+) -> tuple[tuple[int, int], dict[tuple[Area, PointKind], GraspPoint], str]:
+    """What the planner is told of a percept: ``(left, right)`` counts, grasp points, a note.
+
+    The areas' counts and grasp points, except when both areas are seen empty
+    while stray cloth lies on the table outside them: a planner that does not
+    model stray cloth must not be told the table is empty then, so each stray
+    garment is told as lying in the area nearer to it, with the stray cloth's
+    highest point as that area's grasp points (note: why).
+    """
+    seen = (percept.seen_left, percept.seen_right)
+    if seen != (0, 0) or sum(percept.stray_near) == 0:
+        return seen, dict(percept.grasp_points), ""
+    note = "areas empty: stray cloth told as lying in the nearer area"
+    return percept.stray_near, dict(percept.stray_points), note
+
+
 class Perceive(_Leaf):
-    """Capture a frame and count garments per area; write observation and grasp points."""
+    """Capture a frame and count garments per area; write observation and grasp points.
+
+    Stray cloth is logged; it is told to the planner only as
+    :func:`told_to_planner` says (when both areas are seen empty).
+    """
 
     writes = (keys.OBSERVATION, keys.SEEN, keys.GRASP_POINTS, keys.STRAY)
     needs = ("twin", "perception", "model")
@@ -59,16 +89,19 @@ class Perceive(_Leaf):
         perception: PerceptionPort = self.ports["perception"]
         model: TaskModel = self.ports["model"]
         percept = perception.perceive(twin.capture())
-        observation = model.observation_index(percept.seen_left, percept.seen_right)
+        (left, right), points, note = told_to_planner(percept)
+        observation = model.observation_index(left, right)
         self.board.set(keys.OBSERVATION, observation)
-        self.board.set(keys.SEEN, (percept.seen_left, percept.seen_right))
-        self.board.set(keys.GRASP_POINTS, dict(percept.grasp_points))
+        self.board.set(keys.SEEN, (left, right))
+        self.board.set(keys.GRASP_POINTS, points)
         self.board.set(keys.STRAY, (int(percept.stray_seen), float(percept.stray_area_m2)))
         stray = f", stray {percept.stray_seen}" if percept.stray_seen else ""
         self.feedback_message = (
             f"seen left {percept.seen_left}, right {percept.seen_right}{stray}"
             f" -> o={state_label(observation, model.n_states)}"
         )
+        if note:
+            self.feedback_message += f" ({note})"
         return Status.SUCCESS
 
 

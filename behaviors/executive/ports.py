@@ -10,7 +10,7 @@ Areas are ``"left"`` and ``"right"`` (table areas) and ``"basket"``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal, Protocol
 
 import numpy as np
@@ -170,6 +170,9 @@ class Percept:
         stray_seen: garments seen on the table outside both areas (logged
             only: the POMDP has no place for them).
         stray_area_m2: visible cloth on the table outside both areas, m².
+        stray_near: ``(left, right)``: the stray garments nearer each area.
+        stray_points: ``(area, kind)`` → the highest point of the stray cloth
+            nearer ``area`` (both kinds: the wrinkle map covers the areas only).
     """
 
     seen_left: int
@@ -177,6 +180,8 @@ class Percept:
     grasp_points: dict[tuple[Area, PointKind], GraspPoint]
     stray_seen: int = 0
     stray_area_m2: float = 0.0
+    stray_near: tuple[int, int] = (0, 0)
+    stray_points: dict[tuple[Area, PointKind], GraspPoint] = field(default_factory=dict)
 
     def seen(self, area: Area) -> int:
         """Garments seen in ``area``."""

@@ -176,10 +176,13 @@ class FakePerception:
     Attributes:
         misses: successive ``(left, right)`` overrides of what is seen (then the truth).
         stray: ``(garments, m²)`` reported outside the areas in every percept.
+        stray_near: ``(left, right)`` of those stray garments nearer each area
+            (a grasp point for each side that has some).
     """
 
     misses: list[tuple[int, int]] = field(default_factory=list)
     stray: tuple[int, float] = (0, 0.0)
+    stray_near: tuple[int, int] = (0, 0)
 
     def perceive(self, frame: object) -> Percept:
         assert isinstance(frame, FakeFrame)
@@ -190,7 +193,23 @@ class FakePerception:
             if count > 0:
                 points[(area, "highest")] = GraspPoint(x, 0.0, 0.05)
                 points[(area, "wrinkle")] = GraspPoint(x, 0.02, 0.03)
-        return Percept(left, right, points, stray_seen=self.stray[0], stray_area_m2=self.stray[1])
+        stray_points: dict[tuple[Area, PointKind], GraspPoint] = {}
+        for area, count, x in (
+            ("left", self.stray_near[0], -0.5),
+            ("right", self.stray_near[1], 0.5),
+        ):
+            if count > 0:
+                for kind in ("highest", "wrinkle"):
+                    stray_points[(area, kind)] = GraspPoint(x, 0.0, 0.02)  # type: ignore[index]
+        return Percept(
+            left,
+            right,
+            points,
+            stray_seen=self.stray[0],
+            stray_area_m2=self.stray[1],
+            stray_near=self.stray_near,
+            stray_points=stray_points,
+        )
 
 
 class ScriptedPlanner:

@@ -1,4 +1,5 @@
-"""Stray cloth (outside both areas) from perception to the episode log; the planner is not told."""
+"""Stray cloth (outside both areas) from perception to the episode log; the planner is told
+of it only when both areas are seen empty (never "the table is empty" while cloth lies on it)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,8 @@ from behaviors.episodes.frames import caption
 from behaviors.episodes.scenario import Scenario, load_scenario
 from behaviors.episodes.session import Components, SeedStreams, run_scenario
 from behaviors.episodes.wiring import PerceptionAdapter
-from behaviors.executive.ports import GroundTruth, Percept
+from behaviors.executive.leaves import told_to_planner
+from behaviors.executive.ports import GraspPoint, GroundTruth, Percept
 from tests.behaviors.fakes import FakePerception, fake_builder
 from tests.perception.scenes import shoot, strip, table
 
@@ -86,3 +88,64 @@ def test_the_perception_adapter_carries_stray_cloth_into_the_percept() -> None:
     percept = PerceptionAdapter(np.random.default_rng(0)).perceive(frame)
     assert (percept.seen_left, percept.seen_right, percept.stray_seen) == (0, 1, 1)
     assert abs(percept.stray_area_m2 - 0.0072) < 0.0008
+
+
+def test_the_adapter_says_which_area_stray_cloth_is_nearer_and_where_its_highest_point_is() -> None:
+    # Synthetic table: the left area ends at x = -0.05, the right begins at +0.05.
+    frame = shoot(strip(table(), -0.045, 0.015, y=0.2))
+    percept = PerceptionAdapter(np.random.default_rng(0)).perceive(frame)
+    assert (percept.seen_left, percept.seen_right) == (0, 0)
+    assert percept.stray_seen == 1 and percept.stray_near == (1, 0)
+    point = percept.stray_points[("left", "highest")]
+    assert -0.05 < point.x < 0.0 and abs(point.y - 0.2) < 0.07
+    assert percept.stray_points[("left", "wrinkle")] == point
+
+
+_STRAY_POINT = GraspPoint(0.0, -0.36, 0.02)
+_AREA_POINT = GraspPoint(0.3, 0.1, 0.03)
+
+
+def test_with_both_areas_seen_empty_stray_garments_are_told_in_the_nearer_area() -> None:
+    percept = Percept(
+        0, 0, {}, stray_seen=2, stray_area_m2=0.01, stray_near=(0, 2),
+        stray_points={("right", "highest"): _STRAY_POINT, ("right", "wrinkle"): _STRAY_POINT},
+    )  # fmt: skip
+    seen, points, note = told_to_planner(percept)
+    assert seen == (0, 2)
+    assert points == {("right", "highest"): _STRAY_POINT, ("right", "wrinkle"): _STRAY_POINT}
+    assert "stray" in note
+
+
+def test_stray_cloth_beside_garments_seen_on_an_area_is_logged_only() -> None:
+    points = {("left", "highest"): _AREA_POINT}
+    percept = Percept(
+        1, 0, points, stray_seen=1, stray_near=(0, 1),
+        stray_points={("right", "highest"): _STRAY_POINT},
+    )  # fmt: skip
+    assert told_to_planner(percept) == ((1, 0), points, "")
+
+
+def test_an_empty_table_without_stray_cloth_is_told_empty() -> None:
+    assert told_to_planner(Percept(0, 0, {})) == ((0, 0), {}, "")
+
+
+def _stray_nearer_right_builder(scenario: Scenario, seeds: SeedStreams) -> Components:
+    parts = fake_builder(scenario, seeds)
+    stray = FakePerception(stray=(1, 0.004), stray_near=(0, 1))
+    return dataclasses.replace(parts, perception=stray)
+
+
+def test_an_episode_never_ends_as_goal_while_stray_cloth_is_seen(
+    scenario_file: Path, tmp_path: Path
+) -> None:
+    scenario = load_scenario(scenario_file)
+    plain = run_scenario(scenario, fake_builder)
+    assert plain.outcome == "goal"
+    path = tmp_path / "stray.jsonl"
+    with path.open("w", encoding="utf-8") as log:
+        summary = run_scenario(scenario, _stray_nearer_right_builder, log=log)
+    assert summary.outcome != "goal"
+    steps = read_log(path)[1:-1]
+    assert steps and all(s["seen"] != [0, 0] for s in steps)
+    told = [s for s in steps if "stray cloth told" in json.dumps(s["tree"])]
+    assert told  # once the areas were empty, the stray garment was told in the right area
