@@ -61,6 +61,7 @@ BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
     "png": ("counting",),
     "frames": ("counting",),
     "from_frames": ("counting",),
+    "handled": ("counting",),
 }
 DEFAULT_REPEATS = 7
 
@@ -151,6 +152,12 @@ def build_parser() -> argparse.ArgumentParser:
         type=Path,
         metavar="DIR",
         help="counting: build no pile, count again from the frames --frames kept in DIR",
+    )
+    bench.add_argument(
+        "--handled",
+        action="store_const",
+        const=True,
+        help="counting: the robot first carries every pile to the left area (deep grasps)",
     )
     bench.set_defaults(func=_bench)
     return parser

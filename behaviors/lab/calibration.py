@@ -272,7 +272,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     try:
         perception = PerceptionAdapter(perception_rng)
         if spec.handled:
-            _carry_pile_left(adapter, perception)
+            carry_pile_left(adapter, perception)
             truth = adapter.ground_truth()
             counts["present"], counts["other"] = truth.left, truth.right
             if truth.left == 0:
@@ -308,7 +308,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         adapter.close()
 
 
-def _carry_pile_left(adapter: object, perception: object) -> None:
+def carry_pile_left(adapter: object, perception: object) -> None:
     """Carry the right area's pile to the left area by deep grasps (a handled trial)."""
     from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter
 

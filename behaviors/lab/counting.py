@@ -85,6 +85,9 @@ class PileSpec:
         depth_noise_m: camera depth noise, standard deviation at 1 m, metres.
         frames: "" or a folder to keep the pile's frame and truths in
             (:func:`pile_files`), for :func:`rescore_pile` to count again.
+        handled: the robot first carries the pile to the left area (calibration's
+            deep grasps, :func:`behaviors.lab.calibration.carry_pile_left`), and
+            the frame is taken then: a pile as the robot's own drops leave it.
     """
 
     index: int
@@ -93,6 +96,7 @@ class PileSpec:
     seed: int
     depth_noise_m: float
     frames: str = ""
+    handled: bool = False
 
 
 @dataclass(frozen=True)
@@ -108,6 +112,7 @@ class PileResult:
         visible_right_m2: per garment (drop order), m² seen on the right area.
         note: "" or what went wrong (a discarded pile, garments stray or lost).
         discarded: the pile was not built (its counts are -1 and count nowhere).
+        handled: the frame shows the pile after the robot carried it (``PileSpec``).
     """
 
     index: int
@@ -123,6 +128,7 @@ class PileResult:
     visible_right_m2: tuple[float, ...]
     note: str = ""
     discarded: bool = False
+    handled: bool = False
 
     def samples(self) -> tuple[tuple[int, int, int], tuple[int, int, int]]:
         """``((present, visible, seen), …)`` for the left and the right area."""
@@ -202,28 +208,23 @@ def run_pile(spec: PileSpec) -> PileResult:
     try:
         adapter = TwinAdapter(config)
     except PhysicsFault as fault:
-        unknown = dict.fromkeys(
-            ("present_left", "present_right", "visible_left", "visible_right"), -1
-        )
-        result = PileResult(
-            spec.index,
-            spec.occlusion,
-            spec.seed,
-            n,
-            **unknown,
-            seen_left=-1,
-            seen_right=-1,
-            visible_right_m2=(),
-            note=f"discarded: {fault}",
-            discarded=True,
-        )
+        result = _discarded(spec, n, f"discarded: {fault}")
         _keep(spec, None, result)
         return result
     try:
+        if spec.handled:
+            from behaviors.episodes.wiring import PerceptionAdapter
+            from behaviors.lab.calibration import carry_pile_left
+
+            carry_pile_left(adapter, PerceptionAdapter(_streams(spec)[1]))
         frame = adapter.capture()
         percept = _perceive(frame, perception_rng)
         truth = adapter.twin.ground_truth()
         seen = twin_visibility(adapter.twin)
+    except PhysicsFault as fault:
+        result = _discarded(spec, n, f"discarded: handling: {fault}")
+        _keep(spec, None, result)
+        return result
     finally:
         adapter.close()
     astray = sorted(truth.stray + truth.elsewhere)
@@ -240,9 +241,28 @@ def run_pile(spec: PileSpec) -> PileResult:
         seen_right=percept.seen_right,
         visible_right_m2=tuple(round(a, 6) for a in seen.right_m2),
         note=f"garments in no area: {astray}" if astray else "",
+        handled=spec.handled,
     )
     _keep(spec, frame, result)
     return result
+
+
+def _discarded(spec: PileSpec, garments: int, note: str) -> PileResult:
+    """The result of a pile whose build or handling faulted (counts -1, counted nowhere)."""
+    unknown = dict.fromkeys(("present_left", "present_right", "visible_left", "visible_right"), -1)
+    return PileResult(
+        spec.index,
+        spec.occlusion,
+        spec.seed,
+        garments,
+        **unknown,
+        seen_left=-1,
+        seen_right=-1,
+        visible_right_m2=(),
+        note=note,
+        discarded=True,
+        handled=spec.handled,
+    )
 
 
 def _keep(spec: PileSpec, frame: Frame | None, result: PileResult) -> None:
@@ -279,6 +299,12 @@ def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
             f"found {found}"
         )
     fields = {f.name for f in dataclasses.fields(PileResult)} - {"seen_left", "seen_right"}
+    truths.setdefault("handled", False)  # folders kept before handled piles existed
+    if truths["handled"] != spec.handled:
+        raise ExecutiveInputError(
+            f"{truth_path}: handled: expected {str(spec.handled).lower()} "
+            f"(the batch's --handled), found {str(truths['handled']).lower()}"
+        )
     if set(truths) != fields:
         raise ExecutiveInputError(
             f"{truth_path}: expected the fields {', '.join(sorted(fields))}, "
@@ -323,6 +349,7 @@ def summarise(results: Sequence[PileResult], seed: int) -> dict[str, Any]:
     return {
         "piles": len(results),
         "seed": seed,
+        "handled": any(r.handled for r in results),
         "discarded": len(results) - len(kept),
         "visible_min_area_m2": VISIBLE_MIN_AREA_M2,
         "groups": {name: _group(group) for name, group in groups.items()},
@@ -338,6 +365,7 @@ def run(
     png: Path | None = None,
     frames: Path | None = None,
     from_frames: Path | None = None,
+    handled: bool = False,
 ) -> dict[str, Any]:
     """``clothsep bench counting``: build, perceive and score the piles; the figures.
 
@@ -350,6 +378,8 @@ def run(
         from_frames: build no pile: count again from the frames and truths a batch
             of the same ``piles`` and ``seed`` kept (``frames``), with today's
             perception — the quick way to measure a change to the count.
+        handled: every pile is first carried to the left area by the robot
+            (:attr:`PileSpec.handled`); the same piles otherwise.
 
     Raises:
         ExecutiveInputError: an option out of range (names it and what was expected).
@@ -370,6 +400,8 @@ def run(
         raise ExecutiveInputError("bench counting: --frames: not with --from-frames")
     scenario = load_scenario(GARMENT_SCENARIO)
     specs = plan_piles(piles, seed, garment_pool(scenario), scenario.camera_noise.depth_std_m)
+    if handled:
+        specs = [replace(spec, handled=True) for spec in specs]
     if from_frames is not None:
         results = [rescore_pile(spec, from_frames) for spec in specs]
     else:

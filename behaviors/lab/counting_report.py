@@ -43,7 +43,8 @@ def text(figures: dict[str, Any]) -> str:
     area_cm2 = figures["visible_min_area_m2"] * 1e4
     lines = [
         f"counting bench: {figures['piles']} piles (seed {figures['seed']}), "
-        f"{figures['discarded']} discarded; 2 samples per pile (left and right area)",
+        f"{figures['discarded']} discarded; 2 samples per pile (left and right area)"
+        + ("; handled: each pile first carried to the left area" if figures.get("handled") else ""),
         f"visible = at least {area_cm2:.0f} cm² of a garment seen in the area "
         f"(VISIBLE_MIN_AREA_M2 = {figures['visible_min_area_m2']} m², perception's own floor)",
         "rows: the truth; columns: garments perception saw (raw count, bucketed); "
@@ -88,7 +89,8 @@ def write_png(figures: dict[str, Any], path: Path) -> None:
             ax.set_title(f"{_TITLES[name]} ({group['piles']} piles)", fontsize=10)
     fig.suptitle(
         f"clothsep bench counting: {figures['piles']} piles, seed {figures['seed']} "
-        f"(visible: >= {figures['visible_min_area_m2'] * 1e4:.0f} cm² seen)"
+        + ("handled " if figures.get("handled") else "")
+        + f"(visible: >= {figures['visible_min_area_m2'] * 1e4:.0f} cm² seen)"
     )
     fig.tight_layout()
     write_figure_png(fig, path)

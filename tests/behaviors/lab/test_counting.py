@@ -184,3 +184,24 @@ def test_two_piles_twice_give_the_same_figures_and_their_kept_frames_too(
     assert piles[1]["visible_right"] == 1
     assert first["groups"]["all"]["samples"] == 4
     assert np.asarray(first["groups"]["all"]["seen_x_present"]).sum() == 4
+
+
+@pytest.mark.physics
+def test_a_handled_pile_is_counted_where_the_robot_carried_it(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    kept = tmp_path / "kept"
+    base = ["bench", "counting", "--piles", "2", "--seed", "5", "--workers", "1", "--json"]
+    assert main([*base, "--handled", "--frames", str(kept)]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert figures["handled"] is True and figures["discarded"] == 0
+    for pile in figures["pile_results"]:
+        assert pile["handled"] is True
+        assert pile["present_left"] >= 1  # deep grasps carried the pile to the left
+        assert pile["present_left"] + pile["present_right"] <= pile["garments"]
+    # Counting the kept frames again as fresh piles is refused: they are not.
+    assert main([*base, "--from-frames", str(kept)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "handled: expected false" in err[0] and "found true" in err[0]
+    assert main([*base, "--handled", "--from-frames", str(kept)]) == 0
+    assert json.loads(capsys.readouterr().out) == figures
