@@ -73,6 +73,14 @@ class Twin(Protocol):
 
 
 TRANSIT_SPEED_M_S = 1.6
+#: The loaded transit speeds up and slows down at most this much, m/s².  Starting and
+#: stopping at full speed within a step flung cloth that lay on the gripped garment
+#: without being held: at the stop over the left area it flew on at 1.7 m/s and
+#: landed beyond the table (5-garment POMDP batch, seed 1019: 5 of 72 episodes lost a
+#: garment off the table, all during a move or remove carrying two).  Below the
+#: friction between cloths (0.6 g ≈ 5.9 m/s²) a garment lying on the carried one
+#: rides along and lands with it.
+TRANSIT_ACCEL_M_S2 = 4.0
 #: Transit speed with nothing in the hand (to a grasp, back home), metres per second.
 EMPTY_SPEED_M_S = 2.4
 APPROACH_SPEED_M_S = 0.5
@@ -189,15 +197,45 @@ def flange_for_grip(
     return np.array([point[0], point[1], tip_z]) - offset
 
 
-def _move(twin: Twin, goal: NDArray[np.float64], speed: float) -> Generator[None, None, None]:
-    """Move the flange in a straight line to ``goal`` at ``speed``, one step per yield."""
+def path_fractions(length_m: float, speed: float, dt: float, accel: float | None) -> NDArray:
+    """``(n,)`` the fraction of a straight path covered after each of its ``n`` steps.
+
+    Without ``accel``: constant ``speed`` (m/s) from the first step to the last.
+    With it: a trapezoidal speed profile, speeding up and slowing down at ``accel``
+    (m/s²) with at most ``speed`` in between (a triangle when the path is too short
+    to reach it).  The last fraction is 1.
+    """
+    if length_m <= 0.0:
+        return np.ones(1)
+    if accel is None:
+        n = max(1, int(np.ceil(length_m / (speed * dt))))
+        return np.arange(1, n + 1) / n
+    top = min(speed, float(np.sqrt(accel * length_m)))
+    ramp_s = top / accel
+    cruise_s = (length_m - top * ramp_s) / top
+    total_s = 2 * ramp_s + cruise_s
+    t = np.arange(1, max(1, int(np.ceil(total_s / dt))) + 1) * dt
+    t = np.minimum(t, total_s)
+    up = 0.5 * accel * np.minimum(t, ramp_s) ** 2
+    cruise = top * np.clip(t - ramp_s, 0.0, cruise_s)
+    down_t = np.clip(t - ramp_s - cruise_s, 0.0, ramp_s)
+    down = top * down_t - 0.5 * accel * down_t**2
+    out: NDArray = np.minimum((up + cruise + down) / length_m, 1.0)
+    out[-1] = 1.0
+    return out
+
+
+def _move(
+    twin: Twin, goal: NDArray[np.float64], speed: float, accel: float | None = None
+) -> Generator[None, None, None]:
+    """Move the flange in a straight line to ``goal``, one step per yield: at ``speed``
+    (m/s), or with ``accel`` (m/s²) up to it and down from it (:func:`path_fractions`)."""
     assert twin.arm is not None
     arm = twin.arm
     start = arm.flange()
     length = float(np.linalg.norm(goal - start))
-    n = max(1, int(np.ceil(length / (speed * twin.dt))))
-    for k in range(1, n + 1):
-        arm.track(start + (goal - start) * (k / n))
+    for fraction in path_fractions(length, speed, twin.dt, accel):
+        arm.track(start + (goal - start) * fraction)
         twin.step()
         yield
     while float(np.linalg.norm(arm.flange() - goal)) > ARRIVED_M:
@@ -346,7 +384,7 @@ def _leave_body(twin: Twin, target: Target) -> Body:
     reason = _unreachable(twin, {f"over the {target.value}": over, "at drop height": drop})
     if reason:
         return False, reason
-    yield from _move(twin, over, TRANSIT_SPEED_M_S)
+    yield from _move(twin, over, TRANSIT_SPEED_M_S, TRANSIT_ACCEL_M_S2)
     if target is Target.BASKET:
         # a garment still swinging from the transit catches on the rim on the way down
         yield from _hold(twin, over, HOLD_OVER_BASKET_STEPS)
