@@ -383,7 +383,8 @@ def count_regions(
         depth_per, colour_of = _per_depth_garment(
             unit, region, garment, n_reg, n_cls, heights[::s, ::s], min_pixels, params, grid_nadir
         )
-        per = _keep_colour_garments(depth_per, colour_of, garment, per, min_pixels)
+        split_pixels = min_pixels * params.min_split_area_m2 / params.min_area_m2
+        per = _keep_colour_garments(depth_per, colour_of, garment, per, min_pixels, split_pixels)
     return _counted(per, min_pixels, n_reg)
 
 
@@ -393,8 +394,10 @@ def _keep_colour_garments(
     garment: NDArray[np.intp],
     colour_per: NDArray[np.float64],
     min_pixels: float,
+    split_pixels: float,
 ) -> NDArray[np.float64]:
-    """The depth-split garments, plus every colour garment the split lost.
+    """The depth-split garments of at least ``split_pixels``, plus every colour garment
+    of at least ``min_pixels`` none of whose pieces reached that.
 
     Depth can only add garments to what colour sees: a crumpled garment whose
     folds lie on each other splits into pieces each below ``min_pixels``, and
@@ -405,12 +408,12 @@ def _keep_colour_garments(
     the colour garment (a row of ``colour_per``) each belongs to (−1 none);
     ``garment``: ``(units,)`` the colour garment of each unit.
     """
-    counted = depth_per.sum(axis=1) >= min_pixels
+    counted = depth_per.sum(axis=1) >= max(split_pixels, min_pixels)
     covered = np.zeros(colour_per.shape[0], dtype=bool)
     covered[colour_of[counted & (colour_of >= 0)]] = True
     roots = np.unique(garment)
     lost = roots[(colour_per[roots].sum(axis=1) >= min_pixels) & ~covered[roots]]
-    return np.vstack([depth_per, colour_per[lost]])
+    return np.vstack([depth_per[counted], colour_per[lost]])
 
 
 def _per_depth_garment(

@@ -161,6 +161,11 @@ class CountParams:
             step on a flat garment ≫ 1).
         min_fragment_m2: a piece smaller than this (on the table) cannot
             keep two pieces apart (slivers along a step are not evidence).
+        min_split_area_m2: a garment the depth split cuts from a colour
+            garment counts on its own only with at least this much seen (the
+            folds of one crumpled garment lie on each other in pieces of
+            15-25 cm²); a colour garment none of whose pieces reach it counts
+            once if it shows ``min_area_m2``.
     """
 
     stride: int = 2
@@ -169,13 +174,14 @@ class CountParams:
     hue_smooth_bins: int = 5
     valley_ratio: float = 0.5
     min_class_fraction: float = 0.01
-    min_area_m2: float = 0.003
+    min_area_m2: float = 0.001
     open_px: int = 5
     cap: int = 3
     depth_split: bool = True
     step_m: float = 0.004
     step_sharpness: float = 1.25
     min_fragment_m2: float = 0.0005
+    min_split_area_m2: float = 0.003
 
 
 @dataclass(frozen=True)

@@ -62,7 +62,7 @@ SIXTH_GARMENT = Garment(width_m=0.16, length_m=0.15, colour=(30, 180, 190))
 #: The largest pile (the twin's MAX_GARMENTS).
 MAX_PILE = 6
 #: A garment is *visible* in an area when at least this much of it is seen there, m²:
-#: perception's own floor (``CountParams.min_area_m2``, 30 cm²: a smaller patch of a
+#: perception's own floor (``CountParams.min_area_m2``, 10 cm²: a smaller patch of a
 #: colour is not counted as a garment), so the matrix against visible garments shows
 #: perception's own errors (colours merged, pieces split) apart from the occlusion no
 #: counter with that floor could see through.
@@ -110,6 +110,8 @@ class PileResult:
         visible_left, visible_right: garments with >= VISIBLE_MIN_AREA_M2 seen there.
         seen_left, seen_right: garments perception counted there (raw, before bucketing).
         visible_right_m2: per garment (drop order), m² seen on the right area.
+        visible_left_m2: the same on the left area (empty in piles kept before it
+            was recorded).
         note: "" or what went wrong (a discarded pile, garments stray or lost).
         discarded: the pile was not built (its counts are -1 and count nowhere).
         handled: the frame shows the pile after the robot carried it (``PileSpec``).
@@ -129,6 +131,7 @@ class PileResult:
     note: str = ""
     discarded: bool = False
     handled: bool = False
+    visible_left_m2: tuple[float, ...] = ()
 
     def samples(self) -> tuple[tuple[int, int, int], tuple[int, int, int]]:
         """``((present, visible, seen), …)`` for the left and the right area."""
@@ -242,6 +245,7 @@ def run_pile(spec: PileSpec) -> PileResult:
         visible_right_m2=tuple(round(a, 6) for a in seen.right_m2),
         note=f"garments in no area: {astray}" if astray else "",
         handled=spec.handled,
+        visible_left_m2=tuple(round(a, 6) for a in seen.left_m2),
     )
     _keep(spec, frame, result)
     return result
@@ -249,13 +253,15 @@ def run_pile(spec: PileSpec) -> PileResult:
 
 def _discarded(spec: PileSpec, garments: int, note: str) -> PileResult:
     """The result of a pile whose build or handling faulted (counts -1, counted nowhere)."""
-    unknown = dict.fromkeys(("present_left", "present_right", "visible_left", "visible_right"), -1)
     return PileResult(
         spec.index,
         spec.occlusion,
         spec.seed,
         garments,
-        **unknown,
+        present_left=-1,
+        present_right=-1,
+        visible_left=-1,
+        visible_right=-1,
         seen_left=-1,
         seen_right=-1,
         visible_right_m2=(),
@@ -300,6 +306,7 @@ def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
         )
     fields = {f.name for f in dataclasses.fields(PileResult)} - {"seen_left", "seen_right"}
     truths.setdefault("handled", False)  # folders kept before handled piles existed
+    truths.setdefault("visible_left_m2", [])  # ... or the left area's visible areas
     if truths["handled"] != spec.handled:
         raise ExecutiveInputError(
             f"{truth_path}: handled: expected {str(spec.handled).lower()} "
@@ -311,14 +318,29 @@ def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
             f"found {', '.join(sorted(truths))}"
         )
     truths["visible_right_m2"] = tuple(truths["visible_right_m2"])
+    truths["visible_left_m2"] = tuple(truths["visible_left_m2"])
     if truths["discarded"]:
         return PileResult(**truths, seen_left=-1, seen_right=-1)
+    _visible_again(truths)
     try:
         frame = load_frame(frame_path)
     except PerceptionInputError as error:
         raise ExecutiveInputError(str(error)) from None
     percept = _perceive(frame, _streams(spec)[1])
     return PileResult(**truths, seen_left=percept.seen_left, seen_right=percept.seen_right)
+
+
+def _visible_again(truths: dict[str, Any]) -> None:
+    """Recount the visible garments of kept truths at today's VISIBLE_MIN_AREA_M2.
+
+    From the per-garment areas kept; the left area of a pile kept without its
+    list keeps its stored count unless nothing is present there (then 0).
+    """
+    truths["visible_right"] = sum(a >= VISIBLE_MIN_AREA_M2 for a in truths["visible_right_m2"])
+    if truths["visible_left_m2"]:
+        truths["visible_left"] = sum(a >= VISIBLE_MIN_AREA_M2 for a in truths["visible_left_m2"])
+    elif truths["present_left"] == 0:
+        truths["visible_left"] = 0
 
 
 def _group(results: Sequence[PileResult]) -> dict[str, Any]:

@@ -122,10 +122,10 @@ def test_a_garment_on_the_strip_between_the_areas_is_stray(noisy: bool) -> None:
 def test_two_separate_stray_garments_and_one_too_small_to_count() -> None:
     field = strip(table(), -0.03, 0.03, y=0.2, colour=0)
     field = strip(field, -0.03, 0.03, y=-0.2, colour=0)
-    field = strip(field, -0.015, 0.015, y=0.0, width=0.05, colour=2)  # 15 cm² < 30 cm²
+    field = strip(field, -0.01, 0.01, y=0.0, width=0.03, colour=2)  # 6 cm² < 10 cm²
     result = perceive(shoot(field))
     assert result.stray_seen == 2
-    assert result.stray_area_m2 == pytest.approx(2 * 0.0072 + 0.0015, rel=0.1)
+    assert result.stray_area_m2 == pytest.approx(2 * 0.0072 + 0.0006, rel=0.1)
 
 
 def test_cloth_beyond_the_stray_margin_is_not_looked_at() -> None:
@@ -211,3 +211,13 @@ def test_count_regions_without_regions_or_garments() -> None:
     assert count_regions(_classes(labels), [], 1, PARAMS) == ()
     empty = np.zeros((8, 8), bool)
     assert count_regions(_classes(labels), [empty, empty], 1, PARAMS) == (0, 0)
+
+
+@pytest.mark.parametrize(("width_m", "counted"), [(0.03, 1), (0.015, 0)])
+def test_a_garment_showing_12_cm2_counts_and_one_showing_6_does_not(
+    width_m: float, counted: int
+) -> None:
+    # 4 cm long on the right area (x 0.05-0.55 in the synthetic table): 12 or 6 cm² seen,
+    # beside perception's floor of 10 cm² (CountParams.min_area_m2).
+    field = strip(table(), 0.28, 0.32, y=0.1, width=width_m, colour=1)
+    assert perceive(shoot(field, np.random.default_rng(4), noisy=True)).observation == (0, counted)

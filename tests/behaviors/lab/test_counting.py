@@ -60,7 +60,7 @@ def test_the_pool_is_the_scenario_five_and_a_sixth_colour_perception_tells_apart
 
 
 def test_visible_means_perception_own_floor() -> None:
-    assert VISIBLE_MIN_AREA_M2 == CountParams().min_area_m2 == 0.003
+    assert VISIBLE_MIN_AREA_M2 == CountParams().min_area_m2 == 0.001
 
 
 def _pile(index: int, occlusion: str, present: int, visible: int, seen: int) -> PileResult:
@@ -106,7 +106,7 @@ def test_the_report_prints_each_group_the_threshold_and_the_notes(tmp_path: Path
     figures = summarise(_results(), seed=9)
     report = text(figures)
     assert "6 piles (seed 9), 1 discarded" in report
-    assert "at least 30 cm²" in report and "VISIBLE_MIN_AREA_M2 = 0.003" in report
+    assert "at least 10 cm²" in report and "VISIBLE_MIN_AREA_M2 = 0.001" in report
     for title in ("partial occlusion: 3 piles", "total occlusion: 2 piles", "all piles: 5 piles"):
         assert title in report
     row = "  present 1             0    2    0    0    0   100 %  [ 34, 100]        79.0 %"
