@@ -29,6 +29,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     p.add_argument(
         "--solve-timeout", type=float, default=120.0, help="seconds per solve (default 120)"
     )
+    p.add_argument(
+        "--prior-weight",
+        type=int,
+        metavar="N",
+        help="a base model in percent or probabilities: each row counts as N trials",
+    )
     add_batch_options(p)
     p.add_argument("--out", type=Path, required=True, help="folder for the rounds")
     p.add_argument("--quiet", action="store_true", help="no per-episode lines, no progress")
@@ -75,6 +81,10 @@ def _improve(args: argparse.Namespace) -> int:
 
     if args.workers < 1:
         raise ExecutiveInputError(f"improve: --workers: expected >= 1, found {args.workers}")
+    if args.prior_weight is not None and args.prior_weight < 1:
+        raise ExecutiveInputError(
+            f"improve: --prior-weight: expected >= 1, found {args.prior_weight}"
+        )
     if not args.solve_timeout > 0:
         raise ExecutiveInputError(
             f"improve: --solve-timeout: expected a positive number, found {args.solve_timeout}"
@@ -100,6 +110,7 @@ def _improve(args: argparse.Namespace) -> int:
             experiment=_experiment(args),
             solve=_solve(args.solve_timeout),
             on_round=on_round,
+            prior_weight=args.prior_weight,
         )
     print("rounds:")
     print(render_table(table_iii([row for r in rounds for row in r.rows])))

@@ -33,7 +33,7 @@ import yaml
 
 from behaviors.episodes.scenario import load_scenario
 from behaviors.errors import ExecutiveInputError
-from behaviors.lab.learner import LearnResult, learn
+from behaviors.lab.learner import LearnResult, check_learnable, learn
 from perception.files import write_text_atomic
 
 #: ``experiment(scenario file, seeds, folder) -> rows``: runs (or resumes) one round's episodes.
@@ -86,7 +86,7 @@ def _round_scenario(scenario: Path, folder: Path, index: int) -> Path:
 
 
 def _model_and_policy(
-    scenario: Path, out: Path, index: int, solve: Solve
+    scenario: Path, out: Path, index: int, solve: Solve, prior_weight: int | None = None
 ) -> tuple[LearnResult, bool]:
     """Learn the round's model from all earlier rounds' logs; solve it unless kept."""
     folder = round_dir(out, index)
@@ -94,7 +94,7 @@ def _model_and_policy(
     model, policy = folder / "model.yaml", folder / "model.policy"
     before = model.read_bytes() if model.is_file() else None
     base = load_scenario(scenario).model
-    learned = learn([round_dir(out, i) for i in range(index)], base, model)
+    learned = learn([round_dir(out, i) for i in range(index)], base, model, prior_weight)
     if before == model.read_bytes() and policy.is_file():
         return learned, False
     stale = sorted(folder.glob("*.jsonl"))
@@ -119,8 +119,13 @@ def improve(
     experiment: Experiment,
     solve: Solve,
     on_round: Callable[[Round], None] | None = None,
+    prior_weight: int | None = None,
 ) -> list[Round]:
     """Run rounds 0 … ``rounds`` (see the module docstring); ``on_round`` sees each as it ends.
+
+    ``prior_weight``: learning from a base model whose tables are percentages or
+    probabilities (the paper's) counts each of their rows as this many trials
+    (``clothsep learn --prior-weight``); a base in counts needs none.
 
     Raises:
         ExecutiveInputError: bad arguments or scenario (before anything runs).
@@ -129,14 +134,16 @@ def improve(
         raise ExecutiveInputError(f"improve: --rounds: expected >= 0, found {rounds}")
     if episodes < 1:
         raise ExecutiveInputError(f"improve: --episodes: expected >= 1, found {episodes}")
-    load_scenario(scenario)  # a bad scenario fails here, first
+    base = load_scenario(scenario).model  # a bad scenario fails here, first
+    if rounds > 0:
+        check_learnable(base, prior_weight)  # ... and a base learning would refuse
     done: list[Round] = []
     for index in range(rounds + 1):
         folder = round_dir(out, index)
         folder.mkdir(parents=True, exist_ok=True)
         learned, solved, ran = None, False, scenario
         if index > 0:
-            learned, solved = _model_and_policy(scenario, out, index, solve)
+            learned, solved = _model_and_policy(scenario, out, index, solve, prior_weight)
             ran = _round_scenario(scenario, folder, index)
         rows = experiment(ran, round_seeds(first_seed, episodes, index), folder)
         result = Round(index, ran, tuple(rows), learned, solved)

@@ -60,6 +60,18 @@ class LearnResult:
     total: Tally
 
 
+def check_learnable(base_path: Path, prior_weight: int | None = None) -> None:
+    """Refuse, before any work, a base :func:`learn` would refuse (named, one line).
+
+    Raises:
+        ExecutiveInputError, PlanningInputError: the base or the prior weight.
+    """
+    base = read_statistics(base_path)
+    if prior_weight is not None and prior_weight < 1:
+        raise ExecutiveInputError(f"learn: --prior-weight: expected >= 1, found {prior_weight}")
+    check_base_counts(base, prior_weight)
+
+
 def learn(
     paths: Sequence[Path], base_path: Path, out: Path, prior_weight: int | None = None
 ) -> LearnResult:
@@ -71,10 +83,8 @@ def learn(
     Raises:
         ExecutiveInputError, PlanningInputError: bad input, named (nothing written).
     """
+    check_learnable(base_path, prior_weight)
     base = read_statistics(base_path)
-    if prior_weight is not None and prior_weight < 1:
-        raise ExecutiveInputError(f"learn: --prior-weight: expected >= 1, found {prior_weight}")
-    check_base_counts(base, prior_weight)
     base_raw = load_data(base_path)
     base_sha = hashlib.sha256(base_path.read_bytes()).hexdigest()
     files, skipped = collect_logs(paths)

@@ -151,3 +151,35 @@ def test_improve_arguments_are_checked_before_anything_runs(
     assert main(["improve", str(tmp_path / "none.yaml"), "--out", str(out)]) == 2
     assert "none.yaml: no such scenario file" in capsys.readouterr().err
     assert not list(out.glob("round-*/*.jsonl"))
+
+
+def _percent_base(path: Path) -> None:
+    """The fake scenario's base, its tables in percent (as the paper's are)."""
+    doc = yaml.safe_load(path.read_text())
+    for table in [*doc["grasp"].values(), *doc["observe"].values()]:
+        table["units"] = "percent"
+        table["table"] = [[100 if j == min(i, 1) else 0 for j in range(5)] for i in range(5)]
+    for table in doc["observe"].values():
+        table["table"] = [[100 if j == i else 0 for j in range(5)] for i in range(5)]
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+
+
+def test_a_percent_base_model_improves_with_a_prior_weight(
+    scenario: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    _percent_base(tmp_path / "model.yaml")
+    parts = FakeRounds()
+    with pytest.raises(ExecutiveInputError, match="--prior-weight N"):
+        _run(scenario, tmp_path / "without", parts)
+    assert parts.episodes_run == []  # refused before round 0 ran
+    out = tmp_path / "with"
+    rounds = improve(
+        scenario, rounds=1, episodes=2, out=out, first_seed=5,
+        experiment=parts.experiment, solve=parts.solve, prior_weight=20,
+    )  # fmt: skip
+    assert rounds[1].learned is not None and rounds[1].solved
+    learned = (out / "round-1" / "model.yaml").read_text()
+    assert "counted as 20 trials per row (--prior-weight)" in learned
+    load_model(out / "round-1" / "model.yaml")  # passes the model checks
+    assert main(["improve", str(scenario), "--out", str(out), "--prior-weight", "0"]) == 2
+    assert "improve: --prior-weight: expected >= 1, found 0" in capsys.readouterr().err
