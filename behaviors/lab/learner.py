@@ -29,7 +29,7 @@ from behaviors.lab.posterior import (
 )
 from perception.files import write_text_atomic
 from planning.clothes import build_clothes_model
-from planning.statistics import load_data, parse_statistics, read_statistics
+from planning.statistics import Statistics, load_data, parse_statistics, read_statistics
 
 COMMENT = """\
 Learned by `clothsep learn` (behaviors/lab/learner.py): the base statistics
@@ -60,8 +60,9 @@ class LearnResult:
     total: Tally
 
 
-def check_learnable(base_path: Path, prior_weight: int | None = None) -> None:
-    """Refuse, before any work, a base :func:`learn` would refuse (named, one line).
+def check_learnable(base_path: Path, prior_weight: int | None = None) -> Statistics:
+    """The base statistics, or refuse, before any work, a base :func:`learn` would
+    refuse (named, one line).
 
     Raises:
         ExecutiveInputError, PlanningInputError: the base or the prior weight.
@@ -70,6 +71,7 @@ def check_learnable(base_path: Path, prior_weight: int | None = None) -> None:
     if prior_weight is not None and prior_weight < 1:
         raise ExecutiveInputError(f"learn: --prior-weight: expected >= 1, found {prior_weight}")
     check_base_counts(base, prior_weight)
+    return base
 
 
 def learn(
@@ -83,8 +85,7 @@ def learn(
     Raises:
         ExecutiveInputError, PlanningInputError: bad input, named (nothing written).
     """
-    check_learnable(base_path, prior_weight)
-    base = read_statistics(base_path)
+    base = check_learnable(base_path, prior_weight)
     base_raw = load_data(base_path)
     base_sha = hashlib.sha256(base_path.read_bytes()).hexdigest()
     files, skipped = collect_logs(paths)
