@@ -51,6 +51,7 @@ class Garment:
         body: PyBullet body id of the soft body.
         spec: its size, mass, colour.
         anchors: constraint ids currently holding its nodes to the arm.
+        anchored: the node ids those constraints hold (the same order).
     """
 
     index: int
@@ -58,6 +59,7 @@ class Garment:
     spec: GarmentSpec
     client: int
     anchors: list[int] = field(default_factory=list)
+    anchored: list[int] = field(default_factory=list)
 
     def nodes(self) -> NDArray[np.float64]:
         """(N, 3) node positions, world metres."""
@@ -65,6 +67,10 @@ class Garment:
             self.body, -1, flags=pb.MESH_DATA_SIMULATION_MESH, physicsClientId=self.client
         )
         return np.asarray(positions, dtype=np.float64)
+
+    def move_nodes(self, positions: NDArray[np.float64]) -> None:
+        """Put the nodes at ``positions`` ((N, 3), world metres); velocities are kept."""
+        pb.resetMeshData(self.body, vertices=positions.tolist(), physicsClientId=self.client)
 
     def wake(self) -> None:
         """Wake the soft body up if the solver put it to sleep.
@@ -87,12 +93,14 @@ class Garment:
                     self.body, int(node), arm_body, link, physicsClientId=self.client
                 )
             )
+            self.anchored.append(int(node))
 
     def release(self) -> None:
         """Let go of every anchored node."""
         for constraint in self.anchors:
             pb.removeConstraint(constraint, physicsClientId=self.client)
         self.anchors.clear()
+        self.anchored.clear()
 
 
 def load_garment(

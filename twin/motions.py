@@ -71,6 +71,10 @@ class Twin(Protocol):
     def record_carried(self) -> None:
         """Note what the hand carries now."""
 
+    def untangle_held(self) -> int:
+        """Undo crossings between held and free garments; the nodes moved."""
+        ...
+
 
 TRANSIT_SPEED_M_S = 1.6
 #: The loaded transit speeds up and slows down at most this much, m/s².  Starting and
@@ -109,6 +113,10 @@ MIN_LIFT_HEIGHT_M = 0.16
 
 #: Steps the hand holds still at the top of a lift before what it carries is noted.
 HOLD_AFTER_LIFT_STEPS = 30
+#: During that hold, undo the crossings between the held garments and the others
+#: (``Twin.untangle_held``): a garment whose cloth went through the gripped one
+#: would otherwise hang on it by the crossing and travel with it, move after move.
+UNTANGLE_IN_AIR = True
 #: Steps the hand holds still at the drop pose before letting go.
 HOLD_BEFORE_RELEASE_STEPS = 20
 #: Steps the hand waits over the basket, at carrying height, before it goes down.
@@ -349,7 +357,7 @@ def _lift_body(twin: Twin) -> Body:
     yield from _move(twin, goal, FREE_SPEED_M_S)
     # cloth that only hangs on the gripped garment by a fold slides off here, not on
     # the way across the table (where it fell on the border between the areas)
-    yield from _hold(twin, goal, HOLD_AFTER_LIFT_STEPS)
+    yield from _hold(twin, goal, HOLD_AFTER_LIFT_STEPS, untangle=UNTANGLE_IN_AIR)
     twin.record_carried()
     return True, "lifted"
 
@@ -360,10 +368,15 @@ def lift(twin: Twin) -> Motion:
     return Motion("lift", twin, _lift_body(twin), LIFT_BUDGET)
 
 
-def _hold(twin: Twin, flange: NDArray[np.float64], steps: int) -> Generator[None, None, None]:
-    """Keep the flange at ``flange`` for ``steps`` physics steps."""
+def _hold(
+    twin: Twin, flange: NDArray[np.float64], steps: int, untangle: bool = False
+) -> Generator[None, None, None]:
+    """Keep the flange at ``flange`` for ``steps`` physics steps (``untangle``: undo
+    the crossings between held and free cloth before each step)."""
     assert twin.arm is not None
     for _ in range(steps):
+        if untangle:
+            twin.untangle_held()
         twin.arm.track(flange)
         twin.step()
         yield

@@ -53,6 +53,7 @@ from twin.hand import (
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
 from twin.penetration import max_penetration
 from twin.truth import GroundTruth, ground_truth
+from twin.untangle import untangle
 from twin.watchdog import Watchdog
 
 #: A shallow or remove grasp closes on the garments whose highest node in the grip
@@ -74,6 +75,10 @@ ACTION_SETTLE_STEPS = 720
 #: (4 mm/s, the pile build's rule) made the settle half of an episode's steps
 #: (default scenario, seed 7: 4,693 of 8,892) for a creep of a few millimetres.
 ACTION_REST_CENTROID_SPEED_M_S = 0.01
+
+#: A flap of cloth moved back through the garment it had crossed ends this far on
+#: its own side of that garment, metres (the garments' collision margin).
+UNTANGLE_CLEARANCE_M = 0.006
 
 #: Internal physics substeps per ``Twin.step`` (each of ``time_step_s / PHYSICS_SUBSTEPS``).
 PHYSICS_SUBSTEPS = 2
@@ -338,6 +343,29 @@ class Twin:
         """Let go of every held node."""
         for g in self.garments:
             g.release()
+
+    def untangle_held(self) -> int:
+        """Undo the crossings between each held garment and every garment it does not
+        hold (twin/untangle.py): a free garment's flaps through a held one go back to
+        the free garment's side, a held garment's flaps through a free one (never its
+        held nodes) to the held garment's side.  Returns the nodes moved."""
+        n = self.config.nodes_per_side
+        held = [g for g in self.garments if g.anchors]
+        moved = 0
+        for a in held:
+            fixed = np.asarray(a.anchored, dtype=np.int64)
+            for b in self.garments:
+                if b.anchors:
+                    continue
+                nodes_a, nodes_b = a.nodes(), b.nodes()
+                free = untangle(nodes_b, nodes_a, n, UNTANGLE_CLEARANCE_M)
+                if free.moved:
+                    b.move_nodes(free.nodes)
+                own = untangle(nodes_a, free.nodes, n, UNTANGLE_CLEARANCE_M, fixed_b=fixed)
+                if own.moved:
+                    a.move_nodes(own.nodes)
+                moved += free.moved + own.moved
+        return moved
 
     def record_carried(self) -> None:
         """Note what the hand carries now (called at the end of a lift): the garments it
