@@ -79,6 +79,10 @@ ACTION_REST_CENTROID_SPEED_M_S = 0.01
 #: A flap of cloth moved back through the garment it had crossed ends this far on
 #: its own side of that garment, metres (the garments' collision margin).
 UNTANGLE_CLEARANCE_M = 0.006
+#: No node moves further than this in one step's untangling, metres (2.4 m/s): a
+#: flap moved 15 cm at once (its far nodes lay far from the pierced cloth's plane)
+#: once set a node off at 36 m/s (oracle, 5 garments, seed 609).
+UNTANGLE_MAX_SHIFT_M = 0.01
 
 #: Internal physics substeps per ``Twin.step`` (each of ``time_step_s / PHYSICS_SUBSTEPS``).
 PHYSICS_SUBSTEPS = 2
@@ -358,10 +362,19 @@ class Twin:
                 if b.anchors:
                     continue
                 nodes_a, nodes_b = a.nodes(), b.nodes()
-                free = untangle(nodes_b, nodes_a, n, UNTANGLE_CLEARANCE_M)
+                free = untangle(
+                    nodes_b, nodes_a, n, UNTANGLE_CLEARANCE_M, max_shift_m=UNTANGLE_MAX_SHIFT_M
+                )
                 if free.moved:
                     b.move_nodes(free.nodes)
-                own = untangle(nodes_a, free.nodes, n, UNTANGLE_CLEARANCE_M, fixed_b=fixed)
+                own = untangle(
+                    nodes_a,
+                    free.nodes,
+                    n,
+                    UNTANGLE_CLEARANCE_M,
+                    fixed_b=fixed,
+                    max_shift_m=UNTANGLE_MAX_SHIFT_M,
+                )
                 if own.moved:
                     a.move_nodes(own.nodes)
                 moved += free.moved + own.moved

@@ -25,6 +25,12 @@ from numpy.typing import NDArray
 
 from twin.penetration import crossings, grid_topology
 
+#: A flap goes back only when the normals of the triangles it pierced agree: their
+#: mean's length (1: all parallel) at least this.  Where A is folded the flap's way
+#: back is no one direction (seen: an average of disagreeing normals sent a flap
+#: 12.8 cm the wrong way and a node off at 36 m/s).
+MIN_NORMAL_AGREEMENT = 0.7
+
 
 @dataclass(frozen=True)
 class Untangled:
@@ -67,13 +73,15 @@ def untangle(
     n: int,
     clearance_m: float,
     fixed_b: NDArray[np.int64] | None = None,
+    max_shift_m: float = np.inf,
 ) -> Untangled:
     """Move every flap of garment B that went through garment A back to B's side of A.
 
     ``nodes_b``, ``nodes_a``: (n*n, 3) node positions, metres.  ``clearance_m``:
     how far on the right side of A's local plane a moved node ends, metres.
     ``fixed_b``: B's nodes that must not move (held by the hand); a piece holding
-    any of them counts as B's main part.
+    any of them counts as B's main part.  ``max_shift_m``: no node moves further
+    than this, metres (called once per physics step, a flap goes back over several).
     """
     found = crossings(nodes_b, nodes_a, n)
     if found.node0.size == 0:
@@ -111,14 +119,18 @@ def untangle(
         # orient each pierced triangle's normal towards B's main part, then average
         normals = found.normal[joins] * np.sign(main_dist)[:, None]
         normal = normals.mean(axis=0)
-        normal /= np.linalg.norm(normal)
+        agreement = float(np.linalg.norm(normal))
+        if agreement < MIN_NORMAL_AGREEMENT:  # A is folded where the flap pierced it
+            stuck += int(np.sum(joins))
+            continue
+        normal /= agreement
         # where B's crossing edges pierce A: points on A's local plane
         d0, d1 = found.dist0[joins], found.dist1[joins]
         p0, p1 = nodes_b[found.node0[joins]], nodes_b[found.node1[joins]]
         origin = (p0 + (d0 / (d0 - d1))[:, None] * (p1 - p0)).mean(axis=0)
         ids = np.flatnonzero(label == root)
         depth = (nodes_b[ids] - origin) @ normal  # < 0: on the wrong side
-        shift = np.maximum(clearance_m - depth, 0.0)
+        shift = np.clip(clearance_m - depth, 0.0, max_shift_m)
         out[ids] += shift[:, None] * normal
         flaps += 1
         moved += int(ids.size)
