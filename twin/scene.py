@@ -88,6 +88,14 @@ UNTANGLE_MAX_SHIFT_M = 0.01
 PHYSICS_SUBSTEPS = 2
 
 
+def _boxes_overlap(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64]) -> bool:
+    """Whether two (N, 3) node sets' axis-aligned bounding boxes overlap."""
+    return bool(
+        np.all(nodes_a.min(axis=0) <= nodes_b.max(axis=0))
+        and np.all(nodes_b.min(axis=0) <= nodes_a.max(axis=0))
+    )
+
+
 @dataclass(frozen=True)
 class PileReport:
     """How building the pile went.
@@ -358,10 +366,13 @@ class Twin:
         moved = 0
         for a in held:
             fixed = np.asarray(a.anchored, dtype=np.int64)
+            nodes_a = a.nodes()
             for b in self.garments:
                 if b.anchors:
                     continue
-                nodes_a, nodes_b = a.nodes(), b.nodes()
+                nodes_b = b.nodes()
+                if not _boxes_overlap(nodes_a, nodes_b):  # cannot cross: skip the test
+                    continue
                 free = untangle(
                     nodes_b, nodes_a, n, UNTANGLE_CLEARANCE_M, max_shift_m=UNTANGLE_MAX_SHIFT_M
                 )
@@ -377,6 +388,7 @@ class Twin:
                 )
                 if own.moved:
                     a.move_nodes(own.nodes)
+                    nodes_a = own.nodes
                 moved += free.moved + own.moved
         return moved
 

@@ -145,3 +145,32 @@ def test_a_small_crumpled_garment_stays_where_it_was_dropped() -> None:
             twin.step()
         drift = np.linalg.norm((twin.node_positions()[0].mean(axis=0) - before)[:2])
     assert drift < 0.03, f"the garment moved {drift:.3f} m by itself"
+
+
+def test_a_free_garment_pushed_through_a_held_one_is_put_back_on_its_side() -> None:
+    from twin.arm import EE_LINK
+    from twin.penetration import crossing_depth
+
+    with Twin(make_config(2, 7)) as twin:
+        twin.make_pile()
+        held, free = twin.garments
+        n = twin.config.nodes_per_side
+        cloth = held.nodes()
+        # the free garment laid 8 mm over the held one, a block of its nodes through it
+        pushed = cloth + np.array([0.007, 0.007, 0.008])
+        block = np.zeros((n, n), dtype=bool)
+        block[5:7, 5:7] = True
+        pushed[block.ravel(), 2] -= 0.020
+        free.move_nodes(pushed)
+        assert crossing_depth(free.nodes(), cloth, n) > 0.005
+        assert twin.arm is not None
+        held.anchor(np.array([0]), twin.arm.body, EE_LINK)
+        assert twin.untangle_held() > 0
+        # at most 1 cm per node per call: the 12 mm deep block needs two calls
+        assert crossing_depth(free.nodes(), held.nodes(), n) > 0.0
+        twin.untangle_held()
+        assert crossing_depth(free.nodes(), held.nodes(), n) == 0.0
+        assert twin.untangle_held() == 0
+        np.testing.assert_array_equal(held.nodes()[0], cloth[0])
+        twin.release()
+        assert held.anchored == []
