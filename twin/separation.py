@@ -26,7 +26,8 @@ twin's own geometry: these trials test the physics, not perception).  Kinds:
   where faults per 1,000 actions come from in earnest (run them alone with
   ``--only random_5``).
 
-Every trial also counts its actions (a grasp with its lift, leave and settle), the
+Every trial also counts its actions (a grasp with its lift, leave and settle), its
+lifts and those that ended carrying a garment the hand did not hold, the
 physics faults (a :class:`twin.errors.TwinFault` ends the trial and counts
 as its failure) and the deepest garment–garment penetration
 (:mod:`twin.penetration`) after each action.  :func:`run` prints each rate
@@ -89,6 +90,10 @@ class TrialResult:
         wall_s: wall-clock seconds the trial took.
         stray: garments on the table but in neither area at the end.
         lost: garments off the table and out of the basket at the end.
+        lifts: lifts done.
+        lifts_carrying_unheld: lifts that ended carrying a garment the hand did not
+            hold (hanging on the held one, lying on it, or locked to it by crossed
+            meshes).
     """
 
     kind: str
@@ -101,6 +106,8 @@ class TrialResult:
     wall_s: float
     stray: int = 0
     lost: int = 0
+    lifts: int = 0
+    lifts_carrying_unheld: int = 0
 
 
 class NoClothError(Exception):
@@ -125,6 +132,8 @@ class _Run:
         self.twin = twin
         self.actions = 0
         self.penetration_m = 0.0
+        self.lifts = 0
+        self.lifts_carrying_unheld = 0
 
     def motions(self, *motions: Motion, action: bool = True) -> bool:
         """Run motions in turn (``action``: they begin an action: grasp ... leave)."""
@@ -139,6 +148,11 @@ class _Run:
         self.twin.run(self.twin.settle())
         self._measure()
 
+    def lifted(self) -> None:
+        """Count a lift, and whether it carries a garment the hand does not hold."""
+        self.lifts += 1
+        self.lifts_carrying_unheld += int(bool(set(self.twin.carried) - set(self.twin.held)))
+
     def _measure(self) -> None:
         depth = max_penetration(self.twin.node_positions(), self.twin.config.nodes_per_side)
         self.penetration_m = max(self.penetration_m, depth)
@@ -146,6 +160,7 @@ class _Run:
     def grasp_lift(self, area: str, depth: GraspDepth, hand: str) -> tuple[int, ...]:
         point = highest_in(self.twin, area)
         self.motions(self.twin.grasp(point.tolist(), depth, hand), self.twin.lift())
+        self.lifted()
         return self.twin.carried
 
     def move(self, area: str, depth: GraspDepth, hand: str, target: Target) -> tuple[int, ...]:
@@ -159,7 +174,9 @@ def _trial_body(run: _Run, kind: str, seed: int) -> tuple[bool, str]:
     twin = run.twin
     if kind == "remove_lone":
         point = highest_in(twin, "right")
-        run.motions(twin.remove_grasp(point.tolist()), twin.lift(), twin.leave(Target.BASKET))
+        run.motions(twin.remove_grasp(point.tolist()), twin.lift())
+        run.lifted()
+        run.motions(twin.leave(Target.BASKET), action=False)
         run.settle()
         nodes = twin.node_positions()[0]
         place = place_of(nodes)
@@ -204,7 +221,9 @@ def _random_actions(run: _Run, rng: np.random.Generator) -> str:
         area = areas[int(rng.integers(len(areas)))]
         if rng.random() < RANDOM_REMOVE_P:
             point = highest_in(twin, area)
-            run.motions(twin.remove_grasp(point.tolist()), twin.lift(), twin.leave(Target.BASKET))
+            run.motions(twin.remove_grasp(point.tolist()), twin.lift())
+            run.lifted()
+            run.motions(twin.leave(Target.BASKET), action=False)
             run.settle()
         else:
             depth = GraspDepth.DEEP if rng.random() < 0.5 else GraspDepth.SHALLOW
@@ -257,6 +276,8 @@ def run_trial(kind: str, seed: int) -> TrialResult:
         time.perf_counter() - start,
         stray,
         lost,
+        run.lifts,
+        run.lifts_carrying_unheld,
     )
 
 
@@ -292,6 +313,9 @@ def summarise(results: list[TrialResult]) -> dict[str, Any]:
     figures["garments_stray_at_end"] = sum(r.stray for r in results)
     figures["garments_lost_at_end"] = sum(r.lost for r in results)
     figures["max_penetration_m"] = max((r.penetration_m for r in results), default=0.0)
+    lifts = sum(r.lifts for r in results)
+    unheld = sum(r.lifts_carrying_unheld for r in results)
+    figures["lifts_carrying_unheld"] = f"{unheld} of {lifts} lifts"
     figures["trial_wall_s_median"] = float(np.median([r.wall_s for r in results]))
     figures["failures"] = [f"{r.kind} seed {r.seed}: {r.detail}" for r in results if not r.success]
     return figures

@@ -11,7 +11,20 @@ from twin.separation import TrialResult, run, summarise
 def _trial(
     kind: str, seed: int, success: bool, faults: int = 0, depth: float = 0.0, lost: int = 0
 ) -> TrialResult:
-    return TrialResult(kind, seed, success, "detail", 2, faults, depth, 1.0, stray=1, lost=lost)
+    return TrialResult(
+        kind,
+        seed,
+        success,
+        "detail",
+        2,
+        faults,
+        depth,
+        1.0,
+        stray=1,
+        lost=lost,
+        lifts=2,
+        lifts_carrying_unheld=int(not success),
+    )
 
 
 def test_summary_gives_each_rate_with_its_count_and_interval() -> None:
@@ -27,6 +40,7 @@ def test_summary_gives_each_rate_with_its_count_and_interval() -> None:
     assert figures["failures"] == ["remove_lone seed 3: detail", "deep_3 seed 9: detail"]
     assert figures["remove_lone_means"].startswith("lone garment removed")
     assert (figures["garments_stray_at_end"], figures["garments_lost_at_end"]) == (5, 2)
+    assert figures["lifts_carrying_unheld"] == "2 of 10 lifts"
 
 
 def test_an_unknown_trial_kind_is_named() -> None:
