@@ -43,12 +43,14 @@ class Crossings:
     """Edges of garment A that pass through triangles of garment B.
 
     Attributes:
+        edge: (K,) each crossing edge's index in ``grid_topology(n)[0]``.
         node0, node1: (K,) A's node ids at each crossing edge's ends.
         dist0, dist1: (K,) their signed distances to the pierced triangle's plane,
             metres (opposite signs).
         normal: (K, 3) the pierced triangle's unit normal.
     """
 
+    edge: NDArray[np.int64]
     node0: NDArray[np.int64]
     node1: NDArray[np.int64]
     dist0: NDArray[np.float64]
@@ -64,7 +66,7 @@ class Crossings:
 def _none() -> Crossings:
     empty_i = np.zeros(0, dtype=np.int64)
     empty_f = np.zeros(0, dtype=np.float64)
-    return Crossings(empty_i, empty_i, empty_f, empty_f, np.zeros((0, 3)))
+    return Crossings(empty_i, empty_i, empty_i, empty_f, empty_f, np.zeros((0, 3)))
 
 
 def crossings(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n: int) -> Crossings:
@@ -115,8 +117,9 @@ def crossings(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n: int
     v = (d11 * d20 - d01 * d21) / denom
     w = (d00 * d21 - d01 * d20) / denom
     inside = (v >= 0) & (w >= 0) & (v + w <= 1)
-    ids = edges[ei[inside]]
-    return Crossings(ids[:, 0], ids[:, 1], d0[inside], d1[inside], normal[inside])
+    crossing = ei[inside]
+    ids = edges[crossing]
+    return Crossings(crossing, ids[:, 0], ids[:, 1], d0[inside], d1[inside], normal[inside])
 
 
 def crossing_depth(nodes_a: NDArray[np.float64], nodes_b: NDArray[np.float64], n: int) -> float:

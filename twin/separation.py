@@ -163,6 +163,14 @@ class _Run:
         self.lifted()
         return self.twin.carried
 
+    def remove(self, area: str) -> None:
+        """The remove grasp at the area's highest cloth, lift, leave in the basket, settle."""
+        point = highest_in(self.twin, area)
+        self.motions(self.twin.remove_grasp(point.tolist()), self.twin.lift())
+        self.lifted()
+        self.motions(self.twin.leave(Target.BASKET), action=False)
+        self.settle()
+
     def move(self, area: str, depth: GraspDepth, hand: str, target: Target) -> tuple[int, ...]:
         carried = self.grasp_lift(area, depth, hand)
         self.motions(self.twin.leave(target), action=False)
@@ -173,11 +181,7 @@ class _Run:
 def _trial_body(run: _Run, kind: str, seed: int) -> tuple[bool, str]:
     twin = run.twin
     if kind == "remove_lone":
-        point = highest_in(twin, "right")
-        run.motions(twin.remove_grasp(point.tolist()), twin.lift())
-        run.lifted()
-        run.motions(twin.leave(Target.BASKET), action=False)
-        run.settle()
+        run.remove("right")
         nodes = twin.node_positions()[0]
         place = place_of(nodes)
         inside = wholly_inside(nodes, "basket")
@@ -220,11 +224,7 @@ def _random_actions(run: _Run, rng: np.random.Generator) -> str:
             break
         area = areas[int(rng.integers(len(areas)))]
         if rng.random() < RANDOM_REMOVE_P:
-            point = highest_in(twin, area)
-            run.motions(twin.remove_grasp(point.tolist()), twin.lift())
-            run.lifted()
-            run.motions(twin.leave(Target.BASKET), action=False)
-            run.settle()
+            run.remove(area)
         else:
             depth = GraspDepth.DEEP if rng.random() < 0.5 else GraspDepth.SHALLOW
             hand = MOVE_HANDS[int(rng.integers(len(MOVE_HANDS)))]

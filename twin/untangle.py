@@ -86,11 +86,8 @@ def untangle(
     found = crossings(nodes_b, nodes_a, n)
     if found.node0.size == 0:
         return Untangled(nodes_b, 0, 0, 0)
-    edges, _ = grid_topology(n)
-    key = {(int(a), int(b)): k for k, (a, b) in enumerate(edges)}
-    cut = np.zeros(len(edges), dtype=bool)
-    for a, b in zip(found.node0, found.node1, strict=True):
-        cut[key[(int(a), int(b))]] = True
+    cut = np.zeros(len(grid_topology(n)[0]), dtype=bool)
+    cut[found.edge] = True
     label = _pieces(n, cut)
     roots, sizes = np.unique(label, return_counts=True)
     if roots.size == 1:
