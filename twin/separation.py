@@ -94,6 +94,9 @@ class TrialResult:
         lifts_carrying_unheld: lifts that ended carrying a garment the hand did not
             hold (hanging on the held one, lying on it, or locked to it by crossed
             meshes).
+        table_dips: nodes pressed more than ``THROUGH_TABLE_M`` into the table for
+            a moment, and pushed back out (the watchdog's dips, no fault).
+        deepest_table_sink_m: the deepest such dip (or fault), metres under the top.
     """
 
     kind: str
@@ -108,6 +111,8 @@ class TrialResult:
     lost: int = 0
     lifts: int = 0
     lifts_carrying_unheld: int = 0
+    table_dips: int = 0
+    deepest_table_sink_m: float = 0.0
 
 
 class NoClothError(Exception):
@@ -278,6 +283,8 @@ def run_trial(kind: str, seed: int) -> TrialResult:
         lost,
         run.lifts,
         run.lifts_carrying_unheld,
+        twin.watchdog.dips,
+        twin.watchdog.deepest_sink_m,
     )
 
 
@@ -313,6 +320,8 @@ def summarise(results: list[TrialResult]) -> dict[str, Any]:
     figures["garments_stray_at_end"] = sum(r.stray for r in results)
     figures["garments_lost_at_end"] = sum(r.lost for r in results)
     figures["max_penetration_m"] = max((r.penetration_m for r in results), default=0.0)
+    figures["table_dips"] = f"{sum(r.table_dips for r in results)} in {actions} actions"
+    figures["deepest_table_sink_m"] = max((r.deepest_table_sink_m for r in results), default=0.0)
     lifts = sum(r.lifts for r in results)
     unheld = sum(r.lifts_carrying_unheld for r in results)
     figures["lifts_carrying_unheld"] = f"{unheld} of {lifts} lifts"

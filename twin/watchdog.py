@@ -5,7 +5,12 @@ It raises a named :class:`twin.errors.TwinFault` with the step and the body:
 - :class:`ExplodingNodesFault` — a node is NaN, beyond ``MAX_COORD_M`` of the
   origin, or moved faster than ``MAX_NODE_SPEED_M_S`` in one step;
 - :class:`ThroughTableFault` — a node over the table top lies more than
-  ``THROUGH_TABLE_M`` below it;
+  ``FELL_THROUGH_M`` below it, or nodes have lain more than ``THROUGH_TABLE_M``
+  below it for longer than ``SUNK_FOR_S`` on end.  Shallower and shorter dips
+  are the soft cloth–table contact giving way for a moment (cloth that falls
+  from the hand pushes nodes up to ~5 cm in, and the table pushes them back
+  out within ~0.1 s); they are counted (``dips``, ``deepest_sink_m``), not
+  raised;
 - :class:`HandStuckFault` — raised by motions (:func:`check_budget`) when a
   motion is still running past its step budget.
 """
@@ -13,6 +18,7 @@ It raises a named :class:`twin.errors.TwinFault` with the step and the body:
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import NoReturn
 
 import numpy as np
 from numpy.typing import NDArray
@@ -22,8 +28,12 @@ from twin.errors import ExplodingNodesFault, HandStuckFault, ThroughTableFault
 
 MAX_COORD_M = 5.0
 MAX_NODE_SPEED_M_S = 30.0
-#: Contact in a heap pushes nodes up to ~12 mm into the table transiently; deeper is a fault.
+#: Contact in a heap pushes nodes up to ~12 mm into the table transiently; deeper is a dip.
 THROUGH_TABLE_M = 0.03
+#: A dip (a node deeper than THROUGH_TABLE_M at every step) lasting longer is a fault, s.
+SUNK_FOR_S = 0.25
+#: A node deeper than this under the table top has gone through it: a fault at once, metres.
+FELL_THROUGH_M = 0.10
 
 
 class Watchdog:
@@ -33,14 +43,21 @@ class Watchdog:
         self.dt = time_step_s
         self._previous: NDArray[np.float64] | None = None
         self._previous_sizes: tuple[int, ...] = ()
+        self._sunk_steps = 0
+        self._sunk_limit = round(SUNK_FOR_S / time_step_s)
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
         self.centroid_speed_m_s = 0.0
+        #: dips that ended without a fault, since the watchdog was made
+        self.dips = 0
+        #: the deepest a node over the table has lain under its top in a dip (or a fault), metres
+        self.deepest_sink_m = 0.0
 
     def reset(self) -> None:
         """Forget the previous step (after garments are created or removed)."""
         self._previous = None
         self._previous_sizes = ()
+        self._sunk_steps = 0
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
         self.centroid_speed_m_s = 0.0
@@ -76,13 +93,14 @@ class Watchdog:
         over = (x > x0) & (x < x1) & (y > y0) & (y < y1)
         sunk = over & (z < layout.TABLE_TOP_Z - THROUGH_TABLE_M)
         if sunk.any():
-            body = owner(sunk)
-            k = bodies.index(body)
-            mine = sunk[starts[k] : starts[k] + sizes[k]]
-            lowest = float(nodes[k][mine, 2].min())
-            raise ThroughTableFault(
-                step, body, f"{int(mine.sum())} nodes below the table top (lowest z={lowest:.3f} m)"
-            )
+            self._sunk_steps += 1
+            depth = layout.TABLE_TOP_Z - float(z[sunk].min())
+            self.deepest_sink_m = max(self.deepest_sink_m, depth)
+            if depth > FELL_THROUGH_M or self._sunk_steps > self._sunk_limit:
+                self._raise_through_table(step, bodies, nodes, sunk, starts, sizes, owner(sunk))
+        elif self._sunk_steps:
+            self.dips += 1
+            self._sunk_steps = 0
         fastest = centroid = p95 = 0.0
         previous = self._previous
         if previous is not None and sizes == self._previous_sizes:
@@ -99,6 +117,27 @@ class Watchdog:
         self.max_speed_m_s = fastest
         self.centroid_speed_m_s = centroid
         self.p95_speed_m_s = p95
+
+    def _raise_through_table(
+        self,
+        step: int,
+        bodies: Sequence[int],
+        nodes: Sequence[NDArray[np.float64]],
+        sunk: NDArray[np.bool_],
+        starts: NDArray[np.int64],
+        sizes: tuple[int, ...],
+        body: int,
+    ) -> NoReturn:
+        k = bodies.index(body)
+        mine = sunk[starts[k] : starts[k] + sizes[k]]
+        lowest = float(nodes[k][mine, 2].min())
+        seconds = self._sunk_steps * self.dt
+        raise ThroughTableFault(
+            step,
+            body,
+            f"{int(mine.sum())} nodes below the table top (lowest z={lowest:.3f} m; "
+            f"nodes deeper than {THROUGH_TABLE_M:.2f} m for {seconds:.2f} s)",
+        )
 
 
 def check_budget(step: int, body: int, motion: str, steps: int, budget: int) -> None:

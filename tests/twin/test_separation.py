@@ -24,6 +24,8 @@ def _trial(
         lost=lost,
         lifts=2,
         lifts_carrying_unheld=int(not success),
+        table_dips=seed % 2,
+        deepest_table_sink_m=0.01 * seed,
     )
 
 
@@ -37,6 +39,8 @@ def test_summary_gives_each_rate_with_its_count_and_interval() -> None:
     assert figures["faults"] == "1 in 10 actions"
     assert figures["faults_per_1000_actions"] == 100.0
     assert figures["max_penetration_m"] == 0.012
+    assert figures["table_dips"] == "3 in 10 actions"  # seeds 1, 3 and 9
+    assert figures["deepest_table_sink_m"] == pytest.approx(0.09)
     assert figures["failures"] == ["remove_lone seed 3: detail", "deep_3 seed 9: detail"]
     assert figures["remove_lone_means"].startswith("lone garment removed")
     assert (figures["garments_stray_at_end"], figures["garments_lost_at_end"]) == (5, 2)

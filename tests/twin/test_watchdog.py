@@ -8,7 +8,7 @@ import pytest
 
 from twin import layout
 from twin.errors import ExplodingNodesFault, ThroughTableFault
-from twin.watchdog import THROUGH_TABLE_M, Watchdog
+from twin.watchdog import FELL_THROUGH_M, SUNK_FOR_S, THROUGH_TABLE_M, Watchdog
 
 DT = 1.0 / 240.0
 BODIES = [11, 12, 13]
@@ -24,11 +24,45 @@ def _garments() -> list[np.ndarray]:
 
 def test_a_garment_through_the_table_is_named_with_its_sunk_nodes() -> None:
     nodes = _garments()
-    nodes[1][2:, 2] = layout.TABLE_TOP_Z - THROUGH_TABLE_M - 0.01
+    nodes[1][2:, 2] = layout.TABLE_TOP_Z - FELL_THROUGH_M - 0.01
     with pytest.raises(ThroughTableFault) as raised:
         Watchdog(DT).check(7, BODIES, nodes)
     assert raised.value.body == 12 and raised.value.step == 7
     assert "2 nodes below the table top" in str(raised.value)
+
+
+def _dip(dog: Watchdog, steps: int, depth_m: float) -> None:
+    """Garment 2's first node ``depth_m`` under the table top for ``steps`` steps, then back."""
+    nodes = _garments()
+    for step in range(steps):
+        nodes[2][0, 2] = layout.TABLE_TOP_Z - depth_m
+        dog.check(step, BODIES, nodes)
+    nodes[2][0, 2] = 0.01
+    dog.check(steps, BODIES, nodes)
+
+
+def test_a_short_dip_into_the_table_is_counted_not_raised() -> None:
+    dog = Watchdog(DT)
+    short = int(SUNK_FOR_S / DT) - 1
+    _dip(dog, short, THROUGH_TABLE_M + 0.02)
+    _dip(dog, 3, THROUGH_TABLE_M + 0.01)
+    assert dog.dips == 2
+    assert dog.deepest_sink_m == pytest.approx(THROUGH_TABLE_M + 0.02)
+
+
+def test_a_dip_that_lasts_is_a_fault_after_its_time() -> None:
+    dog = Watchdog(DT)
+    limit = round(SUNK_FOR_S / DT)
+    with pytest.raises(ThroughTableFault, match=r"for 0\.25 s") as raised:
+        _dip(dog, limit + 5, THROUGH_TABLE_M + 0.005)
+    assert raised.value.step == limit  # the (limit + 1)-th sunk step
+    assert raised.value.body == 13 and dog.dips == 0
+
+
+def test_nodes_pressed_in_less_than_the_dip_depth_are_no_dip() -> None:
+    dog = Watchdog(DT)
+    _dip(dog, 500, THROUGH_TABLE_M - 0.005)
+    assert dog.dips == 0 and dog.deepest_sink_m == 0.0
 
 
 def test_nodes_off_the_table_may_lie_low() -> None:
