@@ -14,8 +14,8 @@
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
-name: twin-seed3
-provenance: 'Measured in the twin (clothsep 0.1.0): 1319 trials used, 1 discarded, 30 per cell, seed 3,
+name: twin-seed5
+provenance: 'Measured in the twin (clothsep 0.1.0): 1319 trials used, 1 discarded, 30 per cell, seed 5,
   garments from paper-5-partial.yaml; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
@@ -38,11 +38,11 @@ observe:
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
     trials: 2638
     table:
-    - [1319, 0, 0, 0, 0]
-    - [0, 326, 4, 0, 0]
-    - [0, 163, 167, 0, 0]
-    - [0, 124, 70, 136, 0]
-    - [0, 86, 66, 47, 130]
+    - [1318, 0, 0, 0, 0]
+    - [0, 331, 0, 0, 0]
+    - [0, 154, 176, 1, 0]
+    - [0, 59, 101, 168, 1]
+    - [0, 35, 73, 52, 169]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
@@ -52,10 +52,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
+    - [3, 27, 0, 0, 0]
     - [0, 4, 26, 0, 0]
-    - [0, 1, 0, 29, 0]
-    - [0, 0, 0, 2, 28]
+    - [0, 1, 1, 28, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
@@ -64,8 +64,8 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 2, 1, 27, 0]
+    - [0, 2, 28, 0, 0]
+    - [0, 0, 0, 30, 0]
     - [0, 0, 0, 1, 29]
   move R->L highest deep/config-4:
     units: counts
@@ -77,7 +77,7 @@ grasp:
     - [0, 30, 0, 0, 0]
     - [0, 3, 27, 0, 0]
     - [0, 0, 0, 30, 0]
-    - [0, 0, 0, 0, 30]
+    - [0, 0, 0, 1, 29]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
@@ -87,8 +87,8 @@ grasp:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
     - [0, 29, 1, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 29, 0, 0, 1]
+    - [0, 28, 1, 1, 0]
+    - [1, 28, 1, 0, 0]
   move R->L highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
@@ -97,23 +97,12 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
+    - [0, 31, 0, 0, 0]
+    - [0, 27, 2, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 28, 2, 0, 0]
-    - [0, 28, 1, 0, 1]
   move R->L wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
-      (left)'
-    trials: 120
-    table:
-    - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 0, 30, 0]
-    - [0, 0, 1, 1, 28]
-  move R->L wrinkle deep/config-2:
-    units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
     trials: 119
     table:
@@ -121,7 +110,18 @@ grasp:
     - [0, 30, 0, 0, 0]
     - [0, 1, 29, 0, 0]
     - [0, 0, 2, 28, 0]
-    - [0, 0, 0, 2, 27]
+    - [0, 0, 1, 5, 23]
+  move R->L wrinkle deep/config-2:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
+      (left)'
+    trials: 120
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 1, 2, 27]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
@@ -130,8 +130,8 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 0, 30, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 1, 29, 0]
     - [0, 0, 0, 1, 29]
   move R->L wrinkle shallow/config-1:
     units: counts
@@ -141,9 +141,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 27, 3, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 25, 2, 3, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 26, 3, 1, 0]
+    - [0, 25, 4, 1, 0]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
@@ -152,9 +152,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 28, 2, 0, 0]
-    - [0, 29, 0, 1, 0]
-    - [0, 24, 6, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 26, 2, 1, 1]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
@@ -162,10 +162,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
+    - [3, 27, 0, 0, 0]
     - [0, 4, 26, 0, 0]
-    - [0, 1, 0, 29, 0]
-    - [0, 0, 0, 2, 28]
+    - [0, 1, 1, 28, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
@@ -174,8 +174,8 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 2, 1, 27, 0]
+    - [0, 2, 28, 0, 0]
+    - [0, 0, 0, 30, 0]
     - [0, 0, 0, 1, 29]
   move L->R highest deep/config-4:
     units: counts
@@ -187,7 +187,7 @@ grasp:
     - [0, 30, 0, 0, 0]
     - [0, 3, 27, 0, 0]
     - [0, 0, 0, 30, 0]
-    - [0, 0, 0, 0, 30]
+    - [0, 0, 0, 1, 29]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
@@ -197,8 +197,8 @@ grasp:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
     - [0, 29, 1, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 29, 0, 0, 1]
+    - [0, 28, 1, 1, 0]
+    - [1, 28, 1, 0, 0]
   move L->R highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
@@ -207,23 +207,12 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
+    - [0, 31, 0, 0, 0]
+    - [0, 27, 2, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 28, 2, 0, 0]
-    - [0, 28, 1, 0, 1]
   move L->R wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
-      (left)'
-    trials: 120
-    table:
-    - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 0, 30, 0]
-    - [0, 0, 1, 1, 28]
-  move L->R wrinkle deep/config-2:
-    units: counts
-    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
     trials: 119
     table:
@@ -231,7 +220,18 @@ grasp:
     - [0, 30, 0, 0, 0]
     - [0, 1, 29, 0, 0]
     - [0, 0, 2, 28, 0]
-    - [0, 0, 0, 2, 27]
+    - [0, 0, 1, 5, 23]
+  move L->R wrinkle deep/config-2:
+    units: counts
+    source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
+      (left)'
+    trials: 120
+    table:
+    - [0, 0, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 1, 2, 27]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
@@ -240,8 +240,8 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 0, 30, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 1, 29, 0]
     - [0, 0, 0, 1, 29]
   move L->R wrinkle shallow/config-1:
     units: counts
@@ -251,9 +251,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 27, 3, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 25, 2, 3, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 26, 3, 1, 0]
+    - [0, 25, 4, 1, 0]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
@@ -262,9 +262,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 28, 2, 0, 0]
-    - [0, 29, 0, 1, 0]
-    - [0, 24, 6, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 26, 2, 1, 1]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
@@ -272,9 +272,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 27, 3, 0, 0]
-    - [0, 28, 2, 0, 0]
     - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 0, 1, 0]
   remove R:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
@@ -282,6 +282,6 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 27, 3, 0, 0]
-    - [0, 28, 2, 0, 0]
     - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 0, 1, 0]
