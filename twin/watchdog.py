@@ -8,8 +8,8 @@ It raises a named :class:`twin.errors.TwinFault` with the step and the body:
   ``FELL_THROUGH_M`` below it, or nodes have lain more than ``THROUGH_TABLE_M``
   below it for longer than ``SUNK_FOR_S`` on end.  Shallower and shorter dips
   are the soft cloth–table contact giving way for a moment (cloth that falls
-  from the hand pushes nodes up to ~5 cm in, and the table pushes them back
-  out within ~0.1 s); they are counted (``dips``, ``deepest_sink_m``), not
+  from the hand pushes nodes up to ~5 cm in, back above 3 cm within ~0.1 s and
+  out within ~0.5 s); they are counted (``dips``, ``deepest_sink_m``), not
   raised;
 - :class:`HandStuckFault` — raised by motions (:func:`check_budget`) when a
   motion is still running past its step budget.
@@ -18,7 +18,6 @@ It raises a named :class:`twin.errors.TwinFault` with the step and the body:
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import NoReturn
 
 import numpy as np
 from numpy.typing import NDArray
@@ -97,7 +96,17 @@ class Watchdog:
             depth = layout.TABLE_TOP_Z - float(z[sunk].min())
             self.deepest_sink_m = max(self.deepest_sink_m, depth)
             if depth > FELL_THROUGH_M or self._sunk_steps > self._sunk_limit:
-                self._raise_through_table(step, bodies, nodes, sunk, starts, sizes, owner(sunk))
+                body = owner(sunk)
+                k = bodies.index(body)
+                mine = sunk[starts[k] : starts[k] + sizes[k]]
+                lowest = float(nodes[k][mine, 2].min())
+                seconds = self._sunk_steps * self.dt
+                raise ThroughTableFault(
+                    step,
+                    body,
+                    f"{int(mine.sum())} nodes below the table top (lowest z={lowest:.3f} m; "
+                    f"nodes deeper than {THROUGH_TABLE_M:.2f} m for {seconds:.2f} s)",
+                )
         elif self._sunk_steps:
             self.dips += 1
             self._sunk_steps = 0
@@ -117,27 +126,6 @@ class Watchdog:
         self.max_speed_m_s = fastest
         self.centroid_speed_m_s = centroid
         self.p95_speed_m_s = p95
-
-    def _raise_through_table(
-        self,
-        step: int,
-        bodies: Sequence[int],
-        nodes: Sequence[NDArray[np.float64]],
-        sunk: NDArray[np.bool_],
-        starts: NDArray[np.int64],
-        sizes: tuple[int, ...],
-        body: int,
-    ) -> NoReturn:
-        k = bodies.index(body)
-        mine = sunk[starts[k] : starts[k] + sizes[k]]
-        lowest = float(nodes[k][mine, 2].min())
-        seconds = self._sunk_steps * self.dt
-        raise ThroughTableFault(
-            step,
-            body,
-            f"{int(mine.sum())} nodes below the table top (lowest z={lowest:.3f} m; "
-            f"nodes deeper than {THROUGH_TABLE_M:.2f} m for {seconds:.2f} s)",
-        )
 
 
 def check_budget(step: int, body: int, motion: str, steps: int, budget: int) -> None:
