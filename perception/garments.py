@@ -328,6 +328,18 @@ def count_regions(
     heights: NDArray[np.float32] | None = None,
     nadir: tuple[float, float] | None = None,
 ) -> tuple[int, ...]:
+    """Garments seen in each region: the counts of :func:`count_regions_with_homes`."""
+    return count_regions_with_homes(classes, regions, min_pixels, params, heights, nadir)[0]
+
+
+def count_regions_with_homes(
+    classes: ColourClasses,
+    regions: Sequence[NDArray[np.bool_]],
+    min_pixels: float,
+    params: CountParams,
+    heights: NDArray[np.float32] | None = None,
+    nadir: tuple[float, float] | None = None,
+) -> tuple[tuple[int, ...], NDArray[np.int8]]:
     """Garments seen in each region, each garment counted once, where most of it is seen.
 
     In each region (full-resolution ``(H, W)`` bool masks of garment pixels,
@@ -349,10 +361,15 @@ def count_regions(
     (:func:`perception.layers.nadir_pixel`), for the step test.
 
     Returns:
-        ``(len(regions),)`` raw counts.
+        ``(len(regions),)`` raw counts, and the *home* of every cloth pixel:
+        ``(h, w)`` int8 on the ``stride`` grid, the region holding most of the
+        visible cloth of the (colour) garment the pixel belongs to — the region
+        it counts in — or −1 where no unit lies.  Cloth of a garment that lies
+        mostly on the left area but reaches over the border has home 0 (left)
+        also where it lies on the right area.
     """
     if not regions:
-        return ()
+        return (), np.full(classes.labels.shape, -1, dtype=np.int8)
     s = classes.stride
     n_cls = len(classes.hue_peaks) + 1
     unit = np.full(classes.labels.shape, -1, dtype=np.int32)
@@ -378,6 +395,9 @@ def count_regions(
         .reshape(base, n_reg)
         .astype(np.float64)
     )
+    # per's rows are the garments' root units: argmax is the region counting each
+    unit_home = np.argmax(per, axis=1).astype(np.int8)[garment]
+    home = np.where(unit >= 0, unit_home[np.maximum(unit, 0)], np.int8(-1)).astype(np.int8)
     if heights is not None and params.depth_split:
         grid_nadir = None if nadir is None else (nadir[0] / s, nadir[1] / s)
         depth_per, colour_of = _per_depth_garment(
@@ -385,7 +405,33 @@ def count_regions(
         )
         split_pixels = min_pixels * params.min_split_area_m2 / params.min_area_m2
         per = _keep_colour_garments(depth_per, colour_of, garment, per, min_pixels, split_pixels)
-    return _counted(per, min_pixels, n_reg)
+    return _counted(per, min_pixels, n_reg), home
+
+
+#: Grid pixels of unit-less cloth next to another region's garment that go with it
+#: (at least the class opening's reach, ``open_px`` / ``stride`` rounded, + 1).
+_ELSEWHERE_REACH = 4
+
+
+def counted_elsewhere(
+    home: NDArray[np.int8], region: int, stride: int, shape: tuple[int, int]
+) -> NDArray[np.bool_]:
+    """``(H, W)`` bool: the pixels whose cloth counts in a region other than ``region``.
+
+    ``home`` is :func:`count_regions_with_homes`'s ``(h, w)`` grid (``stride``
+    full-resolution pixels per step); each grid cell stands for the
+    ``stride`` × ``stride`` block of pixels it samples the top-left of.  Cloth
+    in no unit (the rim a class's opening took, −1 in ``home``) within
+    ``_ELSEWHERE_REACH`` grid pixels of such cloth counts with it.
+    """
+    elsewhere = ((home >= 0) & (home != region)).astype(np.uint8)
+    reach = np.ones((2 * _ELSEWHERE_REACH + 1,) * 2, np.uint8)
+    elsewhere = cv2.dilate(elsewhere, reach) & (home < 0).astype(np.uint8) | elsewhere
+    full = cv2.resize(elsewhere, None, fx=stride, fy=stride, interpolation=cv2.INTER_NEAREST)
+    out = np.zeros(shape, dtype=bool)
+    rows, cols = min(shape[0], full.shape[0]), min(shape[1], full.shape[1])
+    out[:rows, :cols] = full[:rows, :cols].astype(bool)
+    return out
 
 
 def _keep_colour_garments(

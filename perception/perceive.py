@@ -35,7 +35,8 @@ from perception.garments import (
     cap_count,
     colour_classes,
     count_label,
-    count_regions,
+    count_regions_with_homes,
+    counted_elsewhere,
     frame_nadir,
     min_component_pixels,
     visible_area_m2,
@@ -55,10 +56,16 @@ class AreaView:
         area: :attr:`Area.LEFT` or :attr:`Area.RIGHT`.
         seen: garments seen, capped: 0, 1, 2, 3, or 4 meaning ">3".
         raw_count: garments seen before capping.
-        highest: the highest garment point, None if no garment pixel.
-        wrinkled: the most wrinkled garment point, None if no garment pixel.
+        highest: the highest point of the garments counted here (``grasp_mask``),
+            None if there is none.
+        wrinkled: the most wrinkled point of those garments, None if none.
         mask: ``(H, W)`` bool, this area's garment pixels.
         cap: the cap of ``seen`` (``seen == cap + 1`` means more than ``cap``).
+        grasp_mask: ``(H, W)`` bool, where the grasp points are looked for:
+            ``mask`` without the cloth of garments counted in another region
+            (one lying mostly on the other area and reaching over the border);
+            all of ``mask`` when that leaves nothing (the area counts no
+            garment).  None: the same as ``mask``.
     """
 
     area: Area
@@ -68,6 +75,7 @@ class AreaView:
     wrinkled: WrinkledPoint | None
     mask: NDArray[np.bool_]
     cap: int = 3
+    grasp_mask: NDArray[np.bool_] | None = None
 
     @property
     def seen_label(self) -> str:
@@ -187,10 +195,18 @@ def perceive(
     min_px = min_component_pixels(frame.depth, cloth, k.fx, k.fy, p.count)
     masks = [garments & (labels == area) for area in AREAS]
     sides = stray_by_area(pts.world, stray, frame.table)
-    left_seen, right_seen, *stray_near = count_regions(
+    (left_seen, right_seen, *stray_near), home = count_regions_with_homes(
         classes, [*masks, *sides], min_px, p.count, heights=smoothed, nadir=frame_nadir(frame)
     )
     raw_counts = (left_seen, right_seen)
+    # An area's grasp points lie on the garments it counts, not on cloth of a garment
+    # counted in the other area that reaches over the border; an area counting none
+    # offers the cloth it holds (the planner may believe a garment lies there).
+    owned = [
+        mask & ~counted_elsewhere(home, r, classes.stride, mask.shape)
+        for r, mask in enumerate(masks)
+    ]
+    owned = [own if own.any() else mask for own, mask in zip(owned, masks, strict=True)]
     stray_highest: tuple[GraspPoint | None, GraspPoint | None] = (None, None)
     if stray.any():
         stray_robust = robust_heights(heights, stray, p.highest)
@@ -203,12 +219,13 @@ def perceive(
             area=area,
             seen=cap_count(raw, p.count.cap),
             raw_count=raw,
-            highest=highest_point(robust, mask, heights, pts),
-            wrinkled=most_wrinkled(wmap, mask, heights, pts, p.wrinkle),
+            highest=highest_point(robust, own, heights, pts),
+            wrinkled=most_wrinkled(wmap, own, heights, pts, p.wrinkle),
             mask=mask,
             cap=p.count.cap,
+            grasp_mask=own,
         )
-        for area, mask, raw in zip(AREAS, masks, raw_counts, strict=True)
+        for area, mask, own, raw in zip(AREAS, masks, owned, raw_counts, strict=True)
     ]
     return Perception(
         left=views[0],

@@ -221,3 +221,37 @@ def test_a_garment_showing_12_cm2_counts_and_one_showing_6_does_not(
     # beside perception's floor of 10 cm² (CountParams.min_area_m2).
     field = strip(table(), 0.28, 0.32, y=0.1, width=width_m, colour=1)
     assert perceive(shoot(field, np.random.default_rng(4), noisy=True)).observation == (0, counted)
+
+
+# -- grasp points on the garments an area counts -------------------------------------------
+
+
+@pytest.mark.parametrize("noisy", [False, True])
+def test_an_areas_grasp_points_avoid_cloth_of_a_garment_counted_in_the_other_area(
+    noisy: bool,
+) -> None:
+    # A heap 4 cm high lies on the left area and reaches 5 cm over the border; a lone
+    # 1 cm garment lies on the right.  The right area's highest cloth is the heap's
+    # overhang; its grasp points must lie on the lone garment it counts (seen in the
+    # twin: a remove from the right area took the heap of four from the left one).
+    field = strip(table(), -0.30, 0.05, colour=0, thickness=0.04)
+    field = strip(field, 0.20, 0.40, colour=2, thickness=0.01)
+    frame = shoot(field, np.random.default_rng(4), noisy, table=MEETING)
+    result = perceive(frame)
+    assert result.observation == (1, 1)
+    right, left = result.right, result.left
+    assert right.highest is not None and right.wrinkled is not None
+    assert left.highest is not None
+    assert 0.20 <= right.highest.world[0] <= 0.40 and right.highest.position[2] < 0.02
+    assert 0.20 <= right.wrinkled.world[0] <= 0.40
+    assert left.highest.world[0] < 0.0 and left.highest.position[2] > 0.03
+    assert right.grasp_mask is not None and right.mask is not None
+    overhang = right.mask & ~right.grasp_mask
+    assert overhang.any() and not (overhang & left.mask).any()
+    # Without the lone garment the right area counts none and offers the overhang (a
+    # planner believing a garment lies there can still grasp the cloth it holds).
+    alone = perceive(shoot(strip(table(), -0.30, 0.05, colour=0, thickness=0.04), table=MEETING))
+    assert alone.observation == (1, 0)
+    assert alone.right.highest is not None and 0.0 <= alone.right.highest.world[0] <= 0.05
+    assert alone.right.grasp_mask is not None
+    assert np.array_equal(alone.right.grasp_mask, alone.right.mask)
