@@ -142,7 +142,9 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     scene = subparsers.add_parser(
         "scene", help="build a garment pile in the twin; write camera/side PNGs and frame.npz"
     )
-    scene.add_argument("--garments", type=int, default=3, help="1..6 garments (default 3)")
+    scene.add_argument(
+        "--garments", type=int, default=3, help=f"1..{MAX_GARMENTS} garments (default 3)"
+    )
     scene.add_argument("--seed", type=int, default=None, help="pile seed (default 0)")
     scene.add_argument("--occlusion", choices=[o.value for o in Occlusion], default="partial")
     scene.add_argument("--depth-noise", type=float, default=0.0, help="depth std at 1 m, metres")

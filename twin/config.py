@@ -15,7 +15,9 @@ import numpy as np
 from twin.errors import TwinInputError
 
 #: Distinct garment colours (RGBA, 0..1), far apart in hue so a colour histogram can
-#: tell them apart: red, blue, green, yellow, purple, orange.
+#: tell them apart: red, blue, green, yellow, purple, orange (hues 0, 221, 130, 53,
+#: 280, 28 deg), then lime, cyan, violet, magenta (90, 175, 250, 320 deg): no two
+#: closer than 24 deg (orange and yellow).
 PALETTE: tuple[tuple[float, float, float, float], ...] = (
     (0.85, 0.10, 0.10, 1.0),
     (0.10, 0.35, 0.90, 1.0),
@@ -23,9 +25,14 @@ PALETTE: tuple[tuple[float, float, float, float], ...] = (
     (0.95, 0.85, 0.10, 1.0),
     (0.55, 0.15, 0.75, 1.0),
     (1.00, 0.50, 0.05, 1.0),
+    (0.49, 0.85, 0.13, 1.0),
+    (0.13, 0.85, 0.79, 1.0),
+    (0.25, 0.13, 0.85, 1.0),
+    (0.85, 0.13, 0.61, 1.0),
 )
 
-MAX_GARMENTS = 6
+#: The most garments a twin holds (piles of up to ten: issue #13).
+MAX_GARMENTS = len(PALETTE)
 
 
 class Occlusion(enum.Enum):
@@ -90,7 +97,7 @@ class TwinConfig:
     """Everything that defines one twin episode's world.
 
     Attributes:
-        garments: 1..6 garment specs (in drop order: the first lies lowest).
+        garments: 1..MAX_GARMENTS (10) garment specs (in drop order: the first lies lowest).
         occlusion: partial or total occlusion pile.
         seed: the one seed of the run; pile layout and depth noise derive from it.
         depth_noise_m: depth noise standard deviation at 1 m range, metres

@@ -9,7 +9,8 @@ nodes in contact keep jittering at 0.05-0.2 m/s in about a third of the
 steps of a pile that is otherwise still.)
 
 - *partial* occlusion: the garments' centres are pushed out from the pile
-  centre in evenly spread directions (radius 0.035-0.07 m, jittered), each
+  centre in evenly spread directions (radius 0.035-0.07 m, jittered; 0.06-0.10 m
+  for piles of ``WIDE_PILE_FROM`` or more, which otherwise never come to rest), each
   tilted up to 0.45 rad so it crumples; every garment keeps a visible part.
 - *total* occlusion: the smallest garment is dropped first, nearly flat, at
   the pile centre, and the others are dropped flat over it, aligned with it
@@ -46,6 +47,16 @@ MAX_CROSSING_M = 0.0005
 #: on landing in most draws (4.5-7 mm; dropping them one at a time, each just over
 #: the pile, crossed as often), piles of three in about one draw of six.
 CROSSING_ATTEMPTS = 3
+#: Partial piles: how far each garment's centre is pushed out from the pile centre,
+#: metres (uniform in the range).
+PARTIAL_RADIUS_M = (0.035, 0.07)
+#: Partial piles of this many garments or more are spread wider: at 0.035-0.07 m a
+#: pile of ten (0.14-0.19 m garments, cloth-on-cloth friction 0.6) stood 7 cm high
+#: and its flanks kept sliding (garment centres creeping 2-3 mm per 100 steps after
+#: 2,400), never at rest; at 0.06-0.10 m piles of eight and ten came to rest
+#: within 600-1,700 steps in 3 of 4 draws (scratch runs, seeds 1-2).
+WIDE_PILE_FROM = 7
+WIDE_PARTIAL_RADIUS_M = (0.06, 0.10)
 #: Fewest camera pixels a garment needs to count as visible in a partial pile.
 MIN_VISIBLE_PIXELS = 150
 
@@ -109,7 +120,8 @@ def plan_pile(
         else:
             tilt = rng.uniform(-0.45, 0.45, size=2)
             angle = base_angle + 2 * np.pi * rank / n + rng.uniform(-0.4, 0.4)
-            radius = rng.uniform(0.035, 0.07) if n > 1 else 0.0
+            low, high = PARTIAL_RADIUS_M if n < WIDE_PILE_FROM else WIDE_PARTIAL_RADIUS_M
+            radius = rng.uniform(low, high) if n > 1 else 0.0
             offset = radius * np.array([np.cos(angle), np.sin(angle)])
         rise = half * float(np.max(np.abs(np.sin(tilt)))) + WRINKLE_AMPLITUDE_M
         position = np.array([centre[0] + offset[0], centre[1] + offset[1], z + rise])

@@ -32,6 +32,7 @@ import yaml
 
 from behaviors.episodes.paper import PAPER_TABLE_III
 from behaviors.errors import ExecutiveInputError
+from twin.config import MAX_GARMENTS
 
 #: The repository root: scenario paths are stored relative to it in episode logs.
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -226,8 +227,8 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         if name not in data:
             raise ExecutiveInputError(f"{source}: {name}: missing (required)")
     garments = data["garments"]
-    if not isinstance(garments, list) or not 1 <= len(garments) <= 8:
-        raise check.fail("garments", "a list of 1 to 8 garments", garments)
+    if not isinstance(garments, list) or not 1 <= len(garments) <= MAX_GARMENTS:
+        raise check.fail("garments", f"a list of 1 to {MAX_GARMENTS} garments", garments)
     noise = data.get("camera_noise", {"depth_std_m": 0.0})
     if not isinstance(noise, Mapping) or set(noise) - {"depth_std_m"}:
         raise check.fail("camera_noise", "a mapping with depth_std_m", noise)

@@ -59,7 +59,7 @@ GARMENT_SCENARIO = SCENARIO_DIR / "paper-5-partial.yaml"
 #: the sixth colour of perception's synthetic palette too.  The twin's own sixth
 #: colour, orange (30°), lies 23° from the yellow.
 SIXTH_GARMENT = Garment(width_m=0.16, length_m=0.15, colour=(30, 180, 190))
-#: The largest pile (the twin's MAX_GARMENTS).
+#: The largest pile the bench builds (its scenario's five garments and a sixth).
 MAX_PILE = 6
 #: A garment is *visible* in an area when at least this much of it is seen there, m²:
 #: perception's own floor (``CountParams.min_area_m2``, 10 cm²: a smaller patch of a

@@ -121,3 +121,34 @@ def test_a_garment_off_the_areas_is_not_counted_in_them_but_as_stray() -> None:
 def test_caps_and_labels() -> None:
     assert [cap_count(n, 3) for n in range(7)] == [0, 1, 2, 3, 4, 4, 4]
     assert [count_label(cap_count(n, 3), 3) for n in (0, 3, 4, 9)] == ["0", "3", ">3", ">3"]
+
+
+#: The twin's ten garment colours (twin/config.py PALETTE, as 0-255 RGB): hues 0,
+#: 221, 130, 53, 280, 28, 90, 175, 250 and 320 degrees.
+TWIN_TEN = (
+    (217, 26, 26),
+    (26, 89, 230),
+    (26, 178, 51),
+    (242, 217, 26),
+    (140, 38, 191),
+    (255, 128, 13),
+    (125, 217, 33),
+    (33, 217, 201),
+    (64, 33, 217),
+    (217, 33, 156),
+)
+
+
+@pytest.mark.parametrize("noisy", [False, True])
+def test_a_pile_of_the_twins_ten_colours_counts_ten_past_the_cap(noisy: bool) -> None:
+    # Ten garments overlapping round the right area's centre, each partly covered by
+    # the next: the raw count is not capped (a model with K = 8 buckets it itself).
+    field = table()
+    for n, rgb in enumerate(TWIN_TEN):
+        angle = 2 * np.pi * n / len(TWIN_TEN)
+        centre = (0.27 + 0.08 * np.cos(angle), 0.08 * np.sin(angle))
+        shape = rectangle(field, centre, (0.13, 0.11), angle, 0.008)
+        field = add_layer(field, shape, rgb)
+    result = perceive(shoot(field, np.random.default_rng(10), noisy=noisy))
+    assert (result.left.raw_count, result.right.raw_count) == (0, 10)
+    assert result.right.seen == 4  # ">3" with the default cap

@@ -34,7 +34,7 @@ def test_round_trip_through_plain_data(scenario_file: Path) -> None:
         ({"seed": -1}, "seed", "an integer"),
         ({"step_budget": 0}, "step_budget", "an integer in [1, 10000]"),
         ({"goal_threshold": 1.5}, "goal_threshold", "a number in (0, 1]"),
-        ({"garments": []}, "garments", "a list of 1 to 8"),
+        ({"garments": []}, "garments", "a list of 1 to 10"),
         ({"garments": [{"size_m": [0.3], "colour": [1, 2, 3]}]}, "garments[0].size_m", ""),
         ({"garments": [{"size_m": [0.3, 0.2], "colour": [1, 2, 300]}]}, "garments[0].colour", ""),
         ({"model": "nowhere.yaml"}, "model", "an existing file"),
