@@ -62,6 +62,8 @@ BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
     "frames": ("counting",),
     "from_frames": ("counting",),
     "handled": ("counting",),
+    "largest": ("counting",),
+    "cap": ("counting",),
 }
 DEFAULT_REPEATS = 7
 
@@ -158,6 +160,12 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_const",
         const=True,
         help="counting: the robot first carries every pile to the left area (deep grasps)",
+    )
+    bench.add_argument(
+        "--largest", type=int, help="counting: piles of 1..LARGEST garments (1..10; default 6)"
+    )
+    bench.add_argument(
+        "--cap", type=int, help="counting: bucket the counts 0..CAP, >CAP (default 3, the paper's)"
     )
     bench.set_defaults(func=_bench)
     return parser

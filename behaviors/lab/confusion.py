@@ -1,4 +1,4 @@
-"""Confusion matrices of garment counts in the POMDP's buckets (0, 1, 2, 3, >3).
+"""Confusion matrices of garment counts in the POMDP's buckets (0, 1, 2, 3, >3; or 0 … K, >K).
 
 A *sample* is one table area in one frame: a true count (garments present,
 or garments visible) and the count perception saw.  Both are bucketed as the
@@ -17,22 +17,26 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from planning.buckets import PAPER_BUCKETS
+from planning.buckets import PAPER_BUCKETS, CountBuckets
 from twin.intervals import wilson
 
 
-def confusion(pairs: Iterable[tuple[int, int]]) -> NDArray[np.int64]:
-    """``(5, 5)`` counts: entry ``[t, s]`` = samples with truth bucket ``t`` seen as bucket ``s``.
+def confusion(
+    pairs: Iterable[tuple[int, int]], buckets: CountBuckets = PAPER_BUCKETS
+) -> NDArray[np.int64]:
+    """``(K + 2, K + 2)`` counts (``(5, 5)`` for the paper's K = 3): entry ``[t, s]`` =
+    samples with truth bucket ``t`` seen as bucket ``s``.
 
     Args:
         pairs: ``(true count, seen count)`` per sample, raw counts (0, 1, 2, …).
+        buckets: the count cap's buckets.
 
     Raises:
         ValueError: a negative count .
     """
-    table = np.zeros((PAPER_BUCKETS.size, PAPER_BUCKETS.size), dtype=np.int64)
+    table = np.zeros((buckets.size, buckets.size), dtype=np.int64)
     for truth, seen in pairs:
-        table[PAPER_BUCKETS.bucket(truth), PAPER_BUCKETS.bucket(seen)] += 1
+        table[buckets.bucket(truth), buckets.bucket(seen)] += 1
     return table
 
 
@@ -59,10 +63,12 @@ class RowAccuracy:
         return self.right / self.total if self.total else None
 
 
-def row_accuracy(table: NDArray[np.int64]) -> tuple[RowAccuracy, ...]:
-    """Per row of a ``(5, 5)`` confusion table: the diagonal over the row's total."""
+def row_accuracy(
+    table: NDArray[np.int64], buckets: CountBuckets = PAPER_BUCKETS
+) -> tuple[RowAccuracy, ...]:
+    """Per row of a ``(K + 2, K + 2)`` confusion table: the diagonal over the row's total."""
     rows = []
-    for i, label in enumerate(PAPER_BUCKETS.labels):
+    for i, label in enumerate(buckets.labels):
         right, total = int(table[i, i]), int(table[i].sum())
         low, high = wilson(right, total)
         rows.append(RowAccuracy(label, right, total, low, high))

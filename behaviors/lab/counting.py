@@ -1,8 +1,9 @@
 """``clothsep bench counting``: how well perception counts the garments of the twin's piles.
 
 Issue #11, point 1.  For each of ``--piles`` seeded piles of 1–6 garments
-built on the right area (:meth:`twin.scene.Twin.make_pile`, as episodes and
-calibration build theirs), one camera frame goes through the real
+(1–``--largest``, up to ten: issue #13) built on the right area
+(:meth:`twin.scene.Twin.make_pile`, as episodes and calibration build
+theirs), one camera frame goes through the real
 perception, the call the executive counts garments with
 (:class:`behaviors.episodes.wiring.PerceptionAdapter`), and the twin gives
 two truths per area: the garments *present* (:meth:`Twin.ground_truth`: most
@@ -11,17 +12,23 @@ of a garment's nodes lie there) and the garments *visible* (at least
 segmentation, :mod:`twin.visibility`).  Each pile gives two samples, one per
 area (the empty left area fills row 0, as in calibration).
 
-Piles: pile ``k`` holds ``n = 1 + k % 6`` garments, and piles of 2 or more
-alternate partial and total occlusion from one round of six to the next
-(total when ``n + k // 6`` is even: 1 partial, 2 total, 3 partial, … then 2
-partial, 3 total, …), so every twelve piles hold each size of 2–6 once in
-each mode; a pile of one is always partial.  Its garments are drawn from :data:`GARMENT_SCENARIO`'s
-five, plus :data:`SIXTH_GARMENT` for piles of six, with the scenario's camera
-noise; a totally occluded pile holds the pool's smallest garment (the one
+Piles: pile ``k`` holds ``n = 1 + k % L`` garments (``L`` = ``--largest``,
+6 by default), and piles of 2 or more alternate partial and total occlusion
+from one round of ``L`` to the next (total when ``n + k // L`` is even: 1
+partial, 2 total, 3 partial, … then 2 partial, 3 total, …), so every ``2 L``
+piles hold each size of 2–``L`` once in each mode; a pile of one is always
+partial.  Its garments are drawn from :data:`GARMENT_SCENARIO`'s five, plus
+:data:`SIXTH_GARMENT` for piles of six (for ``L`` > 6, from
+:data:`LARGE_GARMENT_SCENARIO`'s ten), with the scenario's camera noise; a
+totally occluded pile holds the pool's smallest garment (the one
 the others can hide), as in calibration.  Every pile runs in its own fresh
 process (the twin reproduces a run bit for bit only for the first world of a
 process); the same ``--piles`` and ``--seed`` give the same figures.  A pile
 whose build faults (no accepted draw, physics) is counted as discarded.
+
+The matrices bucket the counts as a model of count cap ``--cap`` K does (0 …
+K, >K; 3 by default, the paper's, and only then is the paper's Table II
+printed beside them).
 """
 
 from __future__ import annotations
@@ -47,6 +54,7 @@ from perception.errors import PerceptionInputError
 from perception.files import write_text_atomic
 from perception.frame import Frame, load_frame, save_frame
 from perception.params import CountParams
+from planning.buckets import PAPER_BUCKETS, PAPER_COUNT_CAP, CountBuckets
 
 if TYPE_CHECKING:
     from twin.config import TwinConfig
@@ -59,8 +67,12 @@ GARMENT_SCENARIO = SCENARIO_DIR / "paper-5-partial.yaml"
 #: the sixth colour of perception's synthetic palette too.  The twin's own sixth
 #: colour, orange (30°), lies 23° from the yellow.
 SIXTH_GARMENT = Garment(width_m=0.16, length_m=0.15, colour=(30, 180, 190))
-#: The largest pile the bench builds (its scenario's five garments and a sixth).
+#: The largest pile the bench builds by default (its scenario's five garments and a sixth).
 MAX_PILE = 6
+#: The scenario whose ten garments piles of more than :data:`MAX_PILE` are drawn from.
+LARGE_GARMENT_SCENARIO = SCENARIO_DIR / "twin-10-partial.yaml"
+#: The largest ``--largest``: the twin's ``MAX_GARMENTS``.
+LARGEST_PILE = 10
 #: A garment is *visible* in an area when at least this much of it is seen there, m²:
 #: perception's own floor (``CountParams.min_area_m2``, 10 cm²: a smaller patch of a
 #: colour is not counted as a garment), so the matrix against visible garments shows
@@ -146,23 +158,37 @@ def garment_pool(scenario: Scenario) -> tuple[Garment, ...]:
     return (*scenario.garments, SIXTH_GARMENT)
 
 
+def pool_for(largest: int) -> tuple[tuple[Garment, ...], Scenario]:
+    """The garments piles of up to ``largest`` are drawn from, and the scenario they come
+    from (its camera noise is the piles')."""
+    if largest <= MAX_PILE:
+        scenario = load_scenario(GARMENT_SCENARIO)
+        return garment_pool(scenario), scenario
+    scenario = load_scenario(LARGE_GARMENT_SCENARIO)
+    return scenario.garments, scenario
+
+
 def plan_piles(
-    piles: int, seed: int, pool: Sequence[Garment], depth_noise_m: float
+    piles: int, seed: int, pool: Sequence[Garment], depth_noise_m: float, largest: int = MAX_PILE
 ) -> list[PileSpec]:
-    """The batch's piles (see the module docstring); seeded by ``seed`` alone.
+    """The batch's piles of 1..``largest`` garments (see the module docstring); seeded by
+    ``seed`` alone.
 
     Raises:
-        ValueError: ``piles < 1`` or a pool of fewer than :data:`MAX_PILE` garments.
+        ValueError: ``piles < 1``, ``largest < 1`` or a pool of fewer than ``largest``
+            garments.
     """
     if piles < 1:
         raise ValueError(f"piles must be >= 1, got {piles}")
-    if len(pool) < MAX_PILE:
-        raise ValueError(f"the garment pool needs {MAX_PILE} garments, has {len(pool)}")
+    if largest < 1:
+        raise ValueError(f"largest must be >= 1, got {largest}")
+    if len(pool) < largest:
+        raise ValueError(f"the garment pool needs {largest} garments, has {len(pool)}")
     smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
     specs = []
     for k, child in enumerate(np.random.SeedSequence(seed).spawn(piles)):
-        n = 1 + k % MAX_PILE
-        occlusion = "total" if n >= 2 and (n + k // MAX_PILE) % 2 == 0 else "partial"
+        n = 1 + k % largest
+        occlusion = "total" if n >= 2 and (n + k // largest) % 2 == 0 else "partial"
         picked = np.random.default_rng(child).permutation(len(pool))[:n]
         if occlusion == "total" and smallest not in picked:
             picked[0] = smallest  # a total pile hides its smallest garment
@@ -304,6 +330,11 @@ def rescore_pile(spec: PileSpec, folder: Path) -> PileResult:
             f"{truth_path}: seed: expected {spec.seed} (pile {spec.index} of this --seed), "
             f"found {found}"
         )
+    if truths.get("garments") != len(spec.garments):
+        raise ExecutiveInputError(
+            f"{truth_path}: garments: expected {len(spec.garments)} (pile {spec.index} of "
+            f"this --largest), found {truths.get('garments')}"
+        )
     fields = {f.name for f in dataclasses.fields(PileResult)} - {"seen_left", "seen_right"}
     truths.setdefault("handled", False)  # folders kept before handled piles existed
     truths.setdefault("visible_left_m2", [])  # ... or the left area's visible areas
@@ -343,25 +374,33 @@ def _visible_again(truths: dict[str, Any]) -> None:
         truths["visible_left"] = 0
 
 
-def _group(results: Sequence[PileResult]) -> dict[str, Any]:
-    """One occlusion group's matrices and per-row accuracy (against present and visible)."""
+def _group(results: Sequence[PileResult], buckets: CountBuckets) -> dict[str, Any]:
+    """One occlusion group's matrices and per-row accuracy (against present and visible);
+    the paper's Table II beside the rows against present when ``buckets`` are the paper's."""
     samples = [s for r in results for s in r.samples()]
     figures: dict[str, Any] = {"piles": len(results), "samples": len(samples)}
+    paper = buckets.cap == PAPER_COUNT_CAP
     for truth, column in (("present", 0), ("visible", 1)):
-        table = confusion((s[column], s[2]) for s in samples)
+        table = confusion(((s[column], s[2]) for s in samples), buckets)
         figures[f"seen_x_{truth}"] = table.tolist()
         rows = []
-        for row, paper in zip(row_accuracy(table), PAPER_TABLE_II_RIGHT_PERCENT, strict=True):
+        for i, row in enumerate(row_accuracy(table, buckets)):
             entry = {**asdict(row), "share": row.share}
-            if truth == "present":
-                entry["paper_percent"] = paper
+            if truth == "present" and paper:
+                entry["paper_percent"] = PAPER_TABLE_II_RIGHT_PERCENT[i]
             rows.append(entry)
         figures[f"right_vs_{truth}"] = rows
     return figures
 
 
-def summarise(results: Sequence[PileResult], seed: int) -> dict[str, Any]:
-    """The bench's figures (JSON-ready) from pile results in batch order."""
+def summarise(
+    results: Sequence[PileResult],
+    seed: int,
+    buckets: CountBuckets = PAPER_BUCKETS,
+    largest: int = MAX_PILE,
+) -> dict[str, Any]:
+    """The bench's figures (JSON-ready) from pile results in batch order, bucketed by
+    ``buckets`` (piles of 1..``largest`` garments)."""
     kept = [r for r in results if not r.discarded]
     groups = {
         "partial": [r for r in kept if r.occlusion == "partial"],
@@ -371,10 +410,13 @@ def summarise(results: Sequence[PileResult], seed: int) -> dict[str, Any]:
     return {
         "piles": len(results),
         "seed": seed,
+        "largest": largest,
+        "count_cap": buckets.cap,
+        "bucket_labels": list(buckets.labels),
         "handled": any(r.handled for r in results),
         "discarded": len(results) - len(kept),
         "visible_min_area_m2": VISIBLE_MIN_AREA_M2,
-        "groups": {name: _group(group) for name, group in groups.items()},
+        "groups": {name: _group(group, buckets) for name, group in groups.items()},
         "pile_results": [asdict(r) for r in results],
     }
 
@@ -388,6 +430,8 @@ def run(
     frames: Path | None = None,
     from_frames: Path | None = None,
     handled: bool = False,
+    largest: int | None = None,
+    cap: int | None = None,
 ) -> dict[str, Any]:
     """``clothsep bench counting``: build, perceive and score the piles; the figures.
 
@@ -402,6 +446,8 @@ def run(
             perception — the quick way to measure a change to the count.
         handled: every pile is first carried to the left area by the robot
             (:attr:`PileSpec.handled`); the same piles otherwise.
+        largest: piles of 1..``largest`` garments (1..10; default :data:`MAX_PILE`).
+        cap: the count cap K the matrices bucket by (1..20; default 3, the paper's).
 
     Raises:
         ExecutiveInputError: an option out of range (names it and what was expected).
@@ -409,6 +455,8 @@ def run(
     piles = DEFAULT_PILES if piles is None else piles
     seed = 1 if seed is None else seed
     workers = (os.cpu_count() or 1) if workers is None else workers
+    largest = MAX_PILE if largest is None else largest
+    cap = PAPER_COUNT_CAP if cap is None else cap
     for option, value, low in (
         ("--piles", piles, 1),
         ("--seed", seed, 0),
@@ -416,12 +464,20 @@ def run(
     ):
         if value < low:
             raise ExecutiveInputError(f"bench counting: {option}: expected >= {low}, found {value}")
+    for option, value, low, high in (
+        ("--largest", largest, 1, LARGEST_PILE),
+        ("--cap", cap, 1, 20),
+    ):
+        if not low <= value <= high:
+            raise ExecutiveInputError(
+                f"bench counting: {option}: expected {low}..{high}, found {value}"
+            )
     if png is not None:
         _check_writable(png)
     if frames is not None and from_frames is not None:
         raise ExecutiveInputError("bench counting: --frames: not with --from-frames")
-    scenario = load_scenario(GARMENT_SCENARIO)
-    specs = plan_piles(piles, seed, garment_pool(scenario), scenario.camera_noise.depth_std_m)
+    pool, scenario = pool_for(largest)
+    specs = plan_piles(piles, seed, pool, scenario.camera_noise.depth_std_m, largest)
     if handled:
         specs = [replace(spec, handled=True) for spec in specs]
     if from_frames is not None:
@@ -433,7 +489,7 @@ def run(
         results = run_batch(
             run_pile, specs, workers=workers, on_result=lambda _, __: progress.finished()
         )
-    figures = summarise(results, seed)
+    figures = summarise(results, seed, CountBuckets(cap), largest)
     if png is not None:
         from behaviors.lab.counting_report import write_png
 

@@ -20,15 +20,29 @@ def _percent(share: float | None) -> str:
     return "   —" if share is None else f"{100 * share:3.0f} %"
 
 
-def _matrix(group: dict[str, Any], truth: str) -> list[str]:
-    """Rows of one ``seen × truth`` matrix with each row's accuracy (and the paper's)."""
-    paper = truth == "present"
-    head = f"  {'seen × ' + truth:<18}" + "".join(f"{b:>5}" for b in PAPER_BUCKETS.labels)
+def _labels(figures: dict[str, Any]) -> list[str]:
+    """The buckets' labels (figures written before the count cap was an option: K = 3)."""
+    return list(figures.get("bucket_labels", PAPER_BUCKETS.labels))
+
+
+def _has_paper(figures: dict[str, Any]) -> bool:
+    """Do the rows against present carry the paper's Table II (count cap 3 only)?"""
+    return any(
+        "paper_percent" in row
+        for group in figures["groups"].values()
+        for row in group["right_vs_present"]
+    )
+
+
+def _matrix(group: dict[str, Any], truth: str, labels: list[str]) -> list[str]:
+    """Rows of one ``seen × truth`` matrix with each row's accuracy (and the paper's, where
+    the rows carry it: K = 3)."""
+    rows = group[f"right_vs_{truth}"]
+    paper = any("paper_percent" in row for row in rows)
+    head = f"  {'seen × ' + truth:<18}" + "".join(f"{b:>5}" for b in labels)
     head += "   right  [95 % interval]" + ("   paper" if paper else "")
     lines = [head]
-    for label, counts, row in zip(
-        PAPER_BUCKETS.labels, group[f"seen_x_{truth}"], group[f"right_vs_{truth}"], strict=True
-    ):
+    for label, counts, row in zip(labels, group[f"seen_x_{truth}"], rows, strict=True):
         line = f"  {truth + ' ' + label:<18}" + "".join(f"{c:>5}" for c in counts)
         interval = f"[{100 * row['low']:3.0f}, {100 * row['high']:3.0f}]"
         line += f"   {_percent(row['share'])}  {interval if row['total'] else '':<15}"
@@ -47,12 +61,19 @@ def text(figures: dict[str, Any]) -> str:
         + ("; handled: each pile first carried to the left area" if figures.get("handled") else ""),
         f"visible = at least {area_cm2:.0f} cm² of a garment seen in the area "
         f"(VISIBLE_MIN_AREA_M2 = {figures['visible_min_area_m2']} m², perception's own floor)",
-        "rows: the truth; columns: garments perception saw (raw count, bucketed); "
-        "paper: Table II, real robot",
+        "rows: the truth; columns: garments perception saw (raw count, bucketed)"
+        + ("; paper: Table II, real robot" if _has_paper(figures) else ""),
     ]
+    labels = _labels(figures)
+    largest = figures.get("largest", 6)
+    if largest != 6 or len(labels) != len(PAPER_BUCKETS.labels):
+        lines.append(
+            f"piles of 1-{largest} garments; counts bucketed 0..{len(labels) - 2}, "
+            f"{labels[-1]} (count cap {len(labels) - 2})"
+        )
     for name, group in figures["groups"].items():
         lines += ["", f"{_TITLES[name]}: {group['piles']} piles, {group['samples']} samples"]
-        lines += _matrix(group, "present") + _matrix(group, "visible")
+        lines += _matrix(group, "present", labels) + _matrix(group, "visible", labels)
     notes = [
         f"pile {p['index']} ({p['garments']} garments, {p['occlusion']}): {p['note']}"
         for p in figures["pile_results"]
@@ -71,7 +92,11 @@ def write_png(figures: dict[str, Any], path: Path) -> None:
     from behaviors.episodes.figures import plt, write_figure_png
 
     groups = figures["groups"]
-    fig, axes = plt.subplots(2, len(groups), figsize=(4.2 * len(groups), 8.0), squeeze=False)
+    labels = _labels(figures)
+    scale = max(1.0, len(labels) / 5)
+    fig, axes = plt.subplots(
+        2, len(groups), figsize=(4.2 * scale * len(groups), 8.0 * scale), squeeze=False
+    )
     for col, (name, group) in enumerate(groups.items()):
         for row, truth in enumerate(("present", "visible")):
             ax = axes[row][col]
@@ -82,8 +107,8 @@ def write_png(figures: dict[str, Any], path: Path) -> None:
             for (i, j), c in np.ndenumerate(counts):
                 colour = "white" if share[i, j] > 0.6 else "black"
                 ax.text(j, i, f"{int(c)}", ha="center", va="center", color=colour, fontsize=9)
-            ax.set_xticks(range(len(PAPER_BUCKETS.labels)), PAPER_BUCKETS.labels)
-            ax.set_yticks(range(len(PAPER_BUCKETS.labels)), PAPER_BUCKETS.labels)
+            ax.set_xticks(range(len(labels)), labels)
+            ax.set_yticks(range(len(labels)), labels)
             ax.set_xlabel("garments seen")
             ax.set_ylabel(f"garments {truth}")
             ax.set_title(f"{_TITLES[name]} ({group['piles']} piles)", fontsize=10)

@@ -18,12 +18,14 @@ from behaviors.lab.counting import (
     PileResult,
     garment_pool,
     plan_piles,
+    pool_for,
     summarise,
 )
 from behaviors.lab.counting_report import text, write_png
 from perception.params import CountParams
 from perception.perceive import perceive
 from perception.synthetic import TABLE, add_layer, rectangle
+from planning.buckets import CountBuckets
 from tests.perception.scenes import shoot, table
 
 
@@ -41,6 +43,18 @@ def test_piles_cycle_through_1_to_6_garments_alternating_occlusion() -> None:
     assert plan_piles(14, 4, pool, 0.002) != specs
     with pytest.raises(ValueError, match="piles must be >= 1"):
         plan_piles(0, 3, pool, 0.002)
+
+
+def test_piles_of_up_to_ten_cycle_through_1_to_10_from_ten_distinct_garments() -> None:
+    pool, scenario = pool_for(10)
+    assert scenario.name == "twin-10-partial" and len({g.colour for g in pool}) == 10
+    specs = plan_piles(22, 3, pool, 0.002, largest=10)
+    assert [len(s.garments) for s in specs] == [*range(1, 11), *range(1, 11), 1, 2]
+    assert "".join(s.occlusion[0] for s in specs) == "ptptptptpt" + "pptptptptp" + "pt"
+    assert pool_for(6)[0] == garment_pool(load_scenario(GARMENT_SCENARIO))
+    assert plan_piles(14, 3, pool_for(6)[0], 0.002) == plan_piles(14, 3, pool_for(6)[0], 0.002, 6)
+    with pytest.raises(ValueError, match="needs 10 garments, has 6"):
+        plan_piles(3, 3, pool_for(6)[0], 0.002, largest=10)
 
 
 def test_the_pool_is_the_scenario_five_and_a_sixth_colour_perception_tells_apart() -> None:
@@ -102,6 +116,27 @@ def test_figures_per_occlusion_group_against_present_and_visible() -> None:
     assert json.loads(json.dumps(figures))["groups"] == figures["groups"]  # JSON-ready
 
 
+def test_figures_with_count_cap_eight_have_ten_buckets_and_no_paper_column(
+    tmp_path: Path,
+) -> None:
+    results = [*_results(), _pile(6, "partial", 9, 8, 7), _pile(7, "partial", 10, 10, 10)]
+    figures = summarise(results, seed=9, buckets=CountBuckets(8), largest=10)
+    assert (figures["count_cap"], figures["largest"]) == (8, 10)
+    assert figures["bucket_labels"][-2:] == ["8", ">8"]
+    partial = figures["groups"]["partial"]
+    assert len(partial["seen_x_present"]) == 10
+    assert partial["seen_x_present"][9][9] == 1  # 10 present, seen 10: both ">8"
+    assert partial["seen_x_present"][9][7] == 1  # 9 present (">8"), seen 7
+    assert partial["seen_x_visible"][8][7] == 1  # 8 visible, seen 7
+    assert all("paper_percent" not in r for r in partial["right_vs_present"])
+    report = text(figures)
+    assert "piles of 1-10 garments; counts bucketed 0..8, >8 (count cap 8)" in report
+    assert "paper" not in report
+    assert "  present >8" in report
+    write_png(figures, tmp_path / "cap8.png")
+    assert (tmp_path / "cap8.png").read_bytes()[:4] == b"\x89PNG"
+
+
 def test_the_report_prints_each_group_the_threshold_and_the_notes(tmp_path: Path) -> None:
     figures = summarise(_results(), seed=9)
     report = text(figures)
@@ -126,6 +161,8 @@ def test_the_report_prints_each_group_the_threshold_and_the_notes(tmp_path: Path
         (["--seed", "-1"], "bench counting: --seed: expected >= 0, found -1"),
         (["--repeats", "3"], "bench counting: --repeats: only for bench planning"),
         (["--png", "."], "bench counting: --png: expected a file name, found a folder"),
+        (["--largest", "11"], "bench counting: --largest: expected 1..10, found 11"),
+        (["--cap", "0"], "bench counting: --cap: expected 1..20, found 0"),
     ],
 )
 def test_bad_options_are_one_line_naming_the_option(
