@@ -55,6 +55,8 @@ from perception.files import write_text_atomic
 from perception.frame import Frame, load_frame, save_frame
 from perception.params import CountParams
 from planning.buckets import PAPER_BUCKETS, PAPER_COUNT_CAP, CountBuckets
+from planning.statistics import MAX_COUNT_CAP
+from twin.config import MAX_GARMENTS
 
 if TYPE_CHECKING:
     from twin.config import TwinConfig
@@ -71,8 +73,6 @@ SIXTH_GARMENT = Garment(width_m=0.16, length_m=0.15, colour=(30, 180, 190))
 MAX_PILE = 6
 #: The scenario whose ten garments piles of more than :data:`MAX_PILE` are drawn from.
 LARGE_GARMENT_SCENARIO = SCENARIO_DIR / "twin-10-partial.yaml"
-#: The largest ``--largest``: the twin's ``MAX_GARMENTS``.
-LARGEST_PILE = 10
 #: A garment is *visible* in an area when at least this much of it is seen there, m²:
 #: perception's own floor (``CountParams.min_area_m2``, 10 cm²: a smaller patch of a
 #: colour is not counted as a garment), so the matrix against visible garments shows
@@ -446,8 +446,10 @@ def run(
             perception — the quick way to measure a change to the count.
         handled: every pile is first carried to the left area by the robot
             (:attr:`PileSpec.handled`); the same piles otherwise.
-        largest: piles of 1..``largest`` garments (1..10; default :data:`MAX_PILE`).
-        cap: the count cap K the matrices bucket by (1..20; default 3, the paper's).
+        largest: piles of 1..``largest`` garments (1..``twin.config.MAX_GARMENTS``;
+            default :data:`MAX_PILE`).
+        cap: the count cap K the matrices bucket by (1..``MAX_COUNT_CAP``; default 3,
+            the paper's).
 
     Raises:
         ExecutiveInputError: an option out of range (names it and what was expected).
@@ -465,8 +467,8 @@ def run(
         if value < low:
             raise ExecutiveInputError(f"bench counting: {option}: expected >= {low}, found {value}")
     for option, value, low, high in (
-        ("--largest", largest, 1, LARGEST_PILE),
-        ("--cap", cap, 1, 20),
+        ("--largest", largest, 1, MAX_GARMENTS),
+        ("--cap", cap, 1, MAX_COUNT_CAP),
     ):
         if not low <= value <= high:
             raise ExecutiveInputError(

@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from behaviors.lab.counting import MAX_PILE
 from planning.buckets import PAPER_BUCKETS
 
 _TITLES = {"partial": "partial occlusion", "total": "total occlusion", "all": "all piles"}
@@ -65,8 +66,8 @@ def text(figures: dict[str, Any]) -> str:
         + ("; paper: Table II, real robot" if _has_paper(figures) else ""),
     ]
     labels = _labels(figures)
-    largest = figures.get("largest", 6)
-    if largest != 6 or len(labels) != len(PAPER_BUCKETS.labels):
+    largest = figures.get("largest", MAX_PILE)  # figures from before --largest: 1-6
+    if largest != MAX_PILE or len(labels) != len(PAPER_BUCKETS.labels):
         lines.append(
             f"piles of 1-{largest} garments; counts bucketed 0..{len(labels) - 2}, "
             f"{labels[-1]} (count cap {len(labels) - 2})"
