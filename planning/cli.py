@@ -1,4 +1,4 @@
-"""Subcommands contributed by ``planning``: ``clothsep model check|export``."""
+"""Subcommands contributed by ``planning``: ``clothsep model check|export|synthetic``."""
 
 from __future__ import annotations
 
@@ -70,6 +70,32 @@ def _export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _synthetic(args: argparse.Namespace) -> int:
+    import yaml
+
+    from planning.errors import PlanningInputError
+    from planning.files import write_text_atomic
+    from planning.statistics import MAX_COUNT_CAP
+    from planning.synthetic import synthetic_statistics
+
+    if not 1 <= args.count_cap <= MAX_COUNT_CAP:
+        raise PlanningInputError(
+            f"model synthetic: --count-cap: expected 1 to {MAX_COUNT_CAP}, got {args.count_cap}"
+        )
+    data = synthetic_statistics(args.count_cap)
+    header = (
+        "# Rule-made tables (planning/synthetic.py), not measurements: a base whose\n"
+        "# count cap, actions and settings `clothsep calibrate --base` keeps.\n"
+    )
+    write_text_atomic(args.output, header + yaml.safe_dump(data, sort_keys=False))
+    size = args.count_cap + 2
+    print(
+        f"wrote {args.output}: count cap {args.count_cap}, "
+        f"{size * size} states, {len(data['grasp'])} grasp tables"
+    )
+    return 0
+
+
 def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     """Add ``model check`` and ``model export`` to ``clothsep``."""
     model = subparsers.add_parser(
@@ -84,3 +110,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     export.add_argument("file", help="a statistics file (.yaml/.json) or a .pomdp file")
     export.add_argument("-o", "--output", required=True, help="the .pomdp file to write")
     export.set_defaults(func=_export)
+    synthetic = sub.add_parser(
+        "synthetic",
+        help="write a rule-made statistics file of any count cap (a calibration base)",
+    )
+    synthetic.add_argument(
+        "--count-cap", type=int, required=True, help="K: counts 0..K and >K per area"
+    )
+    synthetic.add_argument("-o", "--output", required=True, help="the statistics file to write")
+    synthetic.set_defaults(func=_synthetic)

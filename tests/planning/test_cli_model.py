@@ -112,3 +112,24 @@ def test_bad_count_cap_is_one_line_exit_2(
     assert main(["model", "check", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(f"clothsep: error: {path}: ") and fragment in err[0]
+
+
+def test_synthetic_writes_a_file_that_loads_as_the_rules_make_it(
+    tmp_path: Path, k8_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "base-k8.yaml"
+    assert main(["model", "synthetic", "--count-cap", "8", "-o", str(out)]) == 0
+    assert "count cap 8, 100 states, 22 grasp tables" in capsys.readouterr().out
+    written = load_clothes_model(out)
+    assert written.buckets.cap == 8
+    assert written.pomdp.digest() == load_clothes_model(k8_file).pomdp.digest()
+
+
+def test_synthetic_refuses_a_cap_out_of_range(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "base.yaml"
+    assert main(["model", "synthetic", "--count-cap", "0", "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--count-cap: expected 1 to 20, got 0" in err[0]
+    assert not out.exists()
