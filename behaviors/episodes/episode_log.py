@@ -6,6 +6,8 @@ Format ``clothsep-episode/1``.  Every line is a JSON object with ``"type"``:
   plain data, paths relative to the project root), ``seed``, ``seed_streams``
   (the names of the ``SeedSequence(seed).spawn`` children, in spawn order),
   ``model_sha256``, ``policy_sha256``, ``planner``;
+- ``start``: ``truth``, the ground truth of the scene as built, before the
+  first planning step (absent in older logs and when the build faulted);
 - ``step``: the fields of :class:`behaviors.episodes.episode.StepRecord` (``truth`` as
   an object, ``tree`` as a list of ``[depth, kind, name, status, message]``;
   ``stray_seen`` and ``stray_area_m2`` absent in older logs: read as 0);
@@ -55,13 +57,25 @@ def dumps(obj: dict[str, Any]) -> str:
     return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
+def truth_object(truth: GroundTruth) -> dict[str, Any]:
+    """A ground truth as a log object (``places`` as a list)."""
+    data = dataclasses.asdict(truth)
+    data["places"] = list(truth.places)
+    return data
+
+
+def start_line(truth: GroundTruth) -> dict[str, Any]:
+    """The ``start`` line: the scene's ground truth before the first planning step."""
+    return {"type": "start", "truth": truth_object(truth)}
+
+
 def step_line(record: StepRecord) -> dict[str, Any]:
     """A step record as a log object."""
     data = dataclasses.asdict(record)
     data["tree"] = [[n.depth, n.kind, n.name, n.status, n.message] for n in record.tree]
     data["belief"] = list(record.belief)
     data["seen"] = list(record.seen)
-    data["truth"]["places"] = list(record.truth.places)
+    data["truth"] = truth_object(record.truth)
     data["grasp_point"] = None if record.grasp_point is None else list(record.grasp_point)
     data["type"] = "step"
     return data

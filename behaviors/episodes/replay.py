@@ -50,6 +50,8 @@ def _where(line: str, number: int) -> str:
         return "header"
     if '"type":"summary"' in line:
         return "summary"
+    if '"type":"start"' in line:
+        return "start (the scene as built)"
     marker = '"step":'
     at = line.find(marker)
     if '"type":"step"' in line and at >= 0:
@@ -67,7 +69,8 @@ def replay_check(path: Path, build: Builder) -> ReplayResult:
     rerun = buffer.getvalue().splitlines(keepends=True)
     for number, (old, new) in enumerate(zip(recorded, rerun, strict=False)):
         if old != new:
-            where = _where(new, number) if '"type":"step"' in new else _where(old, number)
+            shown = new if '"type":"step"' in new or '"type":"start"' in new else old
+            where = _where(shown, number)
             return ReplayResult(False, where, old.rstrip("\n"), new.rstrip("\n"))
     if len(recorded) != len(rerun):
         return ReplayResult(

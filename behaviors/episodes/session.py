@@ -19,6 +19,7 @@ from behaviors.episodes.episode_log import (
     EpisodeLogWriter,
     file_sha256,
     package_version,
+    start_line,
     step_line,
     summary_line,
 )
@@ -121,6 +122,9 @@ def run_scenario(
         if writer is not None:
             writer.write(summary_line(summary))
         return summary
+
+    if writer is not None:
+        writer.write(start_line(parts.twin.ground_truth()))
 
     def each_step(record: StepRecord) -> None:
         if writer is not None:

@@ -6,9 +6,10 @@ Two kinds of log are read:
   Step ``i`` records ``seen`` (garments perception saw per area at the *start*
   of the step), the action planned, and ``truth`` at the *end* of the step
   (after the action and its settle).  So the truth *before* step ``i``'s
-  action is step ``i - 1``'s ``truth``, and step 0's is not in the log: its
-  grasp and its observation are set apart, never guessed (the pile maker does
-  not promise that every garment lies in the right area).
+  action is step ``i - 1``'s ``truth``, and step 0's is the ``start`` line's
+  (the scene as built).  A log without one (older logs) has no truth before
+  step 0: its grasp and its observation are set apart, never guessed (the
+  pile maker does not promise that every garment lies in the right area).
   A step's **grasp outcome**: the garments that left the action's source
   area, present = the source area's garments before.  With ``truth.places``
   (each garment's place) the garments are followed one by one; older logs
@@ -27,9 +28,9 @@ Set apart (counted by reason, reported, never added to a table):
 - a step's grasp when a garment went **stray or off the table** (or came back),
   when a garment moved in a way the action cannot (against its direction, out
   of the basket), when the truths do not hold the same garments, on the
-  **first step** (no truth before it), and when the step planned **no action**
+  **first step** of a log without a ``start`` line, and when the step planned **no action**
   (the episode's last step);
-- a step's observations on the first step and when a garment lay **stray** (on
+- a step's observations on that first step and when a garment lay **stray** (on
   the table in neither area: perception may count it in an area) as it was seen;
 - a calibration trial that was **discarded** (grasp and observations), and a
   trial's grasp whose garment **ended stray or lost** (its note says so).
@@ -66,7 +67,7 @@ IntTable = NDArray[np.int64]
 # reasons a sample is set apart (the report prints them as written here)
 ABORTED = "episode aborted (physics fault)"
 CUT_SHORT = "log cut short (no summary line)"
-FIRST_STEP = "first step: no truth before it in the log"
+FIRST_STEP = "first step: no start truth in the log (an older log)"
 NO_ACTION = "no action (the episode's last step)"
 WENT_ASTRAY = "a garment went stray or off the table (or came back)"
 AGAINST_ACTION = "a garment moved in a way the action cannot"
@@ -243,7 +244,14 @@ def _parse_step(path: Path, number: int, obj: dict[str, Any]) -> _Step:
     seen = obj["seen"]
     if not isinstance(seen, list) or len(seen) != 2:
         raise ExecutiveInputError(f"{where}: seen: expected [left, right], found {seen!r}")
-    truth = obj["truth"]
+    return _Step(
+        action=action or None,
+        seen=(_count(seen[0], f"{where}: seen[0]"), _count(seen[1], f"{where}: seen[1]")),
+        truth=_parse_truth(where, obj["truth"]),
+    )
+
+
+def _parse_truth(where: str, truth: Any) -> _Truth:
     if not isinstance(truth, dict):
         raise ExecutiveInputError(f"{where}: truth: expected an object, found {truth!r}")
     counts: dict[str, int] = {}
@@ -257,11 +265,7 @@ def _parse_step(path: Path, number: int, obj: dict[str, Any]) -> _Step:
     places = truth.get("places", [])
     if not isinstance(places, list) or not all(isinstance(p, str) for p in places):
         raise ExecutiveInputError(f"{where}: truth.places: expected a list of places")
-    return _Step(
-        action=action or None,
-        seen=(_count(seen[0], f"{where}: seen[0]"), _count(seen[1], f"{where}: seen[1]")),
-        truth=_Truth(counts, tuple(places)),
-    )
+    return _Truth(counts, tuple(places))
 
 
 def _taken(action: ActionSpec, before: _Truth, after: _Truth) -> int | str:
@@ -293,7 +297,12 @@ def _episode(
     path: Path, lines: list[dict[str, Any]], actions: Mapping[str, ActionSpec], tally: Tally
 ) -> None:
     steps: list[_Step] = []
+    start: _Truth | None = None
     for number, obj in enumerate(lines, start=1):
+        if obj.get("type") == "start":
+            if "truth" not in obj:
+                raise ExecutiveInputError(f"{path}: line {number}: truth: missing")
+            start = _parse_truth(f"{path}: line {number}", obj["truth"])
         if obj.get("type") != "step":
             continue
         step = _parse_step(path, number, obj)
@@ -313,7 +322,7 @@ def _episode(
         tally.grasp_apart[whole] += sum(s.action is not None for s in steps)
         tally.observe_apart[whole] += len(AREAS) * len(steps)
         return
-    previous: _Truth | None = None
+    previous = start
     for step in steps:
         if previous is None:
             tally.observe_apart[FIRST_STEP] += len(AREAS)

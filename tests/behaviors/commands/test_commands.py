@@ -48,7 +48,7 @@ def test_run_prints_every_planning_step_and_a_summary(
     args = ["run", str(scenario_file), "--log", str(log), "--belief-png", str(png), "--ascii"]
     assert main(args) == 0
     out = capsys.readouterr().out
-    steps = len(log.read_text().splitlines()) - 2
+    steps = len(log.read_text().splitlines()) - 3  # header, start, summary
     assert out.count("=== planning step ") == steps > 1
     assert "{-} Cycle [" in out and "observation: seen L=" in out and "L\\R" in out
     assert "outcome " in out and f"episode log: {log}" in out

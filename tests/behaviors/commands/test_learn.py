@@ -36,7 +36,7 @@ def test_learn_reports_what_it_added_and_set_apart(
     text = capsys.readouterr().out
     assert "logs read: 1 (1 episode, 0 calibration)" in text
     assert "grasp samples: 1 added, 2 set apart" in text
-    assert "first step: no truth before it in the log  1" in text
+    assert "first step: no start truth in the log (an older log)  1" in text
     assert f"grasp[{MOVE}]: +1" in text
     assert "observation samples (one per area): 4 added, 2 set apart" in text
     assert f"wrote {out}" in text

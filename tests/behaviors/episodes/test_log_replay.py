@@ -26,8 +26,10 @@ def _log(scenario_path: Path, log_path: Path) -> str:
 def test_log_has_header_steps_and_summary(scenario_file: Path, tmp_path: Path) -> None:
     text = _log(scenario_file, tmp_path / "ep.jsonl")
     lines = [json.loads(line) for line in text.splitlines()]
-    header, steps, summary = lines[0], lines[1:-1], lines[-1]
+    header, start, steps, summary = lines[0], lines[1], lines[2:-1], lines[-1]
     assert header["type"] == "header" and header["seed"] == 11
+    assert start["type"] == "start"  # the scene as built: nothing removed yet
+    assert start["truth"]["basket"] == 0 and start["truth"]["right"] > 0
     assert header["seed_streams"] == ["twin", "perception", "planner"]
     assert len(header["model_sha256"]) == 64 and header["scenario"]["name"] == "fake-three"
     assert str(tmp_path) not in json.dumps(header["scenario"]["garments"])
@@ -56,9 +58,9 @@ def test_replay_reproduces_and_names_first_differing_step(
     text = _log(scenario_file, path)
     assert replay_check(path, fake_builder).identical
     lines = text.splitlines(keepends=True)
-    step = json.loads(lines[3])
+    step = json.loads(lines[4])  # header, start, step 0, step 1, step 2
     step["reward"] = 123.0
-    lines[3] = json.dumps(step, sort_keys=True, separators=(",", ":")) + "\n"
+    lines[4] = json.dumps(step, sort_keys=True, separators=(",", ":")) + "\n"
     path.write_text("".join(lines))
     result = replay_check(path, fake_builder)
     assert not result.identical and result.first_difference == "step 2"
@@ -76,7 +78,9 @@ def test_replay_refuses_changed_model_file(scenario_file: Path, tmp_path: Path) 
 def test_step_lines_round_trip(scenario_file: Path, tmp_path: Path) -> None:
     path = tmp_path / "ep.jsonl"
     _log(scenario_file, path)
-    for obj in read_log(path)[1:-1]:
+    steps = [obj for obj in read_log(path) if obj["type"] == "step"]
+    assert steps
+    for obj in steps:
         assert step_line(step_from_line(obj)) == obj
 
 

@@ -50,6 +50,7 @@ def test_real_episode_ends_by_a_rule_and_replays_exactly(tmp_path: Path) -> None
     lines = [json.loads(line) for line in log.read_text().splitlines()]
     assert lines[0]["scenario"]["planner"] == "pomdp" and len(lines[0]["scenario"]["garments"]) == 2
     assert lines[-1]["type"] == "summary" and lines[-1]["outcome"] == summary["outcome"]
+    assert lines[1]["type"] == "start"  # the scene as built, then one line per step
     for step in lines[1:-1]:  # each garment's place, agreeing with the counts
         places = step["truth"]["places"]
         assert len(places) == 2

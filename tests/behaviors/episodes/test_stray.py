@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -19,6 +20,11 @@ from behaviors.executive.leaves import told_to_planner
 from behaviors.executive.ports import GraspPoint, GroundTruth, Percept
 from tests.behaviors.fakes import FakePerception, fake_builder
 from tests.perception.scenes import shoot, strip, table
+
+
+def _steps(path: Path) -> list[dict[str, Any]]:
+    """The step lines of an episode log."""
+    return [obj for obj in read_log(path) if obj["type"] == "step"]
 
 
 def _record(**changes: object) -> StepRecord:
@@ -73,7 +79,7 @@ def test_every_logged_step_records_what_perception_saw_outside_the_areas(
         run_scenario(scenario, fake_builder, log=log)
     with stray.open("w", encoding="utf-8") as log:
         run_scenario(scenario, _stray_builder, log=log)
-    plain_steps, stray_steps = read_log(plain)[1:-1], read_log(stray)[1:-1]
+    plain_steps, stray_steps = _steps(plain), _steps(stray)
     assert all((s["stray_seen"], s["stray_area_m2"]) == (0, 0.0) for s in plain_steps)
     assert all((s["stray_seen"], s["stray_area_m2"]) == (2, 0.0125) for s in stray_steps)
     # Logged only: the planner sees the same observations and plans the same actions.
@@ -145,7 +151,7 @@ def test_an_episode_never_ends_as_goal_while_stray_cloth_is_seen(
     with path.open("w", encoding="utf-8") as log:
         summary = run_scenario(scenario, _stray_nearer_right_builder, log=log)
     assert summary.outcome != "goal"
-    steps = read_log(path)[1:-1]
+    steps = _steps(path)
     assert steps and all(s["seen"] != [0, 0] for s in steps)
     told = [s for s in steps if "stray cloth told" in json.dumps(s["tree"])]
     assert told  # once the areas were empty, the stray garment was told in the right area

@@ -27,10 +27,12 @@ def episode(
     steps: Sequence[tuple[str, tuple[int, int], Sequence[str]]],
     outcome: str | None = "goal",
     with_places: bool = True,
+    start: Sequence[str] | None = None,
 ) -> Path:
     """Write an episode log: per step ``(action_name or "", seen, places at its end)``.
 
-    ``outcome`` is the summary's (``None``: no summary, a log cut short).
+    ``outcome`` is the summary's (``None``: no summary, a log cut short);
+    ``start``, the places of a ``start`` line (``None``: none, as in older logs).
     """
     lines: list[dict[str, Any]] = [
         {
@@ -42,6 +44,8 @@ def episode(
             "policy_sha256": None,
         }
     ]
+    if start is not None:
+        lines.append({"type": "start", "truth": truth(start, with_places)})
     for i, (action, seen, places) in enumerate(steps):
         lines.append(
             {

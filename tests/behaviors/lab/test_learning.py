@@ -81,6 +81,28 @@ def test_known_outcome_frequencies_are_recovered_within_the_smoothing(tmp_path: 
     assert result.total.observe_apart == Counter({learning.FIRST_STEP: 8})
 
 
+def test_a_start_line_makes_the_first_step_count(tmp_path: Path) -> None:
+    """The scene's truth before step 0 (the log's ``start`` line): its grasp and view count."""
+    steps = [
+        (DEEP, (0, 3), ["left", "left", "right"]),  # took two of the three on the right
+        ("", (2, 1), ["left", "left", "right"]),
+    ]
+    folder = tmp_path / "logs"
+    folder.mkdir()
+    new = episode(folder / "new.jsonl", steps, start=["right"] * 3)
+    old = episode(tmp_path / "old.jsonl", steps)
+    base = zero_base(tmp_path / "zero.yaml")
+    learn([new], base, tmp_path / "new.yaml")
+    raw = yaml.safe_load((tmp_path / "new.yaml").read_text())
+    assert np.array(raw["grasp"][DEEP]["table"])[3].tolist() == [0, 0, 1, 0, 0]
+    assert np.array(raw["observe"]["right"]["table"])[3].tolist() == [0, 0, 0, 1, 0]
+    assert np.array(raw["observe"]["left"]["table"])[0].tolist() == [1, 0, 0, 0, 0]
+    result = learn([old], base, tmp_path / "old.yaml")
+    assert result.total.grasp_apart[learning.FIRST_STEP] == 1
+    raw = yaml.safe_load((tmp_path / "old.yaml").read_text())
+    assert raw["grasp"][DEEP]["table"] == [[0] * 5] * 5
+
+
 def test_the_learned_file_passes_the_model_checks(tmp_path: Path) -> None:
     paths, _ = _shuttle_logs(tmp_path / "logs")
     out = tmp_path / "learned.yaml"
