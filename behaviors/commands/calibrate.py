@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -18,6 +19,7 @@ from behaviors.lab.batch import add_batch_options
 
 if TYPE_CHECKING:  # the handler imports the twin-facing parts when it runs
     from behaviors.lab.calibration import TrialResult
+    from behaviors.lab.calibration_tables import CountTables
 
 
 LOG_FORMAT = "clothsep-calibration/1"
@@ -62,6 +64,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         help="scenario whose garments (and camera noise) the piles are drawn from",
     )
     p.add_argument("--kinds", nargs="+", metavar="KIND", help="only these grasp kinds")
+    p.add_argument(
+        "--rows",
+        nargs="+",
+        metavar="ROW",
+        help="only these present rows (1..K, or >K written gtK), e.g. the ones --add's logs lack",
+    )
     p.add_argument(
         "--out", type=Path, default=PROJECT_ROOT / "models" / "twin.yaml", help="statistics file"
     )
@@ -140,6 +148,37 @@ def read_trial_log(path: Path) -> list[TrialResult]:
     return results
 
 
+def parse_rows(values: Sequence[str], cap: int) -> list[int]:
+    """``--rows`` as present buckets ``1 .. cap + 1`` (``">K"`` or ``"gtK"`` is ``cap + 1``).
+
+    Raises:
+        ExecutiveInputError: a value that names no row of a model with count cap ``cap``.
+    """
+    rows: list[int] = []
+    for value in values:
+        if value in (f">{cap}", f"gt{cap}"):
+            rows.append(cap + 1)
+        elif value.isdigit() and 1 <= int(value) <= cap:
+            rows.append(int(value))
+        else:
+            raise ExecutiveInputError(
+                f"calibrate: --rows: expected present rows 1..{cap} or gt{cap} of the base's "
+                f"count cap {cap}, found {value!r}"
+            )
+    return sorted(set(rows))
+
+
+def _missing_rows(tables: CountTables, cap: int) -> list[str]:
+    """``kind: row`` for every grasp row no trial measured (rows 1..K, >K)."""
+    labels = [*(str(n) for n in range(1, cap + 1)), f">{cap}"]
+    return [
+        f"{kind} {labels[row - 1]}"
+        for kind, table in tables.grasp.items()
+        for row in range(1, cap + 2)
+        if int(table[row].sum()) == 0
+    ]
+
+
 def _ends_with_summary(path: Path) -> bool:
     import json
 
@@ -192,6 +231,7 @@ def _calibrate(args: argparse.Namespace) -> int:
             f"{args.garments}: garments: expected at least {cap + 1} for the >{cap} rows, "
             f"found {len(pool)}"
         )
+    rows = parse_rows(args.rows, cap) if args.rows else None
     specs = plan_trials(
         kinds,
         args.trials,
@@ -199,6 +239,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         args.seed,
         scenario.camera_noise.depth_std_m,
         buckets=model.buckets,
+        rows=rows,
     )
     log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
     log_path.parent.mkdir(parents=True, exist_ok=True)
@@ -212,6 +253,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         "garments": [[g.width_m, g.length_m, list(g.colour)] for g in pool],
         "base_sha256": file_sha256(args.base),
     }
+    if rows is not None:
+        header["rows"] = rows
     kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
     results: dict[int, TrialResult] = dict(enumerate(kept))
     next_to_write = len(kept)  # a resumed log holds these already: append the rest
@@ -254,6 +297,15 @@ def _calibrate(args: argparse.Namespace) -> int:
         print(
             f"measured {len(kinds)} of {len(grasp_kinds(model.actions))} grasp kinds: "
             f"no statistics file written (it needs every kind); trials in {log_path}"
+        )
+        return 0
+    missing = _missing_rows(tables, cap) if rows is not None else []
+    if missing:
+        more = f" and {len(missing) - 4} more" if len(missing) > 4 else ""
+        shown = ", ".join(missing[:4]) + more
+        print(
+            f"no trial of {shown}: no statistics file written (every row needs trials; "
+            f"--add the logs that hold them); trials in {log_path}"
         )
         return 0
     base = yaml.safe_load(Path(args.base).read_text(encoding="utf-8"))

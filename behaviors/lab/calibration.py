@@ -177,8 +177,14 @@ def plan_trials(
     depth_noise_m: float,
     handled: bool = True,
     buckets: CountBuckets = PAPER_BUCKETS,
+    rows: Sequence[int] | None = None,
 ) -> list[TrialSpec]:
     """Trials for every grasp kind × present bucket 1..K, >K, ``trials_per_cell`` each.
+
+    ``rows``: only these present buckets (``1 .. K + 1``, ``K + 1`` = ``>K``);
+    ``None``: all of them.  A trial's seed and pile do not depend on which
+    rows are planned (each cell draws from its own seed sequence child), so a
+    calibration of some rows holds the same trials as the whole one would.
 
     K is ``buckets.cap`` (the model's; 3 by default, the paper's).  ``>K``
     alternates K + 1 and K + 2 garments (only K + 1 if the pool has K + 1); the pile's
@@ -189,20 +195,26 @@ def plan_trials(
     handled each meet both occlusion modes).
 
     Raises:
-        ValueError: ``trials_per_cell < 1`` or a pool of fewer than K + 1 garments.
+        ValueError: ``trials_per_cell < 1``, a pool of fewer than K + 1 garments,
+            or a row outside ``1 .. K + 1``.
     """
     over = buckets.cap + 1  # the first count in >K
     if trials_per_cell < 1:
         raise ValueError(f"trials per cell must be >= 1, got {trials_per_cell}")
     if len(pool) < over:
         raise ValueError(f"the garment pool needs at least {over} garments, has {len(pool)}")
-    cells = [(kind, row) for kind in kinds for row in range(1, over + 1)]
+    all_rows = range(1, over + 1)
+    if rows is not None and any(r not in all_rows for r in rows):
+        raise ValueError(f"rows are present buckets 1..{over}, got {sorted(rows)}")
+    cells = [(kind, row) for kind in kinds for row in all_rows]
     smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
     seeds = np.random.SeedSequence(seed).spawn(len(cells) * trials_per_cell)
     specs: list[TrialSpec] = []
-    for kind, row in cells:
+    for number, (kind, row) in enumerate(cells):
+        if rows is not None and row not in rows:
+            continue
         for t in range(trials_per_cell):
-            child = seeds[len(specs)]
+            child = seeds[number * trials_per_cell + t]
             rng = np.random.default_rng(child)
             present = row if row < over else (over if t % 2 == 0 or len(pool) <= over else over + 1)
             occlusion = "partial" if present < 2 or (t // 2) % 2 == 0 else "total"

@@ -59,6 +59,39 @@ def test_trial_plan_covers_every_cell_and_is_seeded() -> None:
         plan_trials(kinds, 1, POOL[:3], seed=5, depth_noise_m=0.0)
 
 
+def test_a_plan_of_some_rows_holds_the_same_trials_as_the_whole_plan() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)[:2]
+    whole = plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002)
+    part = plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002, rows=[2, 4])
+    assert [s.index for s in part] == list(range(16))
+    assert [s.present for s in part[:8]] == [2] * 4 + [4, 5, 4, 5]
+    same = [s for s in whole if s.present in (2, 4, 5)]
+    strip = [(s.kind, s.present, s.seed, s.garments, s.occlusion, s.handled) for s in same]
+    assert [(s.kind, s.present, s.seed, s.garments, s.occlusion, s.handled) for s in part] == strip
+    with pytest.raises(ValueError, match="rows are present buckets 1..4"):
+        plan_trials(kinds, 1, POOL, seed=5, depth_noise_m=0.0, rows=[5])
+
+
+def test_rows_are_read_as_the_base_count_caps_buckets() -> None:
+    from behaviors.commands.calibrate import parse_rows
+    from behaviors.errors import ExecutiveInputError
+
+    assert parse_rows(["8", "6", "gt8", ">8", "7"], 8) == [6, 7, 8, 9]
+    for bad in ("0", "9", "gt3", "six"):
+        with pytest.raises(ExecutiveInputError, match="--rows: expected present rows 1..8"):
+            parse_rows([bad], 8)
+
+
+def test_rows_no_trial_measured_are_named() -> None:
+    from behaviors.commands.calibrate import _missing_rows
+
+    name = grasp_kinds(PAPER_ACTIONS)[0].name
+    results = [_result(i, name, present, 1, 1) for i, present in enumerate((1, 2, 3))]
+    assert _missing_rows(count(results, [name]), 3) == [f"{name} >3"]
+    results.append(_result(3, name, 5, 1, 1))
+    assert _missing_rows(count(results, [name]), 3) == []
+
+
 def _result(i: int, kind: str, present: int, taken: int | None, seen: int) -> TrialResult:
     return TrialResult(i, kind, present, "partial", i, 0, seen, taken, "")
 
@@ -115,6 +148,7 @@ def test_one_real_trial_in_a_fresh_process() -> None:
     [
         (["--trials", "0"], "calibrate: --trials: expected >= 1, found 0"),
         (["--kinds", "sideways"], "calibrate: --kinds: expected some of"),
+        (["--rows", "4"], "calibrate: --rows: expected present rows 1..3 or gt3"),
     ],
 )
 def test_bad_calibrate_arguments_get_one_line(
