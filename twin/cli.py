@@ -17,19 +17,20 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
 from twin.actions import GraspDepth, Target
 from twin.config import MAX_GARMENTS, Occlusion, SoftWorld, TwinConfig, make_config
 from twin.errors import TwinFault, TwinInputError
-from twin.hand import CONFIGURATIONS
 
-if TYPE_CHECKING:  # the simulator is imported only when a scene is built
+if TYPE_CHECKING:  # the simulator (and numpy) is imported only when a scene is built
+    import numpy as np
+
     from twin.camera import RgbdCapture
     from twin.scene import Twin
 
 
 def _depth_picture(capture: RgbdCapture) -> np.ndarray:
+    import numpy as np
+
     depth = capture.depth
     hit = depth > 0
     out = np.zeros((*depth.shape, 3), dtype=np.uint8)
@@ -54,6 +55,8 @@ def _write_pictures(twin: Twin, out: Path, prefix: str) -> None:
 
 
 def _parse_grasp(text: str) -> tuple[GraspDepth, str]:
+    from twin.hand import CONFIGURATIONS
+
     depth, _, config = text.partition(":")
     depths = [d.value for d in GraspDepth]
     if depth not in depths or config not in CONFIGURATIONS:
@@ -97,6 +100,8 @@ def run_scene(args: argparse.Namespace, config: TwinConfig) -> int:
 def _build_and_write(
     args: argparse.Namespace, config: TwinConfig, grasp: tuple[GraspDepth, str] | None
 ) -> int:
+    import numpy as np
+
     from twin.scene import Twin
 
     out = Path(args.out)

@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from twin.errors import TwinInputError
+
+if TYPE_CHECKING:  # numpy is imported where it is used: the command line's parser needs none
+    import numpy as np
 
 #: Distinct garment colours (RGBA, 0..1), far apart in hue so a colour histogram can
 #: tell them apart: red, blue, green, yellow, purple, orange (hues 0, 221, 130, 53,
@@ -164,6 +166,8 @@ def make_config(
     For a totally occluded pile the first garment is drawn small (0.10-0.13 m)
     so that the others, dropped over it, can hide it completely.
     """
+    import numpy as np
+
     rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(3)[2])
     garments = default_garments(n_garments, rng)
     if occlusion is Occlusion.TOTAL and n_garments >= 2:

@@ -68,7 +68,7 @@ def test_a_plan_of_some_rows_holds_the_same_trials_as_the_whole_plan() -> None:
     same = [s for s in whole if s.present in (2, 4, 5)]
     strip = [(s.kind, s.present, s.seed, s.garments, s.occlusion, s.handled) for s in same]
     assert [(s.kind, s.present, s.seed, s.garments, s.occlusion, s.handled) for s in part] == strip
-    with pytest.raises(ValueError, match="rows are present buckets 1..4"):
+    with pytest.raises(ValueError, match=r"rows are present buckets 1\.\.4"):
         plan_trials(kinds, 1, POOL, seed=5, depth_noise_m=0.0, rows=[5])
 
 
@@ -78,7 +78,7 @@ def test_rows_are_read_as_the_base_count_caps_buckets() -> None:
 
     assert parse_rows(["8", "6", "gt8", ">8", "7"], 8) == [6, 7, 8, 9]
     for bad in ("0", "9", "gt3", "six"):
-        with pytest.raises(ExecutiveInputError, match="--rows: expected present rows 1..8"):
+        with pytest.raises(ExecutiveInputError, match=r"--rows: expected present rows 1\.\.8"):
             parse_rows([bad], 8)
 
 
