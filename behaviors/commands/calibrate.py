@@ -170,9 +170,11 @@ def parse_rows(values: Sequence[str], cap: int) -> list[int]:
 
 def _missing_rows(tables: CountTables, cap: int) -> list[str]:
     """``kind: row`` for every grasp row no trial measured (rows 1..K, >K)."""
-    labels = [*(str(n) for n in range(1, cap + 1)), f">{cap}"]
+    from planning.buckets import CountBuckets
+
+    labels = CountBuckets(cap).labels
     return [
-        f"{kind} {labels[row - 1]}"
+        f"{kind} {labels[row]}"
         for kind, table in tables.grasp.items()
         for row in range(1, cap + 2)
         if int(table[row].sum()) == 0
