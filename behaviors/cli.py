@@ -24,19 +24,28 @@ from perception.errors import PerceptionInputError
 from planning.errors import PlanningInputError
 from twin.errors import TwinInputError
 
-#: Modules whose ``register(subparsers)`` adds subcommands.
-COMMAND_MODULES = (
-    "planning.cli",
-    "planning.solver_cli",
-    "perception.cli",
-    "twin.cli",
-    "behaviors.commands.episodes",
-    "behaviors.commands.calibrate",
-    "behaviors.commands.experiment",
-    "behaviors.commands.report",
-    "behaviors.commands.learn",
-    "behaviors.commands.improve",
-)
+#: Each subcommand → the module whose ``register(subparsers)`` adds it. A command
+#: line naming one of them imports only that module (``clothsep model check`` pays
+#: for no scenario, batch or scene code); ``clothsep --help`` imports them all.
+COMMANDS: dict[str, str] = {
+    "model": "planning.cli",
+    "solve": "planning.solver_cli",
+    "simulate-model": "planning.solver_cli",
+    "analyze": "planning.solver_cli",
+    "perceive": "perception.cli",
+    "synth-frame": "perception.cli",
+    "scene": "twin.cli",
+    "tree": "behaviors.commands.episodes",
+    "run": "behaviors.commands.episodes",
+    "replay": "behaviors.commands.episodes",
+    "calibrate": "behaviors.commands.calibrate",
+    "experiment": "behaviors.commands.experiment",
+    "report": "behaviors.commands.report",
+    "learn": "behaviors.commands.learn",
+    "improve": "behaviors.commands.improve",
+}
+#: The modules of :data:`COMMANDS`, in the order ``clothsep --help`` lists them.
+COMMAND_MODULES = tuple(dict.fromkeys(COMMANDS.values()))
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
 BENCH_MODULES = {
@@ -110,15 +119,27 @@ def _bench(args: argparse.Namespace) -> int:
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Return the parser with every package's subcommands registered."""
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """Return the parser with every package's subcommands registered.
+
+    With ``command`` one of :data:`COMMANDS` (or ``"bench"``), only the module
+    that registers it is imported and registered.
+    """
+    if command in COMMANDS:
+        modules: tuple[str, ...] = (COMMANDS[command],)
+    elif command == "bench":
+        modules = ()
+    else:
+        modules = COMMAND_MODULES
     parser = argparse.ArgumentParser(
         prog="clothsep",
         description="Robotized clothes separation: digital twin, perception, POMDP planning.",
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in COMMAND_MODULES:
+    for name in modules:
         importlib.import_module(name).register(sub)
+    if command in COMMANDS:
+        return parser
     bench = sub.add_parser("bench", help="run a part's benchmarks and print median figures")
     bench.add_argument("part", choices=sorted(BENCH_MODULES))
     bench.add_argument(
@@ -173,8 +194,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the process exit status."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(words[0] if words else None)
+    args = parser.parse_args(words)
     try:
         status: int = args.func(args)
     except INPUT_ERRORS as error:

@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import argparse
+import importlib
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
-from behaviors.cli import build_parser, main
+from behaviors.cli import COMMAND_MODULES, COMMANDS, build_parser, main
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_help_lists_bench() -> None:
@@ -31,3 +36,35 @@ def test_building_the_command_line_loads_no_simulator_and_no_point_clouds() -> N
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
     assert "pybullet build time" not in out.stderr
+
+
+@pytest.mark.parametrize("module", COMMAND_MODULES)
+def test_each_module_registers_exactly_the_commands_the_map_names(module: str) -> None:
+    parser = argparse.ArgumentParser()
+    sub = parser.add_subparsers()
+    importlib.import_module(module).register(sub)
+    assert sorted(sub.choices) == sorted(c for c, m in COMMANDS.items() if m == module)
+
+
+def test_help_lists_every_command_and_one_command_builds_only_its_own() -> None:
+    listed = build_parser().format_help()
+    assert all(command in listed for command in [*COMMANDS, "bench"])
+    alone = build_parser("model").format_help()
+    assert "model" in alone
+    assert "experiment" not in alone
+    assert "bench" not in alone
+    assert "experiment" not in build_parser("bench").format_help()
+
+
+def test_model_check_imports_no_scenario_batch_or_scene_code() -> None:
+    code = (
+        "import sys; from behaviors.cli import main; "
+        "status = main(['model', 'check', 'models/paper.yaml']); "
+        "print(status, sorted(m for m in sys.modules if m.startswith(('behaviors.', 'twin.', "
+        "'perception.')) and m not in ('behaviors.cli', 'behaviors.errors', 'twin.errors', "
+        "'perception.errors')))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
+    )
+    assert out.stdout.splitlines()[-1] == "0 []"
