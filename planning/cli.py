@@ -1,4 +1,4 @@
-"""Subcommands contributed by ``planning``: ``clothsep model check|export|synthetic``."""
+"""Subcommands contributed by ``planning``: ``clothsep model check|export|synthetic|widen``."""
 
 from __future__ import annotations
 
@@ -96,8 +96,28 @@ def _synthetic(args: argparse.Namespace) -> int:
     return 0
 
 
+def _widen(args: argparse.Namespace) -> int:
+    import yaml
+
+    from planning.files import write_text_atomic
+    from planning.statistics import parse_statistics
+    from planning.widen import widen_statistics
+
+    data = widen_statistics(args.file, args.count_cap)
+    parse_statistics(data, args.output)  # the widened file must build, before it is written
+    header = (
+        "# Widened by `clothsep model widen` (planning/widen.py): rows past the source's\n"
+        "# count cap repeat its top row, an assumption, not a measurement: a prior\n"
+        "# for `clothsep learn --prior-weight N`.\n"
+    )
+    write_text_atomic(args.output, header + yaml.safe_dump(data, sort_keys=False))
+    size = args.count_cap + 2
+    print(f"wrote {args.output}: count cap {args.count_cap}, {size * size} states")
+    return 0
+
+
 def register(subparsers: argparse._SubParsersAction[Any]) -> None:
-    """Add ``model check`` and ``model export`` to ``clothsep``."""
+    """Add ``model check|export|synthetic|widen`` to ``clothsep``."""
     model = subparsers.add_parser(
         "model", help="check or export a model (statistics file or .pomdp)"
     )
@@ -119,3 +139,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     )
     synthetic.add_argument("-o", "--output", required=True, help="the statistics file to write")
     synthetic.set_defaults(func=_synthetic)
+    widen = sub.add_parser(
+        "widen",
+        help="write a statistics file at a larger count cap (its top row repeated past it)",
+    )
+    widen.add_argument("file", help="the statistics file to widen")
+    widen.add_argument(
+        "--count-cap", type=int, required=True, help="K: counts 0..K and >K per area"
+    )
+    widen.add_argument("-o", "--output", required=True, help="the statistics file to write")
+    widen.set_defaults(func=_widen)
