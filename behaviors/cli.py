@@ -24,28 +24,29 @@ from perception.errors import PerceptionInputError
 from planning.errors import PlanningInputError
 from twin.errors import TwinInputError
 
-#: Each subcommand → the module whose ``register(subparsers)`` adds it. A command
-#: line naming one of them imports only that module (``clothsep model check`` pays
-#: for no scenario, batch or scene code); ``clothsep --help`` imports them all.
-COMMANDS: dict[str, str] = {
-    "model": "planning.cli",
-    "solve": "planning.solver_cli",
-    "simulate-model": "planning.solver_cli",
-    "analyze": "planning.solver_cli",
-    "perceive": "perception.cli",
-    "synth-frame": "perception.cli",
-    "scene": "twin.cli",
-    "tree": "behaviors.commands.episodes",
-    "run": "behaviors.commands.episodes",
-    "replay": "behaviors.commands.episodes",
-    "calibrate": "behaviors.commands.calibrate",
-    "experiment": "behaviors.commands.experiment",
-    "report": "behaviors.commands.report",
-    "learn": "behaviors.commands.learn",
-    "improve": "behaviors.commands.improve",
+#: Each subcommand → the modules whose ``register(subparsers)`` build it, in order
+#: (``scene`` is the twin's, with ``--scenario`` added by the episodes' module). A
+#: command line naming one of them imports only those (``clothsep model check``
+#: pays for no scenario, batch or scene code); ``clothsep --help`` imports them all.
+COMMANDS: dict[str, tuple[str, ...]] = {
+    "model": ("planning.cli",),
+    "solve": ("planning.solver_cli",),
+    "simulate-model": ("planning.solver_cli",),
+    "analyze": ("planning.solver_cli",),
+    "perceive": ("perception.cli",),
+    "synth-frame": ("perception.cli",),
+    "scene": ("twin.cli", "behaviors.commands.episodes"),
+    "tree": ("behaviors.commands.episodes",),
+    "run": ("behaviors.commands.episodes",),
+    "replay": ("behaviors.commands.episodes",),
+    "calibrate": ("behaviors.commands.calibrate",),
+    "experiment": ("behaviors.commands.experiment",),
+    "report": ("behaviors.commands.report",),
+    "learn": ("behaviors.commands.learn",),
+    "improve": ("behaviors.commands.improve",),
 }
-#: The modules of :data:`COMMANDS`, in the order ``clothsep --help`` lists them.
-COMMAND_MODULES = tuple(dict.fromkeys(COMMANDS.values()))
+#: The modules of :data:`COMMANDS`, in the order ``clothsep --help`` registers them.
+COMMAND_MODULES = tuple(dict.fromkeys(m for modules in COMMANDS.values() for m in modules))
 
 #: ``clothsep bench PART`` → module whose ``run(repeats) -> dict`` measures it.
 BENCH_MODULES = {
@@ -122,11 +123,11 @@ def _bench(args: argparse.Namespace) -> int:
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """Return the parser with every package's subcommands registered.
 
-    With ``command`` one of :data:`COMMANDS` (or ``"bench"``), only the module
-    that registers it is imported and registered.
+    With ``command`` one of :data:`COMMANDS` (or ``"bench"``), only the modules
+    that build it are imported and registered.
     """
     if command in COMMANDS:
-        modules: tuple[str, ...] = (COMMANDS[command],)
+        modules = COMMANDS[command]
     elif command == "bench":
         modules = ()
     else:

@@ -38,12 +38,24 @@ def test_building_the_command_line_loads_no_simulator_and_no_point_clouds() -> N
     assert "pybullet build time" not in out.stderr
 
 
-@pytest.mark.parametrize("module", COMMAND_MODULES)
-def test_each_module_registers_exactly_the_commands_the_map_names(module: str) -> None:
+def _subcommand_help(parser: argparse.ArgumentParser, command: str) -> str:
+    actions = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    return str(actions[0].choices[command].format_help())
+
+
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+def test_a_command_built_alone_is_the_command_of_the_whole_parser(command: str) -> None:
+    whole = build_parser()
+    alone = build_parser(command)
+    assert _subcommand_help(alone, command) == _subcommand_help(whole, command)
+
+
+def test_the_modules_register_every_command_the_map_names_and_no_other() -> None:
     parser = argparse.ArgumentParser()
     sub = parser.add_subparsers()
-    importlib.import_module(module).register(sub)
-    assert sorted(sub.choices) == sorted(c for c, m in COMMANDS.items() if m == module)
+    for module in COMMAND_MODULES:
+        importlib.import_module(module).register(sub)
+    assert sorted(sub.choices) == sorted(COMMANDS)
 
 
 def test_help_lists_every_command_and_one_command_builds_only_its_own() -> None:
