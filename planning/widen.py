@@ -22,6 +22,7 @@ the default; discount, rewards and smoothing are the source's.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from pathlib import Path
 from typing import Any
@@ -85,12 +86,7 @@ def widen_statistics(path: str | Path, cap: int) -> dict[str, Any]:
             f"measurement. Its provenance: {stats.provenance}"
         ),
         "discount": stats.discount,
-        "rewards": {
-            "remove_several": stats.rewards.remove_several,
-            "remove_one": stats.rewards.remove_one,
-            "remove_last": stats.rewards.remove_last,
-            "otherwise": stats.rewards.otherwise,
-        },
+        "rewards": dataclasses.asdict(stats.rewards),
         "more_than_cap": {cap + 1: 0.5, cap + 2: 0.5},
         "smoothing": {"alpha": stats.smoothing_alpha},
         "actions": "paper",
