@@ -57,6 +57,7 @@ BENCH_MODULES = {
     "twin": "twin.bench",
     "separation": "twin.separation",
     "counting": "behaviors.lab.counting",
+    "startup": "behaviors.lab.startup_bench",
 }
 
 #: ``clothsep bench`` options beyond ``--json``, and the parts that take each (the

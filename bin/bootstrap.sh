@@ -38,6 +38,10 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
         exit 1
     fi
     rm -f "$log"
+    # An editable install leaves the package's own modules uncompiled; where
+    # PYTHONDONTWRITEBYTECODE is set every command would compile them again
+    # (about 60 ms of `clothsep model check`).
+    "$VENV/bin/python" -m compileall -q "$ROOT/twin" "$ROOT/perception" "$ROOT/planning" "$ROOT/behaviors" >/dev/null
     "$VENV/bin/python" -c "import planning, perception, twin, behaviors, open3d, pybullet, py_trees"
     echo "$want" > "$stamp"
 fi
