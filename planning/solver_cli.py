@@ -62,9 +62,8 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     p.add_argument(
         "--garments",
         type=int,
-        choices=(3, 5),
         default=3,
-        help="garments on the right at the start (statistics files only)",
+        help="garments on the right at the start (statistics files only; default 3)",
     )
     p.add_argument("--max-steps", type=int, default=100, help="actions per episode at most")
     p.add_argument("--json", action="store_true", help="print the figures as JSON")
@@ -167,6 +166,8 @@ def _simulate(args: argparse.Namespace) -> int:
 
     if args.episodes < 1:
         raise PlanningInputError(f"--episodes: expected at least 1, found {args.episodes}")
+    if args.garments < 1:
+        raise PlanningInputError(f"--garments: expected at least 1, found {args.garments}")
     clothes = load_clothes_or_none(args.model)
     model = clothes.pomdp if clothes is not None else load_model(args.model)
     agent: Agent

@@ -116,3 +116,22 @@ def test_bad_input_is_one_line_and_exit_2(
         )
         == 2
     )
+
+
+def test_simulate_model_takes_piles_beyond_the_count_cap(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    k8 = Path(PAPER).with_name("twin-k8-learned")
+    args = ["simulate-model", f"{k8}.yaml", f"{k8}.policy"]
+    assert main([*args, "--garments", "8", "--episodes", "20", "--seed", "1", "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert figures["garments"] == 8
+    goal_fraction = figures["goal_reached_percent"] / 100
+    assert goal_fraction > 0.5  # the K = 8 policy separates most 8-garment piles of its model
+    # eight garments cannot be removed one at a time in fewer than eight actions
+    assert figures["average_actions"] >= 8 * goal_fraction
+
+
+def test_simulate_model_refuses_an_empty_pile(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["simulate-model", PAPER, "mdp", "--garments", "0"]) == 2
+    assert "--garments: expected at least 1, found 0" in capsys.readouterr().err
