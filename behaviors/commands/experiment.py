@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
-import json
 import statistics
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -60,7 +58,7 @@ def _experiment(args: argparse.Namespace) -> int:
 
 def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
     from behaviors.lab.episode_batch import episode_line, run_episode_batch
-    from behaviors.lab.experiments import render_table, table_iii
+    from behaviors.lab.experiments import render_table, table_iii, table_json
 
     def print_row(row: dict[str, Any]) -> None:
         if not (args.json or args.quiet):
@@ -76,15 +74,14 @@ def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
         on_row=print_row,
     )
     table = table_iii(result.rows)
-    walls = result.walls_s
     if args.json:
-        print(json.dumps([dataclasses.asdict(r) for r in table], indent=2))
-    else:
-        print(render_table(table))
-        if walls:
-            print(
-                f"wall time per episode run here: median {statistics.median(walls):.1f} s "
-                f"over {len(walls)} (workers side by side)"
-            )
-        print(f"episode logs and episodes.jsonl in {args.out}")
+        print(table_json(table, result.walls_s))
+        return 0
+    print(render_table(table))
+    for name, walls in result.walls_s.items():
+        print(
+            f"{name}: wall time per episode run here: median {statistics.median(walls):.1f} s "
+            f"over {len(walls)} (workers side by side)"
+        )
+    print(f"episode logs and episodes.jsonl in {args.out}")
     return 0

@@ -19,10 +19,11 @@ from behaviors.lab.experiments import EpisodeJob
 
 @dataclass(frozen=True)
 class BatchResult:
-    """Every job's summary row (job order) and the wall times of the episodes run here (s)."""
+    """Every job's summary row (job order), and per scenario name the wall times (s) of
+    its episodes run here (resumed episodes have none: a log does not keep it)."""
 
     rows: list[dict[str, Any]]
-    walls_s: list[float]
+    walls_s: dict[str, list[float]]
 
 
 def episode_line(row: dict[str, Any]) -> str:
@@ -65,7 +66,7 @@ def run_episode_batch(
     progress = Progress(len(jobs), quiet=quiet)
     progress.resumed(bool(row["separated"]) for row in rows.values())
     written = 0
-    walls: list[float] = []
+    walls: dict[str, list[float]] = {}
     out.mkdir(parents=True, exist_ok=True)
     with (out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
         log = EpisodeLogWriter(stream)
@@ -78,7 +79,7 @@ def run_episode_batch(
                 written += 1
 
         def on_result(position: int, row: dict[str, Any]) -> None:
-            walls.append(float(row.pop(WALL_KEY)))
+            walls.setdefault(str(row["scenario"]), []).append(float(row.pop(WALL_KEY)))
             rows[todo[position]] = row
             if on_row is not None:
                 on_row(row)

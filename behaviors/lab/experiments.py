@@ -9,9 +9,10 @@ replay`` checks like any other.  Table III's columns, per scenario:
   with its Wilson 95 % interval;
 - *actions*: mean actions per episode, with its Student-t 95 % interval;
 - *action diversity*: mean distinct actions per episode, and as % of the
-  model's actions (the paper's "% of the 22 actions used");
+  model's actions (the paper's "% of the 22 actions used"), with the
+  Student-t 95 % interval of the mean;
 - *first removal*: mean 1-based action number of the first removal (over the
-  episodes with one);
+  episodes with one), with its Student-t 95 % interval;
 - what the paper could not show: garments removed, lost off the table and
   stray (on the table, in no area) at the end; the mean discounted return
   (the step rewards discounted by the model's discount, as the POMDP scores
@@ -119,8 +120,11 @@ class TableRow:
         actions_mean: mean actions per episode.
         actions_interval: Student-t 95 % interval of that mean.
         diversity_mean: mean distinct actions per episode.
-        diversity_percent: that as % of the model's actions (None if unknown).
+        diversity_interval: Student-t 95 % interval of that mean (distinct actions).
+        diversity_percent: that mean as % of the model's actions (None if unknown).
         first_removal_mean: mean first-removal action number, ``None`` if no episode removed.
+        first_removal_interval: Student-t 95 % interval of that mean (None likewise).
+        first_removal_episodes: episodes with a removal (the mean's n).
         removed_mean: mean garments in the basket at the end.
         lost: garments off the table at the end, summed over the episodes.
         stray: garments on the table but in neither area at the end, summed.
@@ -140,8 +144,11 @@ class TableRow:
     actions_mean: float
     actions_interval: tuple[float, float]
     diversity_mean: float
+    diversity_interval: tuple[float, float]
     diversity_percent: float | None
     first_removal_mean: float | None
+    first_removal_interval: tuple[float, float] | None
+    first_removal_episodes: int
     removed_mean: float
     lost: int
     stray: int
@@ -173,7 +180,8 @@ def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
     firsts = [r["first_removal_action"] for r in group if r["first_removal_action"]]
     separated = sum(bool(r["separated"]) for r in group)
     actions = [float(r["actions"]) for r in group]
-    diversity = statistics.fmean(r["distinct_actions"] for r in group)
+    distinct = [float(r["distinct_actions"]) for r in group]
+    diversity = statistics.fmean(distinct)
     sizes = {r.get("model_actions") for r in group}
     size = sizes.pop() if len(sizes) == 1 else None
     returns = [r["discounted_return"] for r in group if "discounted_return" in r]
@@ -185,8 +193,11 @@ def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
         actions_mean=statistics.fmean(actions),
         actions_interval=mean_interval(actions),
         diversity_mean=diversity,
+        diversity_interval=mean_interval(distinct),
         diversity_percent=None if not size else 100.0 * diversity / float(size),
         first_removal_mean=statistics.fmean(firsts) if firsts else None,
+        first_removal_interval=mean_interval([float(f) for f in firsts]) if firsts else None,
+        first_removal_episodes=len(firsts),
         removed_mean=statistics.fmean(r["garments_removed"] for r in group),
         lost=sum(int(r.get("garments_lost", 0)) for r in group),
         stray=sum(int(r.get("garments_stray", 0)) for r in group),
@@ -207,9 +218,17 @@ def _percent(interval: tuple[float, float]) -> tuple[float, float]:
 
 HEAD = (
     f"{'scenario':<32} {'n':>4} {'goal %':>6} {'(95%)':>7} {'actions':>7} {'(95%)':>11} "
-    f"{'diversity':>9} {'(% of A)':>8} {'1st rem.':>8} {'removed':>7} {'lost':>4} "
-    f"{'stray':>5} {'return':>6}  outcomes g/t/a/f  goal, left  moves >=2"
+    f"{'diversity':>9} {'(95%)':>9} {'(% of A)':>8} {'1st rem.':>8} {'(95%)':>9} "
+    f"{'removed':>7} {'lost':>4} {'stray':>5} {'return':>6}  outcomes g/t/a/f  goal, left  "
+    "moves >=2"
 )
+
+
+def interval_text(interval: tuple[float, float] | None, n: int, digits: int = 1) -> str:
+    """``low-high`` of a mean's interval, ``-`` where there is none (no value, or n < 2)."""
+    if interval is None or n < 2:
+        return "-"
+    return f"{interval[0]:.{digits}f}-{interval[1]:.{digits}f}"
 
 
 def render_table(table: Sequence[TableRow]) -> str:
@@ -217,24 +236,44 @@ def render_table(table: Sequence[TableRow]) -> str:
     lines = [HEAD]
     for r in table:
         first = "-" if r.first_removal_mean is None else f"{r.first_removal_mean:.1f}"
+        first_ci = interval_text(r.first_removal_interval, r.first_removal_episodes)
         counts = "/".join(str(r.outcomes[k]) for k in OUTCOME_ORDER)
         goal_ci = f"{r.goal_interval[0]:.0f}-{r.goal_interval[1]:.0f}"
-        low, high = r.actions_interval
-        actions_ci = "-" if r.episodes < 2 else f"{low:.1f}-{high:.1f}"
+        actions_ci = interval_text(r.actions_interval, r.episodes)
+        diversity_ci = interval_text(r.diversity_interval, r.episodes)
         share = "-" if r.diversity_percent is None else f"{r.diversity_percent:.0f}%"
         ret = "-" if r.return_mean is None else f"{r.return_mean:.2f}"
         lines.append(
             f"{r.scenario:<32} {r.episodes:>4} {r.goal_percent:>6.0f} {goal_ci:>7} "
-            f"{r.actions_mean:>7.1f} {actions_ci:>11} {r.diversity_mean:>9.1f} {share:>8} "
-            f"{first:>8} {r.removed_mean:>7.2f} {r.lost:>4} {r.stray:>5} {ret:>6}  "
-            f"{counts:<16}  {r.goal_with_garments_left:>10}  "
-            f"{r.moves_taking_several}/{r.moves}"
+            f"{r.actions_mean:>7.1f} {actions_ci:>11} {r.diversity_mean:>9.1f} "
+            f"{diversity_ci:>9} {share:>8} {first:>8} {first_ci:>9} {r.removed_mean:>7.2f} "
+            f"{r.lost:>4} {r.stray:>5} {ret:>6}  {counts:<16}  "
+            f"{r.goal_with_garments_left:>10}  {r.moves_taking_several}/{r.moves}"
         )
         if r.paper_row:
             p = PAPER_TABLE_III[r.paper_row]
             lines.append(
                 f"{'  paper: ' + r.paper_row:<32} {'':>4} {p.goal_percent:>6.0f} {'':>7} "
-                f"{p.actions:>7.2f} {'':>11} {'':>9} {p.diversity_percent:>7.0f}% "
+                f"{p.actions:>7.2f} {'':>11} {'':>9} {'':>9} {p.diversity_percent:>7.0f}% "
                 f"{p.first_removal:>8.2f}"
             )
     return "\n".join(lines)
+
+
+def table_json(table: Sequence[TableRow], walls_s: dict[str, list[float]] | None = None) -> str:
+    """Table III as JSON: each row's fields, ``paper`` (the paper's row it reproduces, or
+    null) and, where ``walls_s`` has the scenario's episodes run here, ``wall_s_median``
+    and ``wall_episodes`` (wall seconds per episode; absent from resumed episodes)."""
+    import json
+
+    out = []
+    for r in table:
+        entry = dataclasses.asdict(r)
+        paper = PAPER_TABLE_III.get(r.paper_row)
+        entry["paper"] = None if paper is None else dataclasses.asdict(paper)
+        walls = (walls_s or {}).get(r.scenario.removesuffix(" (diagnostic)"), [])
+        if walls:
+            entry["wall_s_median"] = statistics.median(walls)
+            entry["wall_episodes"] = len(walls)
+        out.append(entry)
+    return json.dumps(out, indent=2)

@@ -8,12 +8,17 @@ row) it writes:
   row it reproduces (if it names one), with n and the intervals;
 - ``fig4-<scenario>.png``: the paper's Fig. 4 for each scenario — how often
   each action was chosen, over all its episodes' planning steps;
-- ``contact-<scenario>-<outcome>.png``: for each scenario and each outcome
+- ``fig5-<scenario>.png``: the paper's Fig. 5 for each POMDP scenario — the
+  action values of its policy over beliefs reachable from b0 (``clothsep
+  analyze``; the model and policy named in its first episode's log header);
+- ``fig6-<scenario>-<outcome>-seed<N>.png``: the paper's Fig. 6 — the belief
+  over the steps of the first episode of each outcome kind, drawn from its log;
+- ``<scenario>-<outcome>-seed<N>.png``: for each scenario and each outcome
   kind that occurred (goal and separated, goal with garments left,
   truncated, aborted, failed), the first such episode replayed from its log
   with the camera picture of every step (behaviors/episodes/frames.py) — each replay
   in a fresh process, where the twin reproduces the run bit for bit;
-- ``index.md``: the table and links to every picture.
+- ``index.md``: the table and every picture.
 """
 
 from __future__ import annotations
@@ -71,22 +76,24 @@ def outcome_kind(row: dict[str, Any]) -> str:
 def markdown_table(table: Sequence[TableRow]) -> str:
     """Table III as a Markdown table, the paper's row under each scenario that names one."""
     lines = [
-        "| scenario | n | goal % (95 %) | actions (95 %) | diversity (% of A) | 1st removal "
-        "| removed | lost | stray | return | goal / truncated / aborted / failed "
-        "| goal, garments left | moves taking ≥ 2 |",
+        "| scenario | n | goal % (95 %) | actions (95 %) | diversity (95 %), % of A "
+        "| 1st removal (95 %) | removed | lost | stray | return "
+        "| goal / truncated / aborted / failed | goal, garments left | moves taking ≥ 2 |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in table:
-        first = "–" if r.first_removal_mean is None else f"{r.first_removal_mean:.1f}"
         share = "–" if r.diversity_percent is None else f"{r.diversity_percent:.0f} %"
         ret = "–" if r.return_mean is None else f"{r.return_mean:.2f}"
-        low, high = r.actions_interval
-        actions = f"{r.actions_mean:.1f}" + ("" if r.episodes < 2 else f" ({low:.1f}–{high:.1f})")
+        actions = _with_interval(r.actions_mean, r.actions_interval, r.episodes)
+        diversity = _with_interval(r.diversity_mean, r.diversity_interval, r.episodes)
+        first = _with_interval(
+            r.first_removal_mean, r.first_removal_interval, r.first_removal_episodes
+        )
         counts = " / ".join(str(r.outcomes[k]) for k in OUTCOME_ORDER)
         lines.append(
             f"| {r.scenario} | {r.episodes} | {r.goal_percent:.0f} "
             f"({r.goal_interval[0]:.0f}–{r.goal_interval[1]:.0f}) | {actions} "
-            f"| {r.diversity_mean:.1f} ({share}) | {first} | {r.removed_mean:.2f} | {r.lost} "
+            f"| {diversity}, {share} | {first} | {r.removed_mean:.2f} | {r.lost} "
             f"| {r.stray} | {ret} | {counts} | {r.goal_with_garments_left} "
             f"| {r.moves_taking_several} / {r.moves} |"
         )
@@ -94,9 +101,18 @@ def markdown_table(table: Sequence[TableRow]) -> str:
             p = PAPER_TABLE_III[r.paper_row]
             lines.append(
                 f"| *paper: {p.label}* | | {p.goal_percent:.0f} | {p.actions:g} "
-                f"| ({p.diversity_percent:.0f} %) | {p.first_removal:g} | | | | | | | |"
+                f"| {p.diversity_percent:.0f} % | {p.first_removal:g} | | | | | | | |"
             )
     return "\n".join(lines) + "\n"
+
+
+def _with_interval(mean: float | None, interval: tuple[float, float] | None, n: int) -> str:
+    """``mean (low–high)``; the interval left out for n < 2, ``–`` for no mean."""
+    if mean is None:
+        return "–"
+    if interval is None or n < 2:
+        return f"{mean:.1f}"
+    return f"{mean:.1f} ({interval[0]:.1f}–{interval[1]:.1f})"
 
 
 def action_counts(rows: Sequence[tuple[Path, dict[str, Any]]]) -> Counter[str]:
@@ -137,6 +153,37 @@ def write_action_histogram(counts: Counter[str], title: str, path: Path) -> None
     ax.set_title(title, fontsize=10)
     fig.tight_layout()
     write_figure_png(fig, path)
+
+
+def write_policy_figure(log: Path, path: Path) -> bool:
+    """The paper's Fig. 5 for the scenario of the episode ``log``: its policy's action
+    values over beliefs reachable from b0 (seed 0, as ``clothsep analyze``).  False,
+    and nothing written, for a planner without a policy (mdp, oracle, random)."""
+    import numpy as np
+
+    from behaviors.episodes.replay import scenario_of_log
+    from planning.dominance import analyze, plot_action_values, reachable_beliefs
+    from planning.loading import load_model
+    from planning.policy_files import read_policy
+
+    scenario = scenario_of_log(log, read_log(log)[0])
+    if scenario.planner != "pomdp":
+        return False
+    model = load_model(scenario.model)
+    policy = read_policy(scenario.policy, model)
+    rng = np.random.default_rng(0)
+    reports = analyze(model, policy, reachable_beliefs(model, policy, rng))
+    plot_action_values(model, policy, reports, str(path), rng)
+    return True
+
+
+def write_belief_figure(log: Path, path: Path) -> None:
+    """The paper's Fig. 6 for one episode: its belief over the planning steps, from its log."""
+    from behaviors.episodes.belief_png import write_belief_png
+    from behaviors.episodes.episode_log import step_from_line
+
+    records = [step_from_line(line) for line in read_log(log) if line["type"] == "step"]
+    write_belief_png(records, path)
 
 
 @dataclass(frozen=True)
@@ -188,15 +235,23 @@ def write_report(
         title = f"{name}: actions chosen over {len(group)} episodes (paper Fig. 4)"
         write_action_histogram(action_counts(group), title, path)
         figures.append(path)
+    policies = []
+    for name, group in by_scenario.items():
+        path = out / f"fig5-{name}.png"
+        if write_policy_figure(log_path(*group[0]), path):
+            policies.append(path)
+    beliefs = []
     jobs: list[SheetJob] = []
-    if sheets:
-        for name, group in by_scenario.items():
-            firsts: dict[str, tuple[Path, dict[str, Any]]] = {}
-            for folder, row in group:
-                firsts.setdefault(outcome_kind(row), (folder, row))
-            for kind, (folder, row) in firsts.items():
-                directory = out / "frames" / f"{name}-{kind}-seed{row['seed']}"
-                jobs.append(SheetJob(str(log_path(folder, row)), str(directory)))
+    for name, group in by_scenario.items():
+        firsts: dict[str, tuple[Path, dict[str, Any]]] = {}
+        for folder, row in group:
+            firsts.setdefault(outcome_kind(row), (folder, row))
+        for kind, (folder, row) in firsts.items():
+            episode = f"{name}-{kind}-seed{row['seed']}"
+            beliefs.append(out / f"fig6-{episode}.png")
+            write_belief_figure(log_path(folder, row), beliefs[-1])
+            if sheets:
+                jobs.append(SheetJob(str(log_path(folder, row)), str(out / "frames" / episode)))
     made = run_batch(run_sheet_job, jobs, workers=workers) if jobs else []
     sheet_links = []
     for job, sheet in zip(jobs, made, strict=True):
@@ -207,8 +262,13 @@ def write_report(
     index = ["# Experiment report", "", f"From {sources} ({len(pairs)} episodes).", ""]
     index += ["## Table III", "", markdown_table(table), "## Actions chosen (Fig. 4)", ""]
     index += [f"![{p.stem}]({p.name})" for p in figures]
+    if policies:
+        index += ["", "## The policy's action values (Fig. 5)", ""]
+        index += [f"![{p.stem}]({p.name})" for p in policies]
+    index += ["", "## The belief over one episode per outcome kind (Fig. 6)", ""]
+    index += [f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in beliefs]
     if sheet_links:
         index += ["", "## One episode per outcome kind (replayed from its log)", ""]
         index += [f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in sheet_links]
     write_text_atomic(out / "index.md", "\n".join(index) + "\n")
-    return written + figures + sheet_links + [out / "index.md"]
+    return written + figures + policies + beliefs + sheet_links + [out / "index.md"]

@@ -62,7 +62,11 @@ def test_table_iii_per_scenario() -> None:
     assert cells[-3:] == ["2/0/0/1", "1", "3/7"]  # 3 of 7 moves took two or more
     assert (a.moves, a.moves_taking_several) == (7, 3)
     assert text[2].split()[:5] == ["paper:", "pomdp-3-partial", "90", "12.10", "36%"]
-    assert text[3].split()[8] == "-"  # no first removal in b
+    # distinct actions 2, 2, 3: 7/3 +- 4.303 * 0.577 / sqrt(3); first removals 1, 2, 3: 2 +- 2.48
+    assert cells[6:11] == ["2.3", "0.9-3.8", "11%", "2.0", "-0.5-4.5"]
+    assert a.first_removal_episodes == 3 and b.first_removal_episodes == 0
+    assert b.first_removal_interval is None
+    assert text[3].split()[7:11] == ["-", "27%", "-", "-"]  # one episode, no removal in b
     assert a.lost == 0 and a.stray == 0 and a.goal_interval[0] < 33 < a.goal_interval[1]
 
 

@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
 from behaviors.cli import main
-from behaviors.episodes.episode_log import FORMAT, dumps
+from behaviors.episodes.episode_log import dumps
+from behaviors.episodes.scenario import load_scenario
+from behaviors.episodes.session import run_scenario
 from behaviors.lab.report import outcome_kind, write_report
+from tests.behaviors.conftest import write_scenario
+from tests.behaviors.fakes import fake_builder
 
 
 def _row(seed: int, outcome: str, separated: bool, removed: int) -> dict[str, object]:
@@ -22,14 +27,24 @@ def _row(seed: int, outcome: str, separated: bool, removed: int) -> dict[str, ob
     }  # fmt: skip
 
 
+#: The paper's model and policy: Fig. 5 is drawn for them (the fakes' planner ignores them).
+MODELS = Path(__file__).resolve().parents[3] / "models"
+
+
 def _results(
     tmp_path: Path,
     name: str = "batch",
     scenario: str = "twin-3",
     seeds: tuple[int, ...] = (1, 2, 3),
+    planner: str = "pomdp",
 ) -> Path:
+    """A batch folder: rows with chosen outcomes, each with an episode log the fakes wrote."""
     results = tmp_path / name
     results.mkdir()
+    source = write_scenario(
+        tmp_path, name=scenario, planner=planner,
+        model=str(MODELS / "paper.yaml"), policy=str(MODELS / "paper.policy"),
+    )  # fmt: skip
     kinds = [("goal", True, 3), ("goal", False, 2), ("truncated", False, 0)]
     rows = [
         {**_row(seed, *kinds[i % 3]), "scenario": scenario, "log": f"x/{scenario}-seed{seed}.jsonl"}
@@ -37,34 +52,40 @@ def _results(
     ]
     lines = [{"type": "header", "jobs": len(rows)}, *rows]
     (results / "episodes.jsonl").write_text("".join(dumps(r) + "\n" for r in lines))
-    header = {"type": "header", "format": FORMAT, "scenario": {}, "seed": 1}
-    header.update({"model_sha256": None, "policy_sha256": None})
     for seed in seeds:  # the logs lie beside episodes.jsonl, not where the rows say
-        steps = [{"type": "step", "action_name": name} for name in ("move R->L", "remove L")]
-        steps.append({"type": "step", "action_name": ""})  # the last step: no action
-        log = [header, *steps, {"type": "summary"}]
-        (results / f"{scenario}-seed{seed}.jsonl").write_text("".join(dumps(x) + "\n" for x in log))
+        with (results / f"{scenario}-seed{seed}.jsonl").open("w", encoding="utf-8") as log:
+            run_scenario(replace(load_scenario(source), seed=seed), fake_builder, log=log)
     return results
 
 
 def test_report_writes_the_table_beside_the_paper_and_fig4(tmp_path: Path) -> None:
     written = write_report(_results(tmp_path), tmp_path / "report", workers=1, sheets=False)
     names = [p.name for p in written]
-    assert names == ["table-iii.md", "fig4-twin-3.png", "index.md"]
+    assert names == [
+        "table-iii.md", "fig4-twin-3.png", "fig5-twin-3.png",
+        "fig6-twin-3-separated-seed1.png", "fig6-twin-3-goal-with-garments-left-seed2.png",
+        "fig6-twin-3-truncated-seed3.png", "index.md",
+    ]  # fmt: skip
+    for picture in written[1:-1]:
+        assert picture.read_bytes()[:4] == b"\x89PNG", picture.name
     table = (tmp_path / "report" / "table-iii.md").read_text().splitlines()
-    assert table[2].startswith("| twin-3 | 3 | 33 (6–79) | 4.0 (4.0–4.0) | 2.0 (9 %) | 2.0 |")
+    assert table[2].startswith(
+        "| twin-3 | 3 | 33 (6–79) | 4.0 (4.0–4.0) | 2.0 (2.0–2.0), 9 % | 2.0 (2.0–2.0) |"
+    )
     assert table[2].endswith("| 1.50 | 2 / 1 / 0 / 0 | 1 | 0 / 0 |")
     assert table[3].startswith("| *paper: POMDP, 3 garments, partial occlusion* | | 90 | 12.1 |")
     assert (tmp_path / "report" / "fig4-twin-3.png").read_bytes()[:4] == b"\x89PNG"
-    assert "![fig4-twin-3](fig4-twin-3.png)" in (tmp_path / "report" / "index.md").read_text()
+    index = (tmp_path / "report" / "index.md").read_text()
+    for picture in written[1:-1]:
+        assert f"![{picture.stem}]({picture.name})" in index
 
 
 def test_several_folders_make_one_table_with_a_row_each(tmp_path: Path) -> None:
     first = _results(tmp_path, "row-a", "twin-3", (1, 2, 3))
-    second = _results(tmp_path, "row-b", "twin-5", (1, 2))
+    second = _results(tmp_path, "row-b", "twin-5", (1, 2), planner="mdp")  # no policy: no Fig. 5
     written = write_report([first, second], tmp_path / "report", workers=1, sheets=False)
-    assert [p.name for p in written] == [
-        "table-iii.md", "fig4-twin-3.png", "fig4-twin-5.png", "index.md"
+    assert [p.name for p in written if not p.name.startswith("fig6")] == [
+        "table-iii.md", "fig4-twin-3.png", "fig4-twin-5.png", "fig5-twin-3.png", "index.md"
     ]  # fmt: skip
     table = (tmp_path / "report" / "table-iii.md").read_text()
     assert "| twin-3 | 3 | 33 (6–79) |" in table
