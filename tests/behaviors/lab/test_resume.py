@@ -121,6 +121,7 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_pat
         capture_output=True, text=True, timeout=900, check=False,
     )  # fmt: skip
     assert reference.returncode == 0, reference.stderr[-2000:]
+    assert "[1/3]" not in reference.stderr and "seed 21:" not in reference.stdout  # --quiet
 
     batch = subprocess.Popen(
         _experiment(cut, scenario, "--quiet"), cwd=cut, env=env, start_new_session=True,
@@ -144,3 +145,15 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_pat
     assert _table(resumed.stdout) == _table(reference.stdout)
     for name in ["episodes.jsonl"] + [f"resume-1-seed{s}.jsonl" for s in (21, 22, 23)]:
         assert (cut / "out" / name).read_bytes() == (whole / "out" / name).read_bytes(), name
+
+    # all three resumed: --json prints the table alone, as JSON, and no progress at all
+    again = subprocess.run(
+        _experiment(cut, scenario, "--resume", "--json"), cwd=cut, env=env,
+        capture_output=True, text=True, timeout=900, check=False,
+    )  # fmt: skip
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert "resumed:" not in again.stderr and "[3/3]" not in again.stderr
+    (row,) = json.loads(again.stdout)
+    assert row["scenario"] == "resume-1 (diagnostic)" and row["episodes"] == 3
+    assert row["paper"] is None and "wall_s_median" not in row  # nothing ran here
+    assert f"{row['goal_percent']:.0f}" == _table(reference.stdout)[1].split()[3]
