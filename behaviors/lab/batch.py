@@ -170,25 +170,32 @@ def _run_on_ray(
         raise ClusterError(
             f"--cluster {address}: cannot connect to a Ray cluster: {message}"
         ) from error
+    pending: list[object] = []
     try:
         remote = ray.remote(num_cpus=1, max_calls=1)(job)
         refs = [remote.remote(spec) for spec in specs]
         index_of = {ref: i for i, ref in enumerate(refs)}
         results: dict[int, R] = {}
         pending = list(refs)
-        while pending:
-            done, pending = ray.wait(pending, num_returns=1)
-            for ref in done:
-                index = index_of[ref]
-                try:
-                    results[index] = ray.get(ref)
-                except ray.exceptions.RayTaskError as error:
-                    for other in pending:
-                        ray.cancel(other)
-                    cause = error.cause if error.cause is not None else error
-                    raise BatchError(f"job {index} ({specs[index]!r}) failed: {cause}") from error
-                if on_result is not None:
-                    on_result(index, results[index])
+        with _sigterm_interrupts():
+            while pending:
+                done, pending = ray.wait(pending, num_returns=1)
+                for ref in done:
+                    index = index_of[ref]
+                    try:
+                        results[index] = ray.get(ref)
+                    except ray.exceptions.RayTaskError as error:
+                        cause = error.cause if error.cause is not None else error
+                        message = f"job {index} ({specs[index]!r}) failed: {cause}"
+                        raise BatchError(message) from error
+                    if on_result is not None:
+                        on_result(index, results[index])
         return [results[i] for i in range(len(specs))]
+    except BaseException:
+        # Ctrl-C, SIGTERM or a failed job: kill the running tasks' workers, drop the rest
+        for ref in pending:
+            with contextlib.suppress(Exception):
+                ray.cancel(ref, force=True)
+        raise
     finally:
         ray.shutdown()

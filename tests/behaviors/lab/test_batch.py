@@ -107,11 +107,21 @@ def _alive(pid: int) -> bool:
 
 
 def test_sigterm_stops_the_batch_and_its_workers(tmp_path: Path) -> None:
+    _sigterm_stops_the_workers(tmp_path, cluster=None)
+
+
+def test_sigterm_stops_a_batch_on_a_ray_cluster_and_its_workers(
+    tmp_path: Path, ray_cluster: str
+) -> None:
+    _sigterm_stops_the_workers(tmp_path, cluster=ray_cluster)
+
+
+def _sigterm_stops_the_workers(tmp_path: Path, cluster: str | None) -> None:
     files = [str(tmp_path / f"worker{i}.pid") for i in range(2)]
     driver = (
         "import sys; from behaviors.lab.batch import run_batch; "
         "from tests.behaviors.lab.test_batch import record_pid_and_wait as job; "
-        f"run_batch(job, {files!r}, workers=2)"
+        f"run_batch(job, {files!r}, workers=2, cluster={cluster!r})"
     )
     root = Path(__file__).resolve().parents[3]
     batch = subprocess.Popen([sys.executable, "-c", driver], cwd=root, stderr=subprocess.PIPE)
