@@ -31,8 +31,12 @@ from twin.images import write_png
 
 AREA_COLOURS = {"left": (40, 140, 255), "right": (255, 140, 40)}  # RGB
 GRASP_COLOUR = (255, 0, 255)
-SHEET_TILE = (320, 240)  # width, height of one step on the contact sheet, pixels
-SHEET_COLUMNS = 4
+SHEET_TILE = (400, 300)  # width, height of one step's picture on the contact sheet, pixels
+SHEET_COLUMNS = 3
+#: Under each tile its caption, drawn at the sheet's own scale (a caption drawn on the
+#: full picture and then shrunk with it cannot be read): line height, font scale, pixels.
+SHEET_LINE_PX = 17
+SHEET_FONT_SCALE = 0.42
 
 
 def project(frame: Frame, points: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -45,8 +49,9 @@ def project(frame: Frame, points: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.stack([u, v], axis=1)
 
 
-def annotate(frame: Frame, record: StepRecord) -> NDArray[np.uint8]:
-    """The frame's (H, W, 3) RGB picture with areas, grasp point and a caption drawn on."""
+def annotate(frame: Frame, record: StepRecord, captioned: bool = True) -> NDArray[np.uint8]:
+    """The frame's (H, W, 3) RGB picture with areas, grasp point and (if ``captioned``)
+    the caption drawn on."""
     image = np.ascontiguousarray(frame.color.copy())
     z = frame.table.top_z
     for name, area in (("left", frame.table.left), ("right", frame.table.right)):
@@ -63,7 +68,7 @@ def annotate(frame: Frame, record: StepRecord) -> NDArray[np.uint8]:
     if record.grasp_point is not None:
         ((u, v),) = np.round(project(frame, np.array([record.grasp_point]))).astype(int)
         cv2.drawMarker(image, (int(u), int(v)), GRASP_COLOUR, cv2.MARKER_CROSS, 24, 3)
-    for row, text in enumerate(caption(record)):
+    for row, text in enumerate(caption(record) if captioned else []):
         y = 22 + 22 * row
         cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 3)
         cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1)
@@ -85,16 +90,28 @@ def caption(record: StepRecord) -> list[str]:
     ]
 
 
-def contact_sheet(images: Sequence[NDArray[np.uint8]]) -> NDArray[np.uint8]:
-    """The images scaled to ``SHEET_TILE`` and tiled ``SHEET_COLUMNS`` wide, (H, W, 3) RGB."""
+def contact_sheet(
+    images: Sequence[NDArray[np.uint8]], captions: Sequence[Sequence[str]] = ()
+) -> NDArray[np.uint8]:
+    """The images scaled to ``SHEET_TILE`` and tiled ``SHEET_COLUMNS`` wide, each with
+    its caption's lines (``captions[i]``, if given) in black on white under it; (H, W, 3) RGB."""
     w, h = SHEET_TILE
+    lines = max((len(c) for c in captions), default=0)
+    band = lines * SHEET_LINE_PX + (6 if lines else 0)
     rows = max(1, math.ceil(len(images) / SHEET_COLUMNS))
-    sheet = np.full((rows * h, SHEET_COLUMNS * w, 3), 255, dtype=np.uint8)
+    sheet = np.full((rows * (h + band), SHEET_COLUMNS * w, 3), 255, dtype=np.uint8)
     for i, image in enumerate(images):
         r, c = divmod(i, SHEET_COLUMNS)
-        sheet[r * h : (r + 1) * h, c * w : (c + 1) * w] = cv2.resize(
+        top, left = r * (h + band), c * w
+        sheet[top : top + h, left : left + w] = cv2.resize(
             image, (w, h), interpolation=cv2.INTER_AREA
         )
+        for k, text in enumerate(captions[i] if i < len(captions) else ()):
+            y = top + h + SHEET_LINE_PX * (k + 1)
+            font = cv2.FONT_HERSHEY_SIMPLEX
+            cv2.putText(
+                sheet, text, (left + 4, y), font, SHEET_FONT_SCALE, (0, 0, 0), 1, cv2.LINE_AA
+            )
     return sheet
 
 
@@ -106,6 +123,8 @@ class FrameRecorder:
         self.directory = directory
         self.last: Frame | None = None
         self.pictures: list[NDArray[np.uint8]] = []
+        self._plain: list[NDArray[np.uint8]] = []
+        self._captions: list[list[str]] = []
 
     def perceive(self, frame: object) -> Percept:
         """Keep the frame, then perceive it with the wrapped perception."""
@@ -119,12 +138,14 @@ class FrameRecorder:
             return
         picture = annotate(self.last, record)
         self.pictures.append(picture)
+        self._plain.append(annotate(self.last, record, captioned=False))
+        self._captions.append(caption(record))
         write_png(self.directory / f"step-{record.step:02d}.png", picture)
 
     def finish(self) -> Path:
         """Write ``contact-sheet.png`` of every step; its path."""
         path = self.directory / "contact-sheet.png"
-        write_png(path, contact_sheet(self.pictures))
+        write_png(path, contact_sheet(self._plain, self._captions))
         return path
 
 

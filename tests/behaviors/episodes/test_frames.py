@@ -69,4 +69,9 @@ def test_recorder_writes_one_picture_per_step_and_a_contact_sheet(tmp_path: Path
     picture = recorder.pictures[0]
     assert picture.shape == (240, 320, 3) and not np.all(picture == 128)  # something drawn
     assert tuple(picture[105, 191]) == (255, 0, 255)  # the grasp cross: (0.05, -0.1, 0.02) m
-    assert contact_sheet(recorder.pictures).shape == (2 * 240, 4 * 320, 3)
+    assert contact_sheet(recorder.pictures).shape == (2 * 300, 3 * 400, 3)  # no captions
+    captioned = contact_sheet(recorder.pictures, [caption(_record(i)) for i in range(5)])
+    band = 3 * 17 + 6  # three caption lines under each tile
+    assert captioned.shape == (2 * (300 + band), 3 * 400, 3)
+    under_first = captioned[300 : 300 + band, :400]
+    assert (under_first < 100).any() and (under_first == 255).mean() > 0.7  # black on white
