@@ -109,6 +109,12 @@ class TwinConfig:
         spring_stiffness: cloth mass-spring elastic stiffness (N/m, deformable world only).
         time_step_s: physics step, seconds.  1/240 s is stable; 1/100 s explodes.
         gui: open PyBullet's GUI instead of DIRECT (needs a display).
+        retire_in_basket: after each settle, take every garment lying wholly in the
+            basket out of the simulation (its last node positions stay its truth).
+            The deformable solver steps all cloth as one system, so a step costs in
+            proportion to the garments simulated; out of the camera's view and
+            touching nothing on the table, the basket's garments change no outcome
+            but the numbers (a different, equally valid run).  Off by default.
         source: where these values came from, for error messages.
     """
 
@@ -121,6 +127,7 @@ class TwinConfig:
     spring_stiffness: float = 30.0
     time_step_s: float = 1.0 / 240.0
     gui: bool = False
+    retire_in_basket: bool = False
     source: str = field(default="options", compare=False)
 
     def __post_init__(self) -> None:

@@ -52,6 +52,8 @@ class Garment:
         spec: its size, mass, colour.
         anchors: constraint ids currently holding its nodes to the arm.
         anchored: the node ids those constraints hold (the same order).
+        retired: its (N, 3) node positions when it was taken out of the simulation
+            (``retire``), else None.
     """
 
     index: int
@@ -60,9 +62,12 @@ class Garment:
     client: int
     anchors: list[int] = field(default_factory=list)
     anchored: list[int] = field(default_factory=list)
+    retired: NDArray[np.float64] | None = None
 
     def nodes(self) -> NDArray[np.float64]:
-        """(N, 3) node positions, world metres."""
+        """(N, 3) node positions, world metres (where it was retired, if it was)."""
+        if self.retired is not None:
+            return self.retired
         _, positions = pb.getMeshData(
             self.body, -1, flags=pb.MESH_DATA_SIMULATION_MESH, physicsClientId=self.client
         )
@@ -94,6 +99,13 @@ class Garment:
                 )
             )
             self.anchored.append(int(node))
+
+    def retire(self) -> None:
+        """Take the garment out of the simulation, keeping its node positions (it must
+        hold no anchors)."""
+        assert not self.anchors, "a held garment cannot be retired"
+        self.retired = self.nodes()
+        pb.removeBody(self.body, physicsClientId=self.client)
 
     def release(self) -> None:
         """Let go of every anchored node."""

@@ -68,6 +68,10 @@ class Twin(Protocol):
     def release(self) -> None:
         """Let go of every held node."""
 
+    def retire_resting_in_basket(self) -> tuple[int, ...]:
+        """Retire the garments lying wholly in the basket, if the twin does that."""
+        ...
+
     def record_carried(self) -> None:
         """Note what the hand carries now."""
 
@@ -433,7 +437,9 @@ def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float) -> Body:
         still = dog.p95_speed_m_s < pile.REST_SPEED_M_S
         calm = calm + 1 if still and dog.centroid_speed_m_s < centroid_speed_m_s else 0
         if calm >= pile.REST_STEPS:
+            twin.retire_resting_in_basket()
             return True, "at rest"
+    twin.retire_resting_in_basket()
     return False, (
         f"not at rest within {budget} steps "
         f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s, "

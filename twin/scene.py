@@ -52,7 +52,7 @@ from twin.hand import (
 )
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
 from twin.penetration import max_penetration
-from twin.truth import GroundTruth, ground_truth
+from twin.truth import GroundTruth, ground_truth, in_basket
 from twin.untangle import untangle
 from twin.watchdog import Watchdog
 
@@ -336,7 +336,7 @@ class Twin:
         origin, rot = self.arm.hand_frame()
         inside: dict[int, NDArray[np.int64]] = {}
         tops: dict[int, float] = {}
-        for g in self.garments:
+        for g in self.simulated():
             g.wake()  # what lies on or under the gripped cloth must move with it
             nodes = g.nodes()
             ids = np.flatnonzero(grip_mask((nodes - origin) @ rot, configuration, below_m))
@@ -367,7 +367,7 @@ class Twin:
         for a in held:
             fixed = np.asarray(a.anchored, dtype=np.int64)
             nodes_a = a.nodes()
-            for b in self.garments:
+            for b in self.simulated():
                 if b.anchors:
                     continue
                 nodes_b = b.nodes()
@@ -391,6 +391,22 @@ class Twin:
                     nodes_a = own.nodes
                 moved += free.moved + own.moved
         return moved
+
+    def simulated(self) -> list[Garment]:
+        """The garments still in the simulation (config order): all but the retired."""
+        return [g for g in self.garments if g.retired is None]
+
+    def retire_resting_in_basket(self) -> tuple[int, ...]:
+        """With ``config.retire_in_basket``: retire every garment held by nothing whose
+        nodes all lie in the basket (``TwinConfig``); the indices retired now."""
+        if not self.config.retire_in_basket:
+            return ()
+        retired = []
+        for g in self.simulated():
+            if not g.anchors and bool(in_basket(g.nodes()).all()):
+                g.retire()
+                retired.append(g.index)
+        return tuple(retired)
 
     def record_carried(self) -> None:
         """Note what the hand carries now (called at the end of a lift): the garments it

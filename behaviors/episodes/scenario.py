@@ -15,6 +15,8 @@ Example (``scenarios/default.yaml``)::
     camera_noise: {depth_std_m: 0.002}
     motion_timeout_s: 20.0          # simulated seconds per motion
     paper_row: pomdp-3-partial      # optional: the paper's Table III row it reproduces
+    retire_in_basket: false         # optional: garments at rest in the basket leave the
+                                    # simulation (faster big piles; twin/config.py)
 
 Every field is checked; a bad one raises :class:`ExecutiveInputError`
 "FILE: field: expected ..., found ...".
@@ -57,6 +59,7 @@ FIELDS = (
     "camera_noise",
     "motion_timeout_s",
     "paper_row",
+    "retire_in_basket",
 )
 REQUIRED = ("seed", "garments", "occlusion", "model", "policy", "planner", "step_budget")
 
@@ -107,6 +110,9 @@ class Scenario:
         source: where it was read from (for messages).
         paper_row: the key of the paper's Table III row it reproduces
             (:data:`behaviors.episodes.paper.PAPER_TABLE_III`), "" for none.
+        retire_in_basket: the twin takes garments at rest wholly in the basket out of
+            the simulation (``twin.config.TwinConfig``); written to a log header only
+            when set, so the headers of scenarios without it stay as they were.
     """
 
     name: str
@@ -123,6 +129,7 @@ class Scenario:
     motion_timeout_s: float
     source: str
     paper_row: str = ""
+    retire_in_basket: bool = False
 
     def to_dict(self) -> dict[str, Any]:
         """The scenario as plain data (for the log header): paths relative to the project root.
@@ -130,7 +137,7 @@ class Scenario:
         Loading it back with :func:`scenario_from_dict` (``base=PROJECT_ROOT``)
         gives an equal scenario.
         """
-        return {
+        data: dict[str, Any] = {
             "name": self.name,
             "description": self.description,
             "seed": self.seed,
@@ -147,6 +154,9 @@ class Scenario:
             "motion_timeout_s": self.motion_timeout_s,
             "paper_row": self.paper_row,
         }
+        if self.retire_in_basket:
+            data["retire_in_basket"] = True
+        return data
 
 
 def portable_path(path: Path) -> str:
@@ -163,6 +173,12 @@ class _Checker:
 
     def fail(self, field: str, expected: str, found: Any) -> ExecutiveInputError:
         return ExecutiveInputError(f"{self.source}: {field}: expected {expected}, found {found!r}")
+
+    def flag(self, data: Mapping[str, Any], field: str) -> bool:
+        value = data.get(field, False)
+        if not isinstance(value, bool):
+            raise self.fail(field, "true or false", value)
+        return value
 
     def integer(self, data: Mapping[str, Any], field: str, low: int, high: int) -> int:
         value = data[field]
@@ -260,6 +276,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         ),
         source=source,
         paper_row=_paper_row(check, data),
+        retire_in_basket=check.flag(data, "retire_in_basket"),
     )
 
 

@@ -234,6 +234,7 @@ def twin_config(scenario: Scenario, seed: int) -> TwinConfig:
         occlusion=Occlusion(scenario.occlusion),
         seed=seed,
         depth_noise_m=scenario.camera_noise.depth_std_m,
+        retire_in_basket=scenario.retire_in_basket,
         source=scenario.source,
     )
 

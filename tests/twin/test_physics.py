@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import multiprocessing
 
 import numpy as np
@@ -71,6 +72,29 @@ def test_remove_grasp_puts_a_lone_garment_in_the_basket() -> None:
         assert twin.run(twin.settle())
         truth = twin.ground_truth()
         assert truth.basket == (0,) and truth.right == () and truth.carried == (0,)
+        assert twin.garments[0].retired is None  # retire_in_basket is off by default
+
+
+def test_a_garment_at_rest_in_the_basket_leaves_the_simulation_when_asked() -> None:
+    config = dataclasses.replace(make_config(2, 3), retire_in_basket=True)
+    with Twin(config) as twin:
+        twin.make_pile()
+        bodies = pb.getNumBodies(physicsClientId=twin.client)
+        nodes = np.concatenate(twin.node_positions())
+        highest = nodes[int(np.argmax(nodes[:, 2]))]
+        for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
+            assert twin.run(motion), motion.status
+        twin.run(twin.settle())
+        truth = twin.ground_truth()
+        retired = [g.index for g in twin.garments if g.retired is not None]
+        assert retired and set(retired) <= set(truth.basket)  # wholly inside, so in it
+        assert pb.getNumBodies(physicsClientId=twin.client) == bodies - len(retired)
+        assert [g.index for g in twin.simulated()] == [i for i in (0, 1) if i not in retired]
+        kept = twin.garments[retired[0]].nodes().copy()
+        for _ in range(20):  # the rest steps on; the retired garment stays where it lay
+            twin.step()
+        assert np.array_equal(twin.garments[retired[0]].nodes(), kept)
+        assert twin.ground_truth().basket == truth.basket
 
 
 def test_unreachable_target_fails_with_a_reason_without_moving() -> None:

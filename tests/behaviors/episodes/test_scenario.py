@@ -26,6 +26,16 @@ def test_round_trip_through_plain_data(scenario_file: Path) -> None:
     assert again.to_dict() == scenario.to_dict()
 
 
+def test_retiring_basket_garments_is_in_the_header_only_when_asked(tmp_path: Path) -> None:
+    plain = load_scenario(write_scenario(tmp_path))
+    assert plain.retire_in_basket is False and "retire_in_basket" not in plain.to_dict()
+    (tmp_path / "on").mkdir()
+    retiring = load_scenario(write_scenario(tmp_path / "on", retire_in_basket=True))
+    assert retiring.to_dict()["retire_in_basket"] is True
+    again = scenario_from_dict(retiring.to_dict(), source="x", base=PROJECT_ROOT)
+    assert again.retire_in_basket is True
+
+
 @pytest.mark.parametrize(
     ("override", "field", "expected"),
     [
@@ -39,6 +49,7 @@ def test_round_trip_through_plain_data(scenario_file: Path) -> None:
         ({"garments": [{"size_m": [0.3, 0.2], "colour": [1, 2, 300]}]}, "garments[0].colour", ""),
         ({"model": "nowhere.yaml"}, "model", "an existing file"),
         ({"colour": "red"}, "colour", "one of the fields"),
+        ({"retire_in_basket": "yes"}, "retire_in_basket", "true or false"),
     ],
 )
 def test_invalid_field_is_named(
