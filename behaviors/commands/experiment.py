@@ -80,8 +80,8 @@ def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
     print(render_table(table))
     for name, walls in result.walls_s.items():
         print(
-            f"{name}: wall time per episode run here: median {statistics.median(walls):.1f} s "
-            f"over {len(walls)} (workers side by side)"
+            f"{name}: wall time per episode: median {statistics.median(walls):.1f} s over "
+            f"{len(walls)} (walls.jsonl; workers side by side)"
         )
     print(f"episode logs and episodes.jsonl in {args.out}")
     return 0

@@ -5,6 +5,12 @@ episodes through :func:`run_episode_batch`: it keeps the rows of episodes whose
 complete log is already in the folder (when resuming), runs the others, and
 writes ``FOLDER/episodes.jsonl`` line by line in job order as results arrive,
 so a killed batch leaves a valid prefix behind.
+
+Wall time is kept apart, in ``FOLDER/walls.jsonl`` (appended, one line per
+episode finished: scenario, seed, wall seconds, workers side by side): the
+same seeds give the same ``episodes.jsonl`` byte for byte, and the wall
+clock never does.  A resumed batch keeps the earlier runs' lines, so the
+wall times cover every episode run in the folder (the latest run of each).
 """
 
 from __future__ import annotations
@@ -20,7 +26,7 @@ from behaviors.lab.experiments import EpisodeJob
 @dataclass(frozen=True)
 class BatchResult:
     """Every job's summary row (job order), and per scenario name the wall times (s) of
-    its episodes run here (resumed episodes have none: a log does not keep it)."""
+    its episodes, from ``walls.jsonl`` (every run into the folder, resumed ones too)."""
 
     rows: list[dict[str, Any]]
     walls_s: dict[str, list[float]]
@@ -66,9 +72,12 @@ def run_episode_batch(
     progress = Progress(len(jobs), quiet=quiet)
     progress.resumed(bool(row["separated"]) for row in rows.values())
     written = 0
-    walls: dict[str, list[float]] = {}
     out.mkdir(parents=True, exist_ok=True)
-    with (out / "episodes.jsonl").open("w", encoding="utf-8") as stream:
+    with (
+        (out / "episodes.jsonl").open("w", encoding="utf-8") as stream,
+        (out / WALLS_FILE).open("a", encoding="utf-8") as walls_stream,
+    ):
+        walls_log = EpisodeLogWriter(walls_stream)
         log = EpisodeLogWriter(stream)
         log.write({"type": "header", "package_version": package_version(), "jobs": len(jobs)})
 
@@ -79,7 +88,15 @@ def run_episode_batch(
                 written += 1
 
         def on_result(position: int, row: dict[str, Any]) -> None:
-            walls.setdefault(str(row["scenario"]), []).append(float(row.pop(WALL_KEY)))
+            walls_log.write(
+                {
+                    "scenario": row["scenario"],
+                    "seed": row["seed"],
+                    "type": "wall",
+                    "wall_s": float(row.pop(WALL_KEY)),
+                    "workers": workers,
+                }
+            )
             rows[todo[position]] = row
             if on_row is not None:
                 on_row(row)
@@ -94,4 +111,32 @@ def run_episode_batch(
             on_result=on_result,
             cluster=cluster,
         )
-    return BatchResult([rows[i] for i in range(len(jobs))], walls)
+    table_rows = [rows[i] for i in range(len(jobs))]
+    return BatchResult(table_rows, wall_times(out, table_rows))
+
+
+#: The file beside ``episodes.jsonl`` that keeps each episode's wall time.
+WALLS_FILE = "walls.jsonl"
+
+
+def wall_times(out: Path, rows: Sequence[dict[str, Any]]) -> dict[str, list[float]]:
+    """Per scenario, the wall seconds of the episodes of ``rows`` recorded in
+    ``out/walls.jsonl`` (the latest line of each; unreadable lines are skipped: a
+    batch killed mid-line leaves one)."""
+    import json
+
+    latest: dict[tuple[str, int], float] = {}
+    path = out / WALLS_FILE
+    if path.is_file():
+        for line in path.read_text(encoding="utf-8").splitlines():
+            try:
+                obj = json.loads(line)
+                latest[(str(obj["scenario"]), int(obj["seed"]))] = float(obj["wall_s"])
+            except (ValueError, KeyError, TypeError):
+                continue
+    walls: dict[str, list[float]] = {}
+    for row in rows:
+        key = (str(row["scenario"]), int(row["seed"]))
+        if key in latest:
+            walls.setdefault(key[0], []).append(latest[key])
+    return walls

@@ -262,8 +262,8 @@ def render_table(table: Sequence[TableRow]) -> str:
 
 def table_json(table: Sequence[TableRow], walls_s: dict[str, list[float]] | None = None) -> str:
     """Table III as JSON: each row's fields, ``paper`` (the paper's row it reproduces, or
-    null) and, where ``walls_s`` has the scenario's episodes run here, ``wall_s_median``
-    and ``wall_episodes`` (wall seconds per episode; absent from resumed episodes)."""
+    null) and, where ``walls_s`` has the scenario's episodes, ``wall_s_median`` and
+    ``wall_episodes`` (wall seconds per episode, from the folder's ``walls.jsonl``)."""
     import json
 
     out = []

@@ -24,6 +24,7 @@ row) it writes:
 from __future__ import annotations
 
 import json
+import statistics
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -186,6 +187,23 @@ def write_belief_figure(log: Path, path: Path) -> None:
     write_belief_png(records, path)
 
 
+def _wall_lines(folders: Sequence[Path], pairs: Sequence[tuple[Path, dict[str, Any]]]) -> list[str]:
+    """The median wall time per episode of each scenario, from the folders' ``walls.jsonl``."""
+    from behaviors.lab.episode_batch import wall_times
+
+    walls: dict[str, list[float]] = {}
+    for folder in folders:
+        rows = [row for where, row in pairs if where == folder]
+        for name, seconds in wall_times(folder, rows).items():
+            walls.setdefault(name, []).extend(seconds)
+    if not walls:
+        return []
+    lines = ["Wall time per episode (`walls.jsonl`; workers side by side):", ""]
+    for name, seconds in walls.items():
+        lines.append(f"- {name}: median {statistics.median(seconds):.1f} s over {len(seconds)}")
+    return [*lines, ""]
+
+
 @dataclass(frozen=True)
 class SheetJob:
     """Replay one episode log with frames into ``directory`` (picklable)."""
@@ -260,7 +278,9 @@ def write_report(
         sheet_links.append(target)
     sources = ", ".join(f"`{folder}`" for folder in folders)
     index = ["# Experiment report", "", f"From {sources} ({len(pairs)} episodes).", ""]
-    index += ["## Table III", "", markdown_table(table), "## Actions chosen (Fig. 4)", ""]
+    index += ["## Table III", "", markdown_table(table)]
+    index += _wall_lines(folders, pairs)
+    index += ["## Actions chosen (Fig. 4)", ""]
     index += [f"![{p.stem}]({p.name})" for p in figures]
     if policies:
         index += ["", "## The policy's action values (Fig. 5)", ""]

@@ -27,7 +27,7 @@ def _row(seed: int, outcome: str, separated: bool, removed: int) -> dict[str, ob
     }  # fmt: skip
 
 
-#: The paper's model and policy: Fig. 5 is drawn for them (the fakes' planner ignores them).
+#: The twin's model and policy: Fig. 5 is drawn for them (the fakes' planner ignores them).
 MODELS = Path(__file__).resolve().parents[3] / "models"
 
 
@@ -43,7 +43,7 @@ def _results(
     results.mkdir()
     source = write_scenario(
         tmp_path, name=scenario, planner=planner,
-        model=str(MODELS / "paper.yaml"), policy=str(MODELS / "paper.policy"),
+        model=str(MODELS / "twin.yaml"), policy=str(MODELS / "twin.policy"),
     )  # fmt: skip
     kinds = [("goal", True, 3), ("goal", False, 2), ("truncated", False, 0)]
     rows = [

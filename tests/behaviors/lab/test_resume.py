@@ -155,5 +155,6 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_pat
     assert "resumed:" not in again.stderr and "[3/3]" not in again.stderr
     (row,) = json.loads(again.stdout)
     assert row["scenario"] == "resume-1 (diagnostic)" and row["episodes"] == 3
-    assert row["paper"] is None and "wall_s_median" not in row  # nothing ran here
+    assert row["paper"] is None
+    assert row["wall_episodes"] == 3 and row["wall_s_median"] > 0  # walls.jsonl: both runs
     assert f"{row['goal_percent']:.0f}" == _table(reference.stdout)[1].split()[3]
