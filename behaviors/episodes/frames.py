@@ -31,6 +31,8 @@ from twin.images import write_png
 
 AREA_COLOURS = {"left": (40, 140, 255), "right": (255, 140, 40)}  # RGB
 GRASP_COLOUR = (255, 0, 255)
+#: Outlines of the cloth perception saw in each area (RGB): lighter than the area's own.
+SEEN_COLOURS = {"left": (160, 220, 255), "right": (255, 220, 150)}
 SHEET_TILE = (400, 300)  # width, height of one step's picture on the contact sheet, pixels
 SHEET_COLUMNS = 3
 #: Under each tile its caption, drawn at the sheet's own scale (a caption drawn on the
@@ -49,10 +51,22 @@ def project(frame: Frame, points: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.stack([u, v], axis=1)
 
 
-def annotate(frame: Frame, record: StepRecord, captioned: bool = True) -> NDArray[np.uint8]:
-    """The frame's (H, W, 3) RGB picture with areas, grasp point and (if ``captioned``)
-    the caption drawn on."""
+def annotate(
+    frame: Frame,
+    record: StepRecord,
+    captioned: bool = True,
+    cloth_masks: Sequence[NDArray[np.bool_]] = (),
+) -> NDArray[np.uint8]:
+    """The frame's (H, W, 3) RGB picture with areas, the outlines of the garments seen
+    (``cloth_masks``: each area's ``(H, W)`` cloth pixels, as perception counted them),
+    the grasp point and (if ``captioned``) the caption drawn on."""
     image = np.ascontiguousarray(frame.color.copy())
+    for name, mask in zip(("left", "right"), cloth_masks, strict=False):
+        if mask.shape == image.shape[:2] and mask.any():
+            contours, _ = cv2.findContours(
+                mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE
+            )
+            cv2.drawContours(image, contours, -1, SEEN_COLOURS[name], 2)
     z = frame.table.top_z
     for name, area in (("left", frame.table.left), ("right", frame.table.right)):
         corners = np.array(
@@ -122,6 +136,7 @@ class FrameRecorder:
         self.inner = inner
         self.directory = directory
         self.last: Frame | None = None
+        self.last_masks: tuple[NDArray[np.bool_], ...] = ()
         self.pictures: list[NDArray[np.uint8]] = []
         self._plain: list[NDArray[np.uint8]] = []
         self._captions: list[list[str]] = []
@@ -130,15 +145,17 @@ class FrameRecorder:
         """Keep the frame, then perceive it with the wrapped perception."""
         if isinstance(frame, Frame):
             self.last = frame
-        return self.inner.perceive(frame)
+        percept = self.inner.perceive(frame)
+        self.last_masks = percept.cloth_masks or ()
+        return percept
 
     def on_step(self, record: StepRecord) -> None:
         """Write ``step-NN.png`` for the planning step just recorded."""
         if self.last is None:
             return
-        picture = annotate(self.last, record)
+        picture = annotate(self.last, record, cloth_masks=self.last_masks)
         self.pictures.append(picture)
-        self._plain.append(annotate(self.last, record, captioned=False))
+        self._plain.append(annotate(self.last, record, False, self.last_masks))
         self._captions.append(caption(record))
         write_png(self.directory / f"step-{record.step:02d}.png", picture)
 

@@ -291,6 +291,7 @@ class PerceptionAdapter:
             stray_area_m2=seen.stray_area_m2,
             stray_near=seen.stray_near,
             stray_points=stray_points,
+            cloth_masks=(seen.left.mask, seen.right.mask),
         )
 
 

@@ -173,6 +173,8 @@ class Percept:
         stray_near: ``(left, right)``: the stray garments nearer each area.
         stray_points: ``(area, kind)`` → the highest point of the stray cloth
             nearer ``area`` (both kinds: the wrinkle map covers the areas only).
+        cloth_masks: ``(left, right)``, each ``(H, W)`` bool: the pixels of the
+            garments counted in that area (for pictures only; None when unknown).
     """
 
     seen_left: int
@@ -182,6 +184,9 @@ class Percept:
     stray_area_m2: float = 0.0
     stray_near: tuple[int, int] = (0, 0)
     stray_points: dict[tuple[Area, PointKind], GraspPoint] = field(default_factory=dict)
+    cloth_masks: tuple[NDArray[np.bool_], NDArray[np.bool_]] | None = field(
+        default=None, compare=False, repr=False
+    )
 
     def seen(self, area: Area) -> int:
         """Garments seen in ``area``."""

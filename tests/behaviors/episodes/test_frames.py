@@ -7,7 +7,14 @@ from pathlib import Path
 import numpy as np
 
 from behaviors.episodes.episode import NodeStatus, StepRecord
-from behaviors.episodes.frames import FrameRecorder, caption, contact_sheet, project
+from behaviors.episodes.frames import (
+    SEEN_COLOURS,
+    FrameRecorder,
+    annotate,
+    caption,
+    contact_sheet,
+    project,
+)
 from behaviors.executive.ports import GroundTruth, Percept
 from perception.frame import AreaBounds, Frame, Intrinsics, TableGeometry
 
@@ -40,6 +47,14 @@ class FakePerception:
 
     def perceive(self, frame: object) -> Percept:
         return Percept(1, 2, {})
+
+
+def test_the_cloth_perception_saw_is_outlined_in_its_area_colour() -> None:
+    right = np.zeros((240, 320), dtype=bool)
+    right[150:200, 240:290] = True  # a garment counted on the right, below the caption
+    picture = annotate(_frame(), _record(0), cloth_masks=(np.zeros_like(right), right))
+    assert tuple(picture[175, 240]) == SEEN_COLOURS["right"]  # its left edge
+    assert tuple(picture[175, 265]) == (128, 128, 128)  # inside: the picture as it was
 
 
 def test_a_point_below_the_camera_projects_to_the_principal_point() -> None:
