@@ -18,8 +18,9 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "results",
         type=Path,
         nargs="+",
-        metavar="RESULTS_DIR",
-        help="an experiment's --out (several: one table, e.g. a folder per row)",
+        metavar="RESULTS",
+        help="an experiment's --out, or a batch's episodes.jsonl alone (Table III and "
+        "Fig. 4 only); several: one table, e.g. one per row",
     )
     p.add_argument("-o", "--out", type=Path, required=True, metavar="REPORT_DIR")
     p.add_argument(

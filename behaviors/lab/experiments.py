@@ -30,6 +30,7 @@ from __future__ import annotations
 import dataclasses
 import statistics
 import time
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -82,8 +83,10 @@ def episode_row(job: EpisodeJob, summary: Summary, log: Sequence[dict[str, Any]]
     """A batch's row for one episode, from its summary and its log's lines.
 
     The summary's fields, with ``scenario`` (name), ``planner``, ``paper_row``,
-    ``seed``, ``log``, ``model_actions`` (the model's action count) and
-    ``discounted_return`` (sum of ``discount**t * reward_t`` over the steps).
+    ``seed``, ``log``, ``model_actions`` (the model's action count),
+    ``discounted_return`` (sum of ``discount**t * reward_t`` over the steps) and
+    ``action_counts`` (action name → times chosen, names sorted: the paper's Fig. 4
+    can be drawn from the batch's rows alone, without its logs).
     """
     from behaviors.episodes.scenario import load_scenario
     from planning.clothes import load_clothes_model
@@ -95,7 +98,13 @@ def episode_row(job: EpisodeJob, summary: Summary, log: Sequence[dict[str, Any]]
         for line in log
         if line["type"] == "step" and line.get("reward") is not None
     ]
+    chosen = Counter(
+        str(line["action_name"])
+        for line in log
+        if line["type"] == "step" and line.get("action_name")
+    )
     row: dict[str, Any] = {
+        "action_counts": dict(sorted(chosen.items())),
         "scenario": scenario.name,
         "planner": scenario.planner,
         "paper_row": scenario.paper_row,

@@ -2,7 +2,9 @@
 
 From one or more experiments' folders (each with ``episodes.jsonl`` and the
 episode logs; several folders make one table, e.g. one folder per Table III
-row) it writes:
+row), or batch summaries alone (an ``episodes.jsonl`` file, as committed
+under ``results/``: Table III and Fig. 4 need no log, the rest does and is
+left out, saying so), it writes:
 
 - ``table-iii.md``: Table III as Markdown, each scenario beside the paper's
   row it reproduces (if it names one), with n and the intervals;
@@ -41,8 +43,8 @@ from perception.files import write_bytes_atomic, write_text_atomic
 
 
 def read_rows(results: Path) -> list[dict[str, Any]]:
-    """The episode rows of ``results/episodes.jsonl``."""
-    path = results / "episodes.jsonl"
+    """The episode rows of ``results/episodes.jsonl``, or of ``results`` if it is a file."""
+    path = results if results.is_file() else results / "episodes.jsonl"
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
@@ -62,9 +64,16 @@ def read_rows(results: Path) -> list[dict[str, Any]]:
 
 
 def log_path(results: Path, row: dict[str, Any]) -> Path:
-    """Where a row's episode log is: as recorded, else beside ``episodes.jsonl``."""
+    """Where a row's episode log is: as recorded, else beside ``episodes.jsonl`` (it
+    may be in neither: :func:`has_log`)."""
     recorded = Path(str(row["log"]))
-    return recorded if recorded.is_file() else results / recorded.name
+    beside = results.parent if results.is_file() else results
+    return recorded if recorded.is_file() else beside / recorded.name
+
+
+def has_log(results: Path, row: dict[str, Any]) -> bool:
+    """Is the row's episode log at hand (:func:`log_path`)?"""
+    return log_path(results, row).is_file()
 
 
 def outcome_kind(row: dict[str, Any]) -> str:
@@ -117,9 +126,13 @@ def _with_interval(mean: float | None, interval: tuple[float, float] | None, n: 
 
 
 def action_counts(rows: Sequence[tuple[Path, dict[str, Any]]]) -> Counter[str]:
-    """How often each action name was chosen over the episode logs of ``(folder, row)`` pairs."""
+    """How often each action name was chosen over the episodes of ``(folder, row)`` pairs:
+    from the row's ``action_counts`` where it has them, else from its episode log."""
     counts: Counter[str] = Counter()
     for results, row in rows:
+        if "action_counts" in row:
+            counts.update({str(k): int(v) for k, v in row["action_counts"].items()})
+            continue
         for line in read_log(log_path(results, row)):
             if line["type"] == "step" and line.get("action_name"):
                 counts[str(line["action_name"])] += 1
@@ -248,22 +261,33 @@ def write_report(
     for folder, row in pairs:
         by_scenario.setdefault(str(row["scenario"]), []).append((folder, row))
     figures = []
+    missing: list[str] = []
     for name, group in by_scenario.items():
+        unknown = [r for f, r in group if "action_counts" not in r and not has_log(f, r)]
+        if unknown:
+            missing.append(f"Fig. 4 of {name}: {len(unknown)} episodes have no action counts "
+                           "in their row and no log")  # fmt: skip
+            continue
         path = out / f"fig4-{name}.png"
         title = f"{name}: actions chosen over {len(group)} episodes (paper Fig. 4)"
         write_action_histogram(action_counts(group), title, path)
         figures.append(path)
     policies = []
     for name, group in by_scenario.items():
+        logged = [(f, r) for f, r in group if has_log(f, r)]
+        if not logged:
+            missing.append(f"Fig. 5, Fig. 6 and contact sheets of {name}: no episode log")
+            continue
         path = out / f"fig5-{name}.png"
-        if write_policy_figure(log_path(*group[0]), path):
+        if write_policy_figure(log_path(*logged[0]), path):
             policies.append(path)
     beliefs = []
     jobs: list[SheetJob] = []
     for name, group in by_scenario.items():
         firsts: dict[str, tuple[Path, dict[str, Any]]] = {}
         for folder, row in group:
-            firsts.setdefault(outcome_kind(row), (folder, row))
+            if has_log(folder, row):
+                firsts.setdefault(outcome_kind(row), (folder, row))
         for kind, (folder, row) in firsts.items():
             episode = f"{name}-{kind}-seed{row['seed']}"
             beliefs.append(out / f"fig6-{episode}.png")
@@ -279,16 +303,20 @@ def write_report(
     sources = ", ".join(f"`{folder}`" for folder in folders)
     index = ["# Experiment report", "", f"From {sources} ({len(pairs)} episodes).", ""]
     index += ["## Table III", "", markdown_table(table)]
-    index += _wall_lines(folders, pairs)
-    index += ["## Actions chosen (Fig. 4)", ""]
-    index += [f"![{p.stem}]({p.name})" for p in figures]
+    index += _wall_lines([f for f in folders if f.is_dir()], pairs)
+    if figures:
+        index += ["## Actions chosen (Fig. 4)", ""]
+        index += [f"![{p.stem}]({p.name})" for p in figures]
     if policies:
         index += ["", "## The policy's action values (Fig. 5)", ""]
         index += [f"![{p.stem}]({p.name})" for p in policies]
-    index += ["", "## The belief over one episode per outcome kind (Fig. 6)", ""]
-    index += [f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in beliefs]
+    if beliefs:
+        index += ["", "## The belief over one episode per outcome kind (Fig. 6)", ""]
+        index += [f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in beliefs]
     if sheet_links:
         index += ["", "## One episode per outcome kind (replayed from its log)", ""]
         index += [f"### {p.stem}\n\n![{p.stem}]({p.name})\n" for p in sheet_links]
+    if missing:
+        index += ["", "## Not drawn", ""] + [f"- {line}" for line in missing]
     write_text_atomic(out / "index.md", "\n".join(index) + "\n")
     return written + figures + policies + beliefs + sheet_links + [out / "index.md"]

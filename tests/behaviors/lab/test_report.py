@@ -120,3 +120,19 @@ def test_a_folder_without_episodes_gets_one_line(
     (tmp_path / "episodes.jsonl").write_text(json.dumps({"type": "header"}) + "\n")
     assert main(["report", str(tmp_path), "-o", str(tmp_path / "r")]) == 2
     assert "episodes: expected at least one, found none" in capsys.readouterr().err
+
+
+def test_a_summary_file_alone_gives_the_table_and_fig4_and_names_what_needs_logs(
+    tmp_path: Path,
+) -> None:
+    rows = [
+        {**_row(seed, "goal", True, 3), "action_counts": {"move R->L": 2, "remove L": 3}}
+        for seed in (1, 2)
+    ]
+    summary = tmp_path / "twin-3-seeds1-2.jsonl"  # as committed: no folder, no logs
+    summary.write_text("".join(dumps(r) + "\n" for r in [{"type": "header"}, *rows]))
+    written = write_report([summary], tmp_path / "report", workers=1)
+    assert [p.name for p in written] == ["table-iii.md", "fig4-twin-3.png", "index.md"]
+    index = (tmp_path / "report" / "index.md").read_text()
+    assert "| twin-3 | 2 | 100 (34–100) |" in index
+    assert "- Fig. 5, Fig. 6 and contact sheets of twin-3: no episode log" in index

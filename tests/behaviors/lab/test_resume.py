@@ -44,7 +44,8 @@ def test_a_complete_log_gives_its_row_and_a_torn_one_runs_again(tmp_path: Path) 
     assert finished_row(job) is None  # no summary: the batch was killed during the episode
     Path(job.log).write_text(Path(job.log).read_text() + '{"type": "summ')
     assert finished_row(job) is None  # torn last line
-    _log(Path(job.log), head, {"type": "step", "step": 0}, summary_line(SUMMARY))
+    steps = [{"type": "step", "step": i, "action_name": a} for i, a in enumerate(("b", "a", "b"))]
+    _log(Path(job.log), head, *steps, {"type": "step", "step": 3}, summary_line(SUMMARY))
     row = finished_row(job)
     assert row is not None
     assert (row["scenario"], row["planner"], row["seed"], row["log"]) == (
@@ -55,6 +56,7 @@ def test_a_complete_log_gives_its_row_and_a_torn_one_runs_again(tmp_path: Path) 
     )
     assert (row["outcome"], row["actions"], row["separated"]) == ("goal", 3, True)
     assert row["model_actions"] == 22 and row["discounted_return"] == 0.0  # no step rewards
+    assert list(row["action_counts"].items()) == [("a", 1), ("b", 2)]  # the last: no action
 
 
 def test_a_complete_log_of_another_experiment_is_refused(tmp_path: Path) -> None:
