@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -48,7 +49,7 @@ def _experiment(args: argparse.Namespace) -> int:
         raise ExecutiveInputError(f"experiment: --workers: expected >= 1, found {args.workers}")
     names = [load_scenario(path).name for path in args.scenarios]  # bad files fail here, first
     jobs = [
-        EpisodeJob(str(path), seed, str(args.out / f"{name}-seed{seed}.jsonl"))
+        EpisodeJob(str(path), seed, str(args.out / f"{name}-seed{seed}.jsonl"), os.getcwd())
         for path, name in zip(args.scenarios, names, strict=True)
         for seed in range(args.first_seed, args.first_seed + args.episodes)
     ]

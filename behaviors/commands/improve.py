@@ -8,6 +8,7 @@ round's folder are kept) and the point-based solver with ``--solve-timeout``.
 from __future__ import annotations
 
 import argparse
+import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -50,7 +51,10 @@ def _experiment(args: argparse.Namespace) -> Any:
         from behaviors.lab.experiments import EpisodeJob
 
         name = load_scenario(scenario).name
-        jobs = [EpisodeJob(str(scenario), s, str(folder / f"{name}-seed{s}.jsonl")) for s in seeds]
+        jobs = [
+            EpisodeJob(str(scenario), s, str(folder / f"{name}-seed{s}.jsonl"), os.getcwd())
+            for s in seeds
+        ]
         return run_episode_batch(
             jobs,
             folder,

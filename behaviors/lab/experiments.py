@@ -28,6 +28,7 @@ two runs of the same batch differ); the experiment command prints it apart.
 from __future__ import annotations
 
 import dataclasses
+import os
 import statistics
 import time
 from collections import Counter
@@ -49,11 +50,14 @@ class EpisodeJob:
         scenario: scenario file.
         seed: the episode's seed (overrides the scenario's).
         log: where its episode log goes.
+        cwd: the folder relative paths are taken from (the command's working
+            folder); "" for the worker's own.  A Ray worker runs elsewhere.
     """
 
     scenario: str
     seed: int
     log: str
+    cwd: str = ""
 
 
 #: Key of the wall time (s) in a row fresh from a job; not written to episodes.jsonl.
@@ -68,6 +72,8 @@ def run_episode_job(job: EpisodeJob) -> dict[str, Any]:
     from behaviors.episodes.session import run_scenario
     from behaviors.episodes.wiring import build_real
 
+    if job.cwd:
+        os.chdir(job.cwd)  # a fresh process per job: nothing else runs in this one
     scenario = load_scenario(job.scenario, {"seed": job.seed})
     path = Path(job.log)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -160,3 +160,26 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_pat
     assert row["paper"] is None
     assert row["wall_episodes"] == 3 and row["wall_s_median"] > 0  # walls.jsonl: both runs
     assert f"{row['goal_percent']:.0f}" == _table(reference.stdout)[1].split()[3]
+
+
+@pytest.mark.physics
+def test_a_batch_on_a_ray_cluster_resumes_like_one_on_the_pool(
+    tmp_path: Path, ray_cluster: str
+) -> None:
+    scenario = _one_garment_scenario(tmp_path)
+    env = {**os.environ, "PYTHONPATH": str(PROJECT_ROOT)}
+    first = subprocess.run(
+        [*_experiment(tmp_path, scenario, "--quiet"), "--cluster", ray_cluster], cwd=tmp_path,
+        env=env, capture_output=True, text=True, timeout=900, check=False,
+    )  # fmt: skip
+    assert first.returncode == 0, first.stderr[-2000:]
+    logs = {p.name: p.read_bytes() for p in (tmp_path / "out").glob("resume-1-seed*.jsonl")}
+    assert len(logs) == 3  # the workers wrote their logs into --out
+    again = subprocess.run(
+        [*_experiment(tmp_path, scenario, "--resume"), "--cluster", ray_cluster], cwd=tmp_path,
+        env=env, capture_output=True, text=True, timeout=900, check=False,
+    )  # fmt: skip
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert "resumed: 3 episodes were already done" in again.stderr  # nothing ran again
+    assert _table(again.stdout) == _table(first.stdout)
+    assert {p.name: p.read_bytes() for p in (tmp_path / "out").glob("resume-1-seed*.jsonl")} == logs
