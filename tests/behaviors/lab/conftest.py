@@ -24,7 +24,9 @@ def ray_cluster() -> Iterator[str]:
         port = s.getsockname()[1]
     env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
     start = [ray, "start", "--head", f"--port={port}", "--num-cpus=2", "--include-dashboard=false"]
-    subprocess.run(start, check=True, capture_output=True, env=env, timeout=180)
+    started = subprocess.run(start, capture_output=True, text=True, env=env, timeout=180)
+    if started.returncode != 0:  # e.g. another Ray already runs on this machine
+        pytest.fail(f"ray start failed: {started.stderr.strip()[-1500:]}")
     try:
         yield f"127.0.0.1:{port}"
     finally:
