@@ -218,6 +218,19 @@ def plot_action_values(
     plt.close(figure)
 
 
+def analyze_and_plot(
+    model: POMDP, policy: AlphaVectorPolicy, path: str, seed: int
+) -> tuple[FloatArray, list[ActionReport]]:
+    """Fig. 5 in one call: beliefs reachable from b0 (sampled with ``seed``), one
+    report per action over them, and their action values drawn to ``path``;
+    ``(beliefs, reports)``."""
+    rng = np.random.default_rng(seed)
+    beliefs = reachable_beliefs(model, policy, rng)
+    reports = analyze(model, policy, beliefs)
+    plot_action_values(model, policy, reports, path, rng)
+    return beliefs, reports
+
+
 def _draw(rng: np.random.Generator, probabilities: FloatArray) -> np.ndarray:
     cumulative = probabilities.cumsum(axis=1)
     u = rng.random(len(probabilities)) * cumulative[:, -1]

@@ -200,17 +200,12 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _analyze(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from planning.dominance import analyze, plot_action_values, reachable_beliefs
+    from planning.dominance import analyze_and_plot
     from planning.loading import load_model
 
     model = load_model(args.model)
     policy = _load_any_policy(args.policy, model)
-    rng = np.random.default_rng(args.seed)
-    beliefs = reachable_beliefs(model, policy, rng)
-    reports = analyze(model, policy, beliefs)
-    plot_action_values(model, policy, reports, args.output, rng)
+    beliefs, reports = analyze_and_plot(model, policy, args.output, args.seed)
     if args.json:
         rows = [
             {

@@ -82,7 +82,13 @@ def annotate(
     if record.grasp_point is not None:
         ((u, v),) = np.round(project(frame, np.array([record.grasp_point]))).astype(int)
         cv2.drawMarker(image, (int(u), int(v)), GRASP_COLOUR, cv2.MARKER_CROSS, 24, 3)
-    for row, text in enumerate(caption(record) if captioned else []):
+    return with_caption(image, record) if captioned else image
+
+
+def with_caption(picture: NDArray[np.uint8], record: StepRecord) -> NDArray[np.uint8]:
+    """A copy of ``picture`` with the step's caption drawn at its top left."""
+    image = picture.copy()
+    for row, text in enumerate(caption(record)):
         y = 22 + 22 * row
         cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 3)
         cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1)
@@ -153,9 +159,10 @@ class FrameRecorder:
         """Write ``step-NN.png`` for the planning step just recorded."""
         if self.last is None:
             return
-        picture = annotate(self.last, record, cloth_masks=self.last_masks)
+        plain = annotate(self.last, record, captioned=False, cloth_masks=self.last_masks)
+        picture = with_caption(plain, record)
         self.pictures.append(picture)
-        self._plain.append(annotate(self.last, record, False, self.last_masks))
+        self._plain.append(plain)
         self._captions.append(caption(record))
         write_png(self.directory / f"step-{record.step:02d}.png", picture)
 

@@ -169,25 +169,26 @@ def write_action_histogram(counts: Counter[str], title: str, path: Path) -> None
     write_figure_png(fig, path)
 
 
-def write_policy_figure(log: Path, path: Path) -> bool:
+def write_policy_figure(log: Path, path: Path, drawn: dict[tuple[Path, Path], Path]) -> bool:
     """The paper's Fig. 5 for the scenario of the episode ``log``: its policy's action
     values over beliefs reachable from b0 (seed 0, as ``clothsep analyze``).  False,
-    and nothing written, for a planner without a policy (mdp, oracle, random)."""
-    import numpy as np
-
+    and nothing written, for a planner without a policy (mdp, oracle, random).
+    ``drawn``: (model, policy) → the figure already drawn for them (copied, not redrawn)."""
     from behaviors.episodes.replay import scenario_of_log
-    from planning.dominance import analyze, plot_action_values, reachable_beliefs
+    from planning.dominance import analyze_and_plot
     from planning.loading import load_model
     from planning.policy_files import read_policy
 
     scenario = scenario_of_log(log, read_log(log)[0])
     if scenario.planner != "pomdp":
         return False
+    key = (scenario.model, scenario.policy)
+    if key in drawn:
+        write_bytes_atomic(path, drawn[key].read_bytes())
+        return True
     model = load_model(scenario.model)
-    policy = read_policy(scenario.policy, model)
-    rng = np.random.default_rng(0)
-    reports = analyze(model, policy, reachable_beliefs(model, policy, rng))
-    plot_action_values(model, policy, reports, str(path), rng)
+    analyze_and_plot(model, read_policy(scenario.policy, model), str(path), seed=0)
+    drawn[key] = path
     return True
 
 
@@ -273,13 +274,14 @@ def write_report(
         write_action_histogram(action_counts(group), title, path)
         figures.append(path)
     policies = []
+    drawn: dict[tuple[Path, Path], Path] = {}
     for name, group in by_scenario.items():
         logged = [(f, r) for f, r in group if has_log(f, r)]
         if not logged:
             missing.append(f"Fig. 5, Fig. 6 and contact sheets of {name}: no episode log")
             continue
         path = out / f"fig5-{name}.png"
-        if write_policy_figure(log_path(*logged[0]), path):
+        if write_policy_figure(log_path(*logged[0]), path, drawn):
             policies.append(path)
     beliefs = []
     jobs: list[SheetJob] = []
