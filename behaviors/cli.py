@@ -42,6 +42,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "calibrate": ("behaviors.commands.calibrate",),
     "experiment": ("behaviors.commands.experiment",),
     "report": ("behaviors.commands.report",),
+    "compare": ("behaviors.commands.compare",),
     "learn": ("behaviors.commands.learn",),
     "improve": ("behaviors.commands.improve",),
 }

@@ -25,7 +25,6 @@ left out, saying so), it writes:
 
 from __future__ import annotations
 
-import json
 import statistics
 from collections import Counter
 from collections.abc import Sequence
@@ -39,28 +38,8 @@ from behaviors.episodes.paper import PAPER_TABLE_III
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.batch import run_batch
 from behaviors.lab.experiments import OUTCOME_ORDER, TableRow, table_iii
+from behaviors.lab.summaries import read_rows
 from perception.files import write_bytes_atomic, write_text_atomic
-
-
-def read_rows(results: Path) -> list[dict[str, Any]]:
-    """The episode rows of ``results/episodes.jsonl``, or of ``results`` if it is a file."""
-    path = results if results.is_file() else results / "episodes.jsonl"
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        message = f"{path}: no such file (is {results} an experiment's --out?)"
-        raise ExecutiveInputError(message) from None
-    rows = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        try:
-            obj = json.loads(line)
-        except json.JSONDecodeError:
-            raise ExecutiveInputError(f"{path}: line {number}: not a JSON object") from None
-        if isinstance(obj, dict) and obj.get("type") == "episode":
-            rows.append(obj)
-    if not rows:
-        raise ExecutiveInputError(f"{path}: episodes: expected at least one, found none")
-    return rows
 
 
 def log_path(results: Path, row: dict[str, Any]) -> Path:
