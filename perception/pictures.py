@@ -42,10 +42,34 @@ def _area_outline(frame: Frame, area: AreaBounds) -> NDArray[np.int32]:
     return _project(frame, corners)
 
 
+#: Pixel offsets the dark outline of :func:`outlined_text` is drawn at (a ring of radius 1).
+_OUTLINE_OFFSETS = tuple((dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy)
+
+
+def outlined_text(
+    img: NDArray[np.uint8],
+    text: str,
+    org: tuple[int, int],
+    scale: float,
+    colour: tuple[int, int, int] = (255, 255, 255),
+    thickness: int = 1,
+) -> None:
+    """Draw ``text`` at ``org`` (bottom-left, px) in ``colour`` with a black outline, in place.
+
+    The outline is the same text at the same thickness shifted one pixel each way:
+    OpenCV's glyph advance grows with the stroke, so a thicker black copy under the
+    text (the usual outline) drifts right along the line — 11 px over 60 letters
+    at scale 0.5, thickness 3 under 1.
+    """
+    font = cv2.FONT_HERSHEY_SIMPLEX
+    for dx, dy in _OUTLINE_OFFSETS:
+        at = (org[0] + dx, org[1] + dy)
+        cv2.putText(img, text, at, font, scale, (0, 0, 0), thickness, cv2.LINE_AA)
+    cv2.putText(img, text, org, font, scale, colour, thickness, cv2.LINE_AA)
+
+
 def _caption(img: NDArray[np.uint8], text: str) -> None:
-    org = (8, img.shape[0] - 10)
-    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 3, cv2.LINE_AA)
-    cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA)
+    outlined_text(img, text, (8, img.shape[0] - 10), 0.5)
 
 
 def _marks(img: NDArray[np.uint8], view: AreaView) -> None:
@@ -76,8 +100,7 @@ def annotated(frame: Frame, result: Perception) -> NDArray[np.uint8]:
         anchor = _area_outline(frame, bounds).min(axis=0)
         text = f"{view.area.name.lower()}: {view.seen_label} seen"
         org = (int(anchor[0]) + 4, max(int(anchor[1]) - 6, 16))
-        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 4, cv2.LINE_AA)
-        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.6, bgr, 2, cv2.LINE_AA)
+        outlined_text(img, text, org, 0.6, bgr, 2)
     contours, _ = cv2.findContours(
         result.stray_mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE
     )

@@ -26,6 +26,7 @@ from behaviors.episodes.scenario import Scenario
 from behaviors.episodes.session import Builder, Components, SeedStreams
 from behaviors.executive.ports import Percept, PerceptionPort
 from perception.frame import Frame
+from perception.pictures import outlined_text
 from planning.buckets import CountBuckets
 from twin.images import write_png
 
@@ -90,8 +91,7 @@ def with_caption(picture: NDArray[np.uint8], record: StepRecord) -> NDArray[np.u
     image = picture.copy()
     for row, text in enumerate(caption(record)):
         y = 22 + 22 * row
-        cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 3)
-        cv2.putText(image, text, (8, y), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1)
+        outlined_text(image, text, (8, y), 0.55)
     return image
 
 
