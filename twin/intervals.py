@@ -16,6 +16,12 @@ def wilson(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
     return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
+def wilson_percent(successes: int, n: int) -> tuple[float, float]:
+    """:func:`wilson`'s 95 % interval in percent (low, high)."""
+    low, high = wilson(successes, n)
+    return 100.0 * low, 100.0 * high
+
+
 #: Student's t quantile t(0.975, df) for small df (below 5 the series below is poor).
 _T975_SMALL = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776}
 

@@ -39,7 +39,7 @@ from typing import Any
 
 from behaviors.episodes.episode import Summary
 from behaviors.episodes.paper import PAPER_TABLE_III
-from twin.intervals import mean_interval, wilson
+from twin.intervals import mean_interval, wilson_percent
 
 
 @dataclass(frozen=True)
@@ -204,7 +204,7 @@ def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
         scenario=name,
         episodes=n,
         goal_percent=100.0 * separated / n,
-        goal_interval=_percent(wilson(separated, n)),
+        goal_interval=wilson_percent(separated, n),
         actions_mean=statistics.fmean(actions),
         actions_interval=mean_interval(actions),
         diversity_mean=diversity,
@@ -225,10 +225,6 @@ def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
         moves_taking_several=sum(int(r.get("moves_taking_several", 0)) for r in group),
         paper_row=str(group[0].get("paper_row", "")),
     )
-
-
-def _percent(interval: tuple[float, float]) -> tuple[float, float]:
-    return 100.0 * interval[0], 100.0 * interval[1]
 
 
 HEAD = (

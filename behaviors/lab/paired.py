@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from twin.intervals import mean_interval, wilson
+from twin.intervals import mean_interval, wilson_percent
 
 
 def sign_test_p(only_a: int, only_b: int) -> float:
@@ -118,8 +118,8 @@ def compare(
         seeds=seeds,
         a_separated=sum(sep_a),
         b_separated=sum(sep_b),
-        a_interval=_percent(wilson(sum(sep_a), n)),
-        b_interval=_percent(wilson(sum(sep_b), n)),
+        a_interval=wilson_percent(sum(sep_a), n),
+        b_interval=wilson_percent(sum(sep_b), n),
         both=both,
         only_a=only_a,
         only_b=only_b,
@@ -165,10 +165,6 @@ def _by_seed(rows: Sequence[dict[str, Any]], source: str) -> tuple[str, dict[int
 
 def _type_name(kind: type) -> str:
     return {str: "a string", int: "an integer", bool: "true or false"}.get(kind, kind.__name__)
-
-
-def _percent(interval: tuple[float, float]) -> tuple[float, float]:
-    return 100.0 * interval[0], 100.0 * interval[1]
 
 
 def _span(seeds: Sequence[int]) -> str:
