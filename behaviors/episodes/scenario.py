@@ -24,6 +24,8 @@ Every field is checked; a bad one raises :class:`ExecutiveInputError`
 
 from __future__ import annotations
 
+import hashlib
+import json
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -130,6 +132,21 @@ class Scenario:
     source: str
     paper_row: str = ""
     retire_in_basket: bool = False
+
+    def pile_recipe(self) -> str:
+        """sha256 (hex) of what draws the pile: the seed, the garments and the occlusion.
+
+        Two scenarios with the same recipe start from the same pile on the same
+        machine and twin code, whatever their model, planner or budgets (the twin's
+        seed is drawn from ``seed`` alone); ``clothsep compare`` checks it.
+        """
+        recipe = {
+            "seed": self.seed,
+            "garments": [[g.width_m, g.length_m, *g.colour] for g in self.garments],
+            "occlusion": self.occlusion,
+        }
+        text = json.dumps(recipe, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
     def to_dict(self) -> dict[str, Any]:
         """The scenario as plain data (for the log header): paths relative to the project root.

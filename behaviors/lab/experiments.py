@@ -89,7 +89,9 @@ def episode_row(job: EpisodeJob, summary: Summary, log: Sequence[dict[str, Any]]
     """A batch's row for one episode, from its summary and its log's lines.
 
     The summary's fields, with ``scenario`` (name), ``planner``, ``paper_row``,
-    ``seed``, ``log``, ``model_actions`` (the model's action count),
+    ``seed``, ``pile`` (the scenario's :meth:`~behaviors.episodes.scenario.Scenario.pile_recipe`:
+    rows of two batches with equal ``pile`` met the same pile), ``log``,
+    ``model_actions`` (the model's action count),
     ``discounted_return`` (sum of ``discount**t * reward_t`` over the steps) and
     ``action_counts`` (action name → times chosen, names sorted: the paper's Fig. 4
     can be drawn from the batch's rows alone, without its logs).
@@ -115,6 +117,7 @@ def episode_row(job: EpisodeJob, summary: Summary, log: Sequence[dict[str, Any]]
         "planner": scenario.planner,
         "paper_row": scenario.paper_row,
         "seed": job.seed,
+        "pile": scenario.pile_recipe(),
         "log": job.log,
         "model_actions": len(model.actions),
         "discounted_return": sum(r * model.discount**t for t, r in enumerate(rewards)),

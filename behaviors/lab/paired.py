@@ -13,8 +13,10 @@ pile by pile, which one separated it.  On the seeds both ran:
   Student-t 95 % interval.
 
 Seeds only one side ran are listed and left out of every figure.  The two
-sides must be the same piles: a shared seed whose garment counts differ is
-refused (two scenarios with other garments draw other piles from one seed).
+sides must be the same piles: a shared seed whose rows both carry a ``pile``
+(the pile's recipe: seed, garments and occlusion, hashed; rows written since
+it was added) must carry the same one, and one whose garment counts differ
+is refused (rows without ``pile`` are checked by that alone).
 """
 
 from __future__ import annotations
@@ -87,8 +89,9 @@ def compare(
 
     Raises:
         ValueError: a batch holds no row, more than one scenario, a row without
-            the fields compared or one seed twice, or the two share no seed (the
-            message names the batch, the field and what was expected).
+            the fields compared or one seed twice, the two share no seed, or a
+            shared seed's rows name different piles (the message names the batch,
+            the field and what was expected).
     """
     a_name, by_seed_a = _by_seed(rows_a, sources[0])
     b_name, by_seed_b = _by_seed(rows_b, sources[1])
@@ -99,12 +102,15 @@ def compare(
             f"(A ran {_span(sorted(by_seed_a))}, B ran {_span(sorted(by_seed_b))})"
         )
     for seed in seeds:
-        totals = (by_seed_a[seed].get("garments_total"), by_seed_b[seed].get("garments_total"))
-        if totals[0] != totals[1]:
-            raise ValueError(
-                f"{sources[0]} and {sources[1]}: seed {seed}: garments_total: expected the "
-                f"same pile on both sides, found {totals[0]} and {totals[1]}"
-            )
+        for field in ("garments_total", "pile"):
+            found = (by_seed_a[seed].get(field), by_seed_b[seed].get(field))
+            if field == "pile" and None in found:
+                continue
+            if found[0] != found[1]:
+                raise ValueError(
+                    f"{sources[0]} and {sources[1]}: seed {seed}: {field}: expected the "
+                    f"same pile on both sides, found {found[0]} and {found[1]}"
+                )
     sep_a = [bool(by_seed_a[s]["separated"]) for s in seeds]
     sep_b = [bool(by_seed_b[s]["separated"]) for s in seeds]
     only_a = sum(x and not y for x, y in zip(sep_a, sep_b, strict=True))

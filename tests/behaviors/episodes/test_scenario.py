@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -85,6 +86,19 @@ def test_mdp_planner_needs_no_policy_file(tmp_path: Path) -> None:
         load_scenario(path)
     scenario = load_scenario(path, {"planner": "mdp"})
     assert scenario.planner == "mdp" and not scenario.policy.exists()
+
+
+def test_the_pile_recipe_names_seed_garments_and_occlusion_and_nothing_else() -> None:
+    k3 = load_scenario(PROJECT_ROOT / "scenarios" / "twin-8-partial.yaml", {"seed": 1011})
+    k8 = load_scenario(PROJECT_ROOT / "scenarios" / "twin-8-partial-k8.yaml", {"seed": 1011})
+    assert k3.model != k8.model  # another model and policy, the same piles
+    assert k3.pile_recipe() == k8.pile_recipe()
+    assert len(k3.pile_recipe()) == 64 and int(k3.pile_recipe(), 16) >= 0
+    other_seed = load_scenario(PROJECT_ROOT / "scenarios" / "twin-8-partial.yaml", {"seed": 1012})
+    assert other_seed.pile_recipe() != k3.pile_recipe()
+    total = dataclasses.replace(k3, occlusion="total")
+    fewer = dataclasses.replace(k3, garments=k3.garments[:-1])
+    assert len({k3.pile_recipe(), total.pile_recipe(), fewer.pile_recipe()}) == 3
 
 
 def test_overrides_are_validated_too(tmp_path: Path) -> None:

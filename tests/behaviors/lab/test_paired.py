@@ -82,6 +82,8 @@ def test_a_one_sided_split_on_enough_piles_is_called_a_difference() -> None:
          "A and B: seeds: expected some in common, found none (A ran 1, B ran 2)"),
         ([_row("k3", 1, True, 3, total=3)], [_row("k8", 1, True, 3, total=8)],
          "seed 1: garments_total: expected the same pile on both sides, found 3 and 8"),
+        ([{**_row("k3", 1, True, 3), "pile": "aa"}], [{**_row("k8", 1, True, 3), "pile": "bb"}],
+         "seed 1: pile: expected the same pile on both sides, found aa and bb"),
         ([_row("k3", 1, True, 3), _row("k3", 1, False, 3)], [_row("k8", 1, True, 3)],
          "A: seed 1: expected once, found twice"),
         ([{**_row("k3", 1, True, 3), "separated": "yes"}], [_row("k8", 1, True, 3)],
@@ -96,6 +98,15 @@ def test_batches_that_cannot_be_paired_are_refused_naming_the_field(
     with pytest.raises(ValueError) as caught:
         compare(a, b)
     assert message in str(caught.value)
+
+
+def test_rows_from_before_the_pile_recipe_pair_by_garment_count() -> None:
+    old = [_row("k3", s, True, 10) for s in (1, 2)]
+    new = [{**_row("k8", s, s == 1, 12), "pile": f"recipe-{s}"} for s in (1, 2)]
+    c = compare(old, new)
+    assert (c.both, c.only_a) == (1, 1)
+    same = [{**row, "scenario": "k3"} for row in new]
+    assert compare(same, new).both == 1
 
 
 def test_the_command_reads_folders_or_summary_files_and_prints_text_or_json(

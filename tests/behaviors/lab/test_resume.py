@@ -56,6 +56,7 @@ def test_a_complete_log_gives_its_row_and_a_torn_one_runs_again(tmp_path: Path) 
     )
     assert (row["outcome"], row["actions"], row["separated"]) == ("goal", 3, True)
     assert row["model_actions"] == 22 and row["discounted_return"] == 0.0  # no step rewards
+    assert row["pile"] == load_scenario(scenario, {"seed": 5}).pile_recipe()
     assert list(row["action_counts"].items()) == [("a", 1), ("b", 2)]  # the last: no action
 
 
