@@ -181,6 +181,8 @@ class TableRow:
 OUTCOME_ORDER = ("goal", "truncated", "aborted", "failed")
 #: Planners whose rows are labelled "(diagnostic)": they are not planners of the paper.
 DIAGNOSTIC_PLANNERS = ("oracle", "random")
+#: What a diagnostic planner's row adds to its scenario's name.
+DIAGNOSTIC_LABEL = " (diagnostic)"
 
 
 def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
@@ -193,7 +195,7 @@ def table_iii(rows: Sequence[dict[str, Any]]) -> list[TableRow]:
 
 def _table_row(name: str, group: list[dict[str, Any]]) -> TableRow:
     if any(r.get("planner") in DIAGNOSTIC_PLANNERS for r in group):
-        name = f"{name} (diagnostic)"
+        name = f"{name}{DIAGNOSTIC_LABEL}"
     n = len(group)
     firsts = [r["first_removal_action"] for r in group if r["first_removal_action"]]
     separated = sum(bool(r["separated"]) for r in group)
@@ -238,11 +240,14 @@ HEAD = (
 )
 
 
-def interval_text(interval: tuple[float, float] | None, n: int, digits: int = 1) -> str:
-    """``low-high`` of a mean's interval, ``-`` where there is none (no value, or n < 2)."""
+def interval_text(
+    interval: tuple[float, float] | None, n: int, digits: int = 1, dash: str = "-"
+) -> str:
+    """``low-high`` of a mean's interval (joined by ``dash``), ``dash`` alone where there
+    is none (no value, or n < 2)."""
     if interval is None or n < 2:
-        return "-"
-    return f"{interval[0]:.{digits}f}-{interval[1]:.{digits}f}"
+        return dash
+    return f"{interval[0]:.{digits}f}{dash}{interval[1]:.{digits}f}"
 
 
 def render_table(table: Sequence[TableRow]) -> str:
@@ -285,7 +290,7 @@ def table_json(table: Sequence[TableRow], walls_s: dict[str, list[float]] | None
         entry = dataclasses.asdict(r)
         paper = PAPER_TABLE_III.get(r.paper_row)
         entry["paper"] = None if paper is None else dataclasses.asdict(paper)
-        walls = (walls_s or {}).get(r.scenario.removesuffix(" (diagnostic)"), [])
+        walls = (walls_s or {}).get(r.scenario.removesuffix(DIAGNOSTIC_LABEL), [])
         if walls:
             entry["wall_s_median"] = statistics.median(walls)
             entry["wall_episodes"] = len(walls)

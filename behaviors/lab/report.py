@@ -37,7 +37,7 @@ from behaviors.episodes.figures import plt, write_figure_png
 from behaviors.episodes.paper import PAPER_TABLE_III
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.batch import run_batch
-from behaviors.lab.experiments import OUTCOME_ORDER, TableRow, table_iii
+from behaviors.lab.experiments import OUTCOME_ORDER, TableRow, interval_text, table_iii
 from behaviors.lab.summaries import read_rows
 from perception.files import write_bytes_atomic, write_text_atomic
 
@@ -101,7 +101,7 @@ def _with_interval(mean: float | None, interval: tuple[float, float] | None, n: 
         return "–"
     if interval is None or n < 2:
         return f"{mean:.1f}"
-    return f"{mean:.1f} ({interval[0]:.1f}–{interval[1]:.1f})"
+    return f"{mean:.1f} ({interval_text(interval, n, dash='–')})"
 
 
 def action_counts(rows: Sequence[tuple[Path, dict[str, Any]]]) -> Counter[str]:
