@@ -234,10 +234,10 @@ class Twin:
         draw ``pile.CROSSING_ATTEMPTS`` on, a crossed pile is accepted too).
 
         Raises:
-            PileFault: no draw was accepted (after MAX_ATTEMPTS).
+            PileFault: no draw was accepted in MAX_ATTEMPTS; its message gives each draw's reason.
             TwinFault: the watchdog saw the physics fail.
         """
-        last = ""
+        rejected: list[str] = []
         for attempt in range(1, pile.MAX_ATTEMPTS + 1):
             if attempt > 1 or self.garments:
                 self._build_static()
@@ -263,20 +263,22 @@ class Twin:
             self.watchdog.reset()
             settled = self.run(settle(self, pile.SETTLE_BUDGET_STEPS))
             if not settled:
-                last = f"not at rest within {pile.SETTLE_BUDGET_STEPS} steps"
+                rejected.append(f"{attempt}: not at rest within {pile.SETTLE_BUDGET_STEPS} steps")
                 continue
             seg = self.capture_rgbd().segmentation
             assert seg is not None
             if not pile.occlusion_holds(plan, [g.body for g in self.garments], seg):
-                last = f"occlusion mode '{self.config.occlusion.value}' not met"
+                rejected.append(f"{attempt}: occlusion '{self.config.occlusion.value}' not met")
                 continue
             crossing = max_penetration(self.node_positions(), self.config.nodes_per_side)
             if crossing > pile.MAX_CROSSING_M and attempt < pile.CROSSING_ATTEMPTS:
                 # garments that landed through each other would move as one from the start
-                last = f"garments crossed each other ({crossing * 1000:.1f} mm)"
+                rejected.append(f"{attempt}: garments crossed ({crossing * 1000:.1f} mm)")
                 continue
             return PileReport(attempt, self.steps, self.watchdog.max_speed_m_s, plan.hidden)
-        raise PileFault(self.steps, -1, f"{last} after {pile.MAX_ATTEMPTS} draws")
+        raise PileFault(
+            self.steps, -1, f"no draw accepted in {pile.MAX_ATTEMPTS} ({'; '.join(rejected)})"
+        )
 
     def run(self, motion: Motion) -> bool:
         """Step ``motion`` to its end; True on success (a helper for scripts and tests)."""

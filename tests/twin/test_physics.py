@@ -9,9 +9,9 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from twin import layout
+from twin import layout, pile
 from twin.config import Occlusion, make_config
-from twin.errors import HandStuckFault, ThroughTableFault
+from twin.errors import HandStuckFault, PileFault, ThroughTableFault
 from twin.motions import GraspDepth, Status, Target
 from twin.scene import Twin
 
@@ -46,6 +46,16 @@ def test_total_occlusion_pile_hides_a_garment_from_the_camera() -> None:
         unseen = [g.index for g in twin.garments if not np.any(seg == g.body)]
         assert unseen and report.hidden >= 0
         assert twin.ground_truth().right == (0, 1, 2)
+
+
+def test_pile_fault_names_why_each_draw_was_rejected(monkeypatch: pytest.MonkeyPatch) -> None:
+    # a settle budget no falling garment can meet: every draw is rejected as not at rest
+    monkeypatch.setattr(pile, "SETTLE_BUDGET_STEPS", 5)
+    monkeypatch.setattr(pile, "MAX_ATTEMPTS", 2)
+    with Twin(make_config(1, 4)) as twin, pytest.raises(PileFault) as fault:
+        twin.make_pile()
+    expected = "no draw accepted in 2 (1: not at rest within 5 steps; 2: not at rest"
+    assert expected in str(fault.value)
 
 
 def test_untouched_garment_stays_where_it_was() -> None:
