@@ -19,7 +19,8 @@ steps of a pile that is otherwise still.)
 
 After settling, the twin checks the mode in the camera's segmentation (every
 garment seen / at least one garment not seen at all); if it does not hold it rebuilds with
-the generator's next draw, up to ``MAX_ATTEMPTS`` times.
+the generator's next draw, up to ``MAX_ATTEMPTS`` times, then up to
+``FALLBACK_ATTEMPTS`` more at the after-an-action rest rule.
 """
 
 from __future__ import annotations
@@ -40,6 +41,12 @@ REST_CENTROID_SPEED_M_S = 0.004
 REST_STEPS = 20
 SETTLE_BUDGET_STEPS = 2400
 MAX_ATTEMPTS = 6
+#: Draws made only once all MAX_ATTEMPTS were rejected, each accepted at the rest rule
+#: the twin applies after every action (garment centres below 10 mm/s, not 4): in
+#: three of fifty piles of ten (seeds 1037, 1042, 1045 of ``twin-10-partial``) every
+#: draw from the third on still crept at 5-8 mm/s after 2,400 steps.  A pile built
+#: within MAX_ATTEMPTS is drawn exactly as before.
+FALLBACK_ATTEMPTS = 4
 #: A draw whose garments landed through each other deeper than this is redrawn,
 #: metres (twin/penetration.py): crossed garments move as one from the start.
 MAX_CROSSING_M = 0.0005

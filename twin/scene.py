@@ -231,14 +231,18 @@ class Twin:
 
         A draw is accepted when the pile comes to rest, meets the occlusion mode
         and no garment crossed another on landing (``pile.MAX_CROSSING_M``; from
-        draw ``pile.CROSSING_ATTEMPTS`` on, a crossed pile is accepted too).
+        draw ``pile.CROSSING_ATTEMPTS`` on, a crossed pile is accepted too).  Once
+        ``pile.MAX_ATTEMPTS`` draws were rejected, up to ``pile.FALLBACK_ATTEMPTS`` more
+        are made, at rest by the rule used after an action
+        (ACTION_REST_CENTROID_SPEED_M_S).
 
         Raises:
-            PileFault: no draw was accepted in MAX_ATTEMPTS; its message gives each draw's reason.
+            PileFault: no draw was accepted; its message gives each draw's reason.
             TwinFault: the watchdog saw the physics fail.
         """
         rejected: list[str] = []
-        for attempt in range(1, pile.MAX_ATTEMPTS + 1):
+        draws = pile.MAX_ATTEMPTS + pile.FALLBACK_ATTEMPTS
+        for attempt in range(1, draws + 1):
             if attempt > 1 or self.garments:
                 self._build_static()
             plan = pile.plan_pile(
@@ -261,9 +265,14 @@ class Twin:
                     )
                 )
             self.watchdog.reset()
-            settled = self.run(settle(self, pile.SETTLE_BUDGET_STEPS))
+            fallback = attempt > pile.MAX_ATTEMPTS
+            creep = ACTION_REST_CENTROID_SPEED_M_S if fallback else pile.REST_CENTROID_SPEED_M_S
+            settled = self.run(settle(self, pile.SETTLE_BUDGET_STEPS, creep))
             if not settled:
-                rejected.append(f"{attempt}: not at rest within {pile.SETTLE_BUDGET_STEPS} steps")
+                rule = f" (centres below {creep * 1000:.0f} mm/s)" if fallback else ""
+                rejected.append(
+                    f"{attempt}: not at rest within {pile.SETTLE_BUDGET_STEPS} steps{rule}"
+                )
                 continue
             seg = self.capture_rgbd().segmentation
             assert seg is not None
@@ -276,9 +285,7 @@ class Twin:
                 rejected.append(f"{attempt}: garments crossed ({crossing * 1000:.1f} mm)")
                 continue
             return PileReport(attempt, self.steps, self.watchdog.max_speed_m_s, plan.hidden)
-        raise PileFault(
-            self.steps, -1, f"no draw accepted in {pile.MAX_ATTEMPTS} ({'; '.join(rejected)})"
-        )
+        raise PileFault(self.steps, -1, f"no draw accepted in {draws} ({'; '.join(rejected)})")
 
     def run(self, motion: Motion) -> bool:
         """Step ``motion`` to its end; True on success (a helper for scripts and tests)."""

@@ -52,9 +52,13 @@ def test_pile_fault_names_why_each_draw_was_rejected(monkeypatch: pytest.MonkeyP
     # a settle budget no falling garment can meet: every draw is rejected as not at rest
     monkeypatch.setattr(pile, "SETTLE_BUDGET_STEPS", 5)
     monkeypatch.setattr(pile, "MAX_ATTEMPTS", 2)
+    monkeypatch.setattr(pile, "FALLBACK_ATTEMPTS", 1)
     with Twin(make_config(1, 4)) as twin, pytest.raises(PileFault) as fault:
         twin.make_pile()
-    expected = "no draw accepted in 2 (1: not at rest within 5 steps; 2: not at rest"
+    expected = (
+        "no draw accepted in 3 (1: not at rest within 5 steps; 2: not at rest within 5 steps; "
+        "3: not at rest within 5 steps (centres below 10 mm/s))"
+    )
     assert expected in str(fault.value)
 
 
