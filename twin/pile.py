@@ -43,9 +43,9 @@ SETTLE_BUDGET_STEPS = 2400
 MAX_ATTEMPTS = 6
 #: Draws made only once all MAX_ATTEMPTS were rejected, each accepted at the rest rule
 #: the twin applies after every action (garment centres below 10 mm/s, not 4): in
-#: three of fifty piles of ten (seeds 1037, 1042, 1045 of ``twin-10-partial``) every
-#: draw from the third on still crept at 5-8 mm/s after 2,400 steps.  A pile built
-#: within MAX_ATTEMPTS is drawn exactly as before.
+#: three of fifty piles of ten (seeds 1037, 1042, 1045 of ``twin-10-partial``) the
+#: draws not redrawn for crossing still crept at 5-8 mm/s after 2,400 steps.  A pile
+#: built within MAX_ATTEMPTS is drawn exactly as before.
 FALLBACK_ATTEMPTS = 4
 #: A draw whose garments landed through each other deeper than this is redrawn,
 #: metres (twin/penetration.py): crossed garments move as one from the start.
