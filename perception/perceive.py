@@ -70,6 +70,8 @@ class AreaView:
             (one lying mostly on the other area and reaching over the border);
             all of ``mask`` when that leaves nothing (the area counts no
             garment).  None: the same as ``mask``.
+        cloth_centre: ``(x, y)`` world metres, the mean of the visible cloth in
+            ``grasp_mask`` (where a garment grasped here lies around); None if none.
     """
 
     area: Area
@@ -82,6 +84,7 @@ class AreaView:
     grasp_mask: NDArray[np.bool_] | None = None
     other_highest: tuple[GraspPoint, ...] = ()
     other_wrinkled: tuple[WrinkledPoint, ...] = ()
+    cloth_centre: tuple[float, float] | None = None
 
     @property
     def seen_label(self) -> str:
@@ -278,4 +281,14 @@ def _area_view(
         grasp_mask=own,
         other_highest=highest[1:],
         other_wrinkled=wrinkled[1:],
+        cloth_centre=_cloth_centre(own, pts),
     )
+
+
+def _cloth_centre(mask: NDArray[np.bool_], pts: OrganisedPoints) -> tuple[float, float] | None:
+    """``(x, y)`` world metres: the mean of ``mask``'s valid points; None if it has none."""
+    xy = pts.world[mask & pts.valid][:, :2]
+    if len(xy) == 0:
+        return None
+    centre = xy.mean(axis=0, dtype=np.float64)
+    return (float(centre[0]), float(centre[1]))

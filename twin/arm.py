@@ -213,6 +213,32 @@ class Arm:
             physicsClientId=self.client,
         )
 
+    def teleport(self, flange_target: NDArray[np.float64], tolerance_m: float) -> bool:
+        """Put the arm at the IK solution for ``flange_target`` at once, with the
+        fingers at their targets (no physics step): only for an empty hand, whose
+        travel moves no cloth (the hand has no collision shapes).
+
+        Returns False, with the arm left as it was, if the solution leaves the
+        flange more than ``tolerance_m`` (metres) from the target.
+        """
+        before = self.joints()
+        for _ in range(4):  # PyBullet's IK improves when re-seeded with its own answer
+            q = self.model.ik(flange_target, iterations=100)
+            for j, v in enumerate(q):
+                pb.resetJointState(self.body, j, v, physicsClientId=self.client)
+        if float(np.linalg.norm(self.flange() - flange_target)) > tolerance_m:
+            for j, v in enumerate(before):
+                pb.resetJointState(self.body, j, v, physicsClientId=self.client)
+            return False
+        self.joint_targets = q
+        self._command()
+        for name, target in self.finger_targets.items():
+            pb.resetJointState(
+                self.hand, self._finger_joints[name], target, physicsClientId=self.client
+            )
+        self.place_hand()
+        return True
+
     def flange(self) -> NDArray[np.float64]:
         """(3,) flange position, world metres."""
         return self.model.flange_pose()[0]

@@ -21,7 +21,7 @@ IK and joint motors, one waypoint per step.
 from __future__ import annotations
 
 import enum
-from collections.abc import Generator
+from collections.abc import Generator, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -72,6 +72,10 @@ class Twin(Protocol):
 
     def release(self) -> None:
         """Let go of every held node."""
+
+    def holds_cloth(self) -> bool:
+        """Is any cloth node anchored to the hand?"""
+        ...
 
     def retire_resting_in_basket(self) -> tuple[int, ...]:
         """Retire the garments lying wholly in the basket, if the twin does that."""
@@ -124,6 +128,10 @@ UNTANGLE_IN_AIR = True
 HOLD_BEFORE_RELEASE_STEPS = 20
 #: Steps the hand waits over the basket, at carrying height, before it goes down.
 HOLD_OVER_BASKET_STEPS = 60
+
+#: How far (metres, per axis) a drop on an area may be moved from the area's centre:
+#: the areas are 0.40 x 0.42 m, so the grip centre stays 0.10 m inside their edges.
+MAX_DROP_OFFSET_M = 0.10
 
 GRASP_BUDGET = 1500
 LIFT_BUDGET = 600
@@ -255,6 +263,18 @@ def _move(
         yield
 
 
+def _travel(
+    twin: Twin, goal: NDArray[np.float64], speed: float, accel: float | None = None
+) -> Generator[None, None, None]:
+    """:func:`_move`, except that a hand holding no cloth is put at ``goal`` at once
+    (:meth:`twin.arm.Arm.teleport`, no physics step): the hand has no collision
+    shapes, so its travel moves nothing, and the steps it took were only time in
+    which cloth at rest lay still or released cloth fell (a settle steps that)."""
+    assert twin.arm is not None
+    if twin.holds_cloth() or not twin.arm.teleport(goal, ARRIVED_M):
+        yield from _move(twin, goal, speed, accel)
+
+
 def _fingers(twin: Twin, config: HandConfiguration, flex: float) -> Generator[None, None, None]:
     assert twin.arm is not None
     twin.arm.set_fingers(config, flex)
@@ -319,7 +339,7 @@ def _grasp_body(
     twin.release()
     twin.carried = ()  # the last grasp is this one now
     twin.arm.set_fingers(config, config.preshape_flex_rad)
-    yield from _move(twin, above, EMPTY_SPEED_M_S)
+    yield from _travel(twin, above, EMPTY_SPEED_M_S)
     yield from _fingers(twin, config, config.preshape_flex_rad)
     yield from _move(twin, down, APPROACH_SPEED_M_S)
     # the grip rule: nodes inside the closing fingers (a deep grasp: all of them)
@@ -364,6 +384,10 @@ def _lift_body(twin: Twin) -> Body:
             break
     if reason:
         return False, reason
+    if not twin.holds_cloth():  # an empty hand lifts nothing: no time passes
+        yield from _travel(twin, goal, FREE_SPEED_M_S)
+        twin.record_carried()
+        return True, "lifted (empty hand)"
     peel = twin.arm.flange().copy()
     peel[2] = min(float(goal[2]), float(peel[2]) + PEEL_M)
     yield from _move(twin, peel, APPROACH_SPEED_M_S)
@@ -395,21 +419,41 @@ def _hold(
         yield
 
 
-def _leave_body(twin: Twin, target: Target) -> Body:
+def drop_spot(target: Target, offset_m: Sequence[float]) -> NDArray[np.float64]:
+    """``(3,)`` where the grip centre lets go over ``target``: the basket's centre, or
+    the area's centre moved by ``offset_m`` (each axis bounded by MAX_DROP_OFFSET_M)."""
+    if target is Target.BASKET:
+        return np.asarray(layout.BASKET.centre, dtype=np.float64)
+    bounds = layout.LEFT_AREA if target is Target.LEFT else layout.RIGHT_AREA
+    spot = np.array(layout.area_centre(bounds), dtype=np.float64)
+    spot[:2] += np.clip(
+        np.asarray(offset_m, dtype=np.float64), -MAX_DROP_OFFSET_M, MAX_DROP_OFFSET_M
+    )
+    return spot
+
+
+def _leave_body(twin: Twin, target: Target, offset_m: Sequence[float]) -> Body:
     assert twin.arm is not None
     config = twin.held_configuration
     if target is Target.BASKET:
-        spot = layout.BASKET.centre
         drop_tip_z = layout.BASKET.floor_z + layout.BASKET_DROP_HEIGHT_M
     else:
-        spot = layout.area_centre(layout.LEFT_AREA if target is Target.LEFT else layout.RIGHT_AREA)
         drop_tip_z = layout.TABLE_TOP_Z + layout.DROP_HEIGHT_M
     carry_tip_z = layout.TABLE_TOP_Z + layout.CARRY_HEIGHT_M
-    over = flange_for_grip(spot, carry_tip_z, config)
-    drop = flange_for_grip(spot, drop_tip_z, config)
-    reason = _unreachable(twin, {f"over the {target.value}": over, "at drop height": drop})
+    reason = ""
+    for spot in (drop_spot(target, offset_m), drop_spot(target, (0.0, 0.0))):
+        over = flange_for_grip(spot, carry_tip_z, config)
+        drop = flange_for_grip(spot, drop_tip_z, config)
+        reason = _unreachable(twin, {f"over the {target.value}": over, "at drop height": drop})
+        if not reason:
+            break
     if reason:
         return False, reason
+    if not twin.holds_cloth():  # an empty hand carries nothing: no time passes
+        twin.release()
+        twin.arm.set_fingers(config, config.preshape_flex_rad)
+        yield from _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S)
+        return True, f"left at the {target.value} (empty hand)"
     yield from _move(twin, over, TRANSIT_SPEED_M_S, TRANSIT_ACCEL_M_S2)
     if target is Target.BASKET:
         # a garment still swinging from the transit catches on the rim on the way down
@@ -424,17 +468,19 @@ def _leave_body(twin: Twin, target: Target) -> Body:
         twin.step()
         yield
     twin.release()
-    yield from _fingers(twin, config, config.preshape_flex_rad)
+    # the hand has no collision shapes, so the empty hand leaves the released cloth
+    # at once (the settle that follows steps the cloth's fall)
+    twin.arm.set_fingers(config, config.preshape_flex_rad)
     if target is Target.BASKET:
-        yield from _move(twin, over, TRANSIT_SPEED_M_S)  # up out of the basket first
-    # the hand has no collision shapes, so it can leave the released cloth sideways
-    yield from _move(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S)
+        yield from _travel(twin, over, TRANSIT_SPEED_M_S)  # up out of the basket first
+    yield from _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S)
     return True, f"left at the {target.value}"
 
 
-def leave(twin: Twin, target: Target) -> Motion:
-    """Carry to the other area or the basket, let go above it, return home."""
-    return Motion("leave", twin, _leave_body(twin, target), LEAVE_BUDGET)
+def leave(twin: Twin, target: Target, offset_m: Sequence[float] = (0.0, 0.0)) -> Motion:
+    """Carry to the other area or the basket, let go above it, return home (on an
+    area, let go ``offset_m`` from its centre: :func:`drop_spot`)."""
+    return Motion("leave", twin, _leave_body(twin, target, offset_m), LEAVE_BUDGET)
 
 
 def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float) -> Body:

@@ -393,6 +393,10 @@ class Twin:
         for g in self.garments:
             g.release()
 
+    def holds_cloth(self) -> bool:
+        """Is any cloth node anchored to the hand?"""
+        return any(g.anchors for g in self.garments)
+
     def untangle_held(self) -> int:
         """Undo the crossings between each held garment and every garment it does not
         hold (twin/untangle.py): a free garment's flaps through a held one go back to
@@ -467,9 +471,10 @@ class Twin:
         """Raise the hand to the carrying height and record what it carries."""
         return lift(self)
 
-    def leave(self, target: Target) -> Motion:
-        """Carry to ``target`` (an area or the basket), let go, go back home."""
-        return leave(self, target)
+    def leave(self, target: Target, offset_m: Sequence[float] = (0.0, 0.0)) -> Motion:
+        """Carry to ``target`` (an area or the basket), let go, go back home; on an
+        area let go ``offset_m`` (dx, dy metres, bounded) from its centre."""
+        return leave(self, target, offset_m)
 
     def settle(self, budget: int = ACTION_SETTLE_STEPS) -> Motion:
         """Step until every garment is at rest (SUCCESS) or ``budget`` steps have passed

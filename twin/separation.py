@@ -136,6 +136,18 @@ def highest_in(twin: Twin, area: str) -> NDArray[np.float64]:
     return points[int(np.argmax(points[:, 2]))]
 
 
+def cloth_centre_in(twin: Twin, area: str) -> NDArray[np.float64]:
+    """(3,) the mean of the cloth nodes over ``area`` (the truth standing for the
+    centre of the cloth the executive sees there: ``behaviors.executive.placing``)."""
+    bounds = layout.LEFT_AREA if area == "left" else layout.RIGHT_AREA
+    nodes = np.concatenate(twin.node_positions())
+    over = bounds.contains(nodes[:, 0], nodes[:, 1])
+    if not np.any(over):
+        raise NoClothError(f"no cloth over the {area} area")
+    centre: NDArray[np.float64] = nodes[over].mean(axis=0)
+    return centre
+
+
 class _Run:
     """Runs motions on a twin, counting actions and the deepest penetration."""
 
@@ -145,6 +157,7 @@ class _Run:
         self.penetration_m = 0.0
         self.lifts = 0
         self.lifts_carrying_unheld = 0
+        self.drop_offset: list[float] = [0.0, 0.0]
 
     def motions(self, *motions: Motion, action: bool = True) -> bool:
         """Run motions in turn (``action``: they begin an action: grasp ... leave)."""
@@ -170,6 +183,7 @@ class _Run:
 
     def grasp_lift(self, area: str, depth: GraspDepth, hand: str) -> tuple[int, ...]:
         point = highest_in(self.twin, area)
+        self.drop_offset = (point - cloth_centre_in(self.twin, area))[:2].tolist()
         self.motions(self.twin.grasp(point.tolist(), depth, hand), self.twin.lift())
         self.lifted()
         return self.twin.carried
@@ -184,7 +198,7 @@ class _Run:
 
     def move(self, area: str, depth: GraspDepth, hand: str, target: Target) -> tuple[int, ...]:
         carried = self.grasp_lift(area, depth, hand)
-        self.motions(self.twin.leave(target), action=False)
+        self.motions(self.twin.leave(target, self.drop_offset), action=False)
         self.settle()
         return carried
 

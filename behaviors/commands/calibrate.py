@@ -61,7 +61,21 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "--garments",
         type=Path,
         default=SCENARIO_DIR / "paper-5-partial.yaml",
-        help="scenario whose garments (and camera noise) the piles are drawn from",
+        help="scenario whose garments (and camera noise) the piles are drawn from "
+        "(not used with --world)",
+    )
+    p.add_argument(
+        "--world",
+        choices=("laundry", "clean"),
+        help="draw every pile in this named world (its garments, grasps and camera, "
+        "twin/world.py), as its episodes do; count each frame with both perception modes",
+    )
+    p.add_argument(
+        "--histogram-out",
+        type=Path,
+        metavar="FILE",
+        help="with --world: also write the statistics file whose observation table is the "
+        "paper's colour-histogram count of the same frames",
     )
     p.add_argument("--kinds", nargs="+", metavar="KIND", help="only these grasp kinds")
     p.add_argument(
@@ -225,10 +239,12 @@ def _calibrate(args: argparse.Namespace) -> int:
                 f"calibrate: --kinds: expected some of {sorted(known)}, found {unknown}"
             )
         kinds = tuple(k for k in kinds if k.name in args.kinds)
+    if args.histogram_out and not args.world:
+        raise ExecutiveInputError("calibrate: --histogram-out: expected --world as well")
     scenario = load_scenario(args.garments)
-    pool = scenario.garments
+    pool = () if args.world else scenario.garments
     cap = model.buckets.cap
-    if len(pool) < cap + 1:
+    if not args.world and len(pool) < cap + 1:
         raise ExecutiveInputError(
             f"{args.garments}: garments: expected at least {cap + 1} for the >{cap} rows, "
             f"found {len(pool)}"
@@ -242,6 +258,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         scenario.camera_noise.depth_std_m,
         buckets=model.buckets,
         rows=rows,
+        world=args.world or "",
     )
     log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
     log_path.parent.mkdir(parents=True, exist_ok=True)
@@ -255,6 +272,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         "garments": [[g.width_m, g.length_m, list(g.colour)] for g in pool],
         "base_sha256": file_sha256(args.base),
     }
+    if args.world:
+        header["world"] = args.world
     if rows is not None:
         header["rows"] = rows
     kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
@@ -316,20 +335,38 @@ def _calibrate(args: argparse.Namespace) -> int:
         f"(sha256 {(file_sha256(p) or '')[:16]})"
         for p in args.add
     )
-    provenance = (
-        f"Measured in the twin (clothsep {package_version()}): {tables.used} trials used, "
-        f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}{added}, "
-        f"garments from {args.garments.name}; actions and settings from {Path(args.base).name}."
-    )
-    doc = statistics_document(
-        tables, model.actions, base, name=f"twin-seed{args.seed}", provenance=provenance
-    )
-    choices = MODELLING_CHOICES.format(cap=cap, over=cap + 1, over_two=cap + 2)
-    write_statistics(args.out, doc, choices)
-    load_clothes_model(args.out)  # the planning package's own checks
-    print(
-        f"{tables.used} trials used, {tables.discarded} discarded; wrote {args.out} "
-        f"(trials in {log_path})",
-        file=sys.stdout,
-    )
+    where = f"world {args.world}" if args.world else f"garments from {args.garments.name}"
+    outputs = [(args.out, "", "the project's perception" if args.world else "")]
+    if args.histogram_out:
+        outputs.append((args.histogram_out, "colour-histogram", "the colour-histogram count"))
+    for out, mode, counted in outputs:
+        try:
+            tables = count([*earlier, *ordered], [k.name for k in kinds], model.buckets, mode)
+        except KeyError as missing:
+            raise ExecutiveInputError(
+                f"calibrate: --add: expected trials counted by {missing} (a --world "
+                "calibration's log); found trials without it"
+            ) from None
+        seen_by = f", frames counted by {counted}" if counted else ""
+        provenance = (
+            f"Measured in the twin (clothsep {package_version()}): {tables.used} trials used, "
+            f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}{added}, "
+            f"{where}{seen_by}; actions and settings from {Path(args.base).name}."
+        )
+        name = f"twin-{args.world}-seed{args.seed}" if args.world else f"twin-seed{args.seed}"
+        doc = statistics_document(
+            tables,
+            model.actions,
+            base,
+            name=name + ("-histogram" if mode else ""),
+            provenance=provenance,
+        )
+        choices = MODELLING_CHOICES.format(cap=cap, over=cap + 1, over_two=cap + 2)
+        write_statistics(out, doc, choices)
+        load_clothes_model(out)  # the planning package's own checks
+        print(
+            f"{tables.used} trials used, {tables.discarded} discarded; wrote {out} "
+            f"(trials in {log_path})",
+            file=sys.stdout,
+        )
     return 0

@@ -206,7 +206,7 @@ class TwinAdapter:
         if request.kind == "lift":
             return _TwinMotion(twin.lift())
         if request.kind == "leave":
-            return _TwinMotion(twin.leave(Target(request.place)))
+            return _TwinMotion(twin.leave(Target(request.place), request.drop_offset_m))
         return _TwinMotion(twin.settle())
 
     def step_idle(self) -> None:
@@ -291,6 +291,18 @@ def seeded_pile(
     return config, np.random.default_rng(perception_seq)
 
 
+def world_pile(
+    world: str, present: int, occlusion: str, seed: int, source: str
+) -> tuple[TwinConfig, np.random.Generator]:
+    """A lab pile of ``present`` garments drawn by a named world (twin/world.py), with the
+    world's grasps and camera, and its perception noise generator, both from ``seed``
+    (calibration trials, fidelity trials)."""
+    twin_seq, perception_seq = np.random.SeedSequence(seed).spawn(2)
+    twin_seed = int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2))
+    config = world_named(world).config(present, twin_seed, Occlusion(occlusion), source=source)
+    return config, np.random.default_rng(perception_seq)
+
+
 # -- perception ----------------------------------------------------------------------------
 
 
@@ -340,6 +352,9 @@ class PerceptionAdapter:
             stray_points=stray_points,
             cloth_masks=(seen.left.mask, seen.right.mask),
             other_grasp_points=others,
+            cloth_centres={
+                area: view.cloth_centre for area, view in views if view.cloth_centre is not None
+            },
         )
 
 

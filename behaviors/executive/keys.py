@@ -8,6 +8,7 @@ key                        written by                   read by
 ``/percept/grasp_points``  Perceive                     motion leaves
 ``/percept/stray``         Perceive                     (log)
 ``/percept/failed_grasps`` Perceive                     Perceive (``regrasp``)
+``/percept/cloth_centres`` Perceive                     the leave leaf
 ``/belief/vector``         Update belief (runner init)  Goal guard, Plan
 ``/belief/note``           Update belief                (log)
 ``/plan/action``           Plan (runner init: None)     Update belief, dispatch guards,
@@ -30,6 +31,8 @@ GRASP_POINTS = "/percept/grasp_points"
 STRAY = "/percept/stray"
 #: area → xy (metres) of the grasps there after which no count changed.
 FAILED_GRASPS = "/percept/failed_grasps"
+#: area → xy (metres) of the centre of the cloth counted there.
+CLOTH_CENTRES = "/percept/cloth_centres"
 BELIEF = "/belief/vector"
 BELIEF_NOTE = "/belief/note"
 ACTION = "/plan/action"
@@ -43,6 +46,7 @@ ALL = (
     GRASP_POINTS,
     STRAY,
     FAILED_GRASPS,
+    CLOTH_CENTRES,
     BELIEF,
     BELIEF_NOTE,
     ACTION,

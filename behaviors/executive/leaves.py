@@ -83,7 +83,14 @@ class Perceive(_Leaf):
     action grasped at (:mod:`behaviors.executive.regrasp`).
     """
 
-    writes = (keys.OBSERVATION, keys.SEEN, keys.GRASP_POINTS, keys.STRAY, keys.FAILED_GRASPS)
+    writes = (
+        keys.OBSERVATION,
+        keys.SEEN,
+        keys.GRASP_POINTS,
+        keys.STRAY,
+        keys.FAILED_GRASPS,
+        keys.CLOTH_CENTRES,
+    )
     needs = ("twin", "perception", "model")
 
     def __init__(self, name: str) -> None:
@@ -121,6 +128,7 @@ class Perceive(_Leaf):
         self.board.set(keys.SEEN, (left, right))
         self.board.set(keys.GRASP_POINTS, points)
         self.board.set(keys.FAILED_GRASPS, failed)
+        self.board.set(keys.CLOTH_CENTRES, dict(percept.cloth_centres))
         self.board.set(keys.STRAY, (int(percept.stray_seen), float(percept.stray_area_m2)))
         stray = f", stray {percept.stray_seen}" if percept.stray_seen else ""
         self.feedback_message = (

@@ -18,6 +18,7 @@ from py_trees.common import Access, Status
 from behaviors.executive import keys
 from behaviors.executive.clock import SimClock
 from behaviors.executive.fast_tick import FastBehaviour
+from behaviors.executive.placing import drop_offset
 from behaviors.executive.ports import (
     GraspPoint,
     Motion,
@@ -46,6 +47,7 @@ class MotionLeaf(FastBehaviour):
         self.board = self.attach_blackboard_client(name=name)
         self.board.register_key(key=keys.ACTION, access=Access.READ)
         self.board.register_key(key=keys.GRASP_POINTS, access=Access.READ)
+        self.board.register_key(key=keys.CLOTH_CENTRES, access=Access.READ)
         self.board.register_key(key=keys.OUTCOME, access=Access.WRITE)
         self.board.register_key(key=keys.REASON, access=Access.WRITE)
         self._twin: TwinPort | None = None
@@ -64,11 +66,17 @@ class MotionLeaf(FastBehaviour):
         """The twin request for this motion, or why there is none."""
         if self.kind in ("lift", "settle"):
             return MotionRequest(kind=self.kind, place=action.source)
-        if self.kind == "leave":
-            return MotionRequest(kind="leave", place=action.target)
         kind = action.point_kind
         points: dict[tuple[str, str], GraspPoint] = self.board.get(keys.GRASP_POINTS)
         point = points.get((action.source, kind))
+        if self.kind == "leave":
+            if point is None or action.target == "basket":
+                return MotionRequest(kind="leave", place=action.target)
+            centres = (
+                self.board.get(keys.CLOTH_CENTRES) if self.board.exists(keys.CLOTH_CENTRES) else {}
+            )
+            offset = drop_offset(point, centres.get(action.source))
+            return MotionRequest(kind="leave", place=action.target, drop_offset_m=offset)
         if point is None:
             return f"no {kind} grasp point in the {action.source} area"
         return MotionRequest(

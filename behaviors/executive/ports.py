@@ -61,6 +61,8 @@ class MotionRequest:
         point: grasp point (world, metres); ``None`` for lift and leave.
         depth: ``"deep"`` or ``"shallow"`` (grasps); ``""`` otherwise.
         hand: hand configuration name (grasps); ``""`` otherwise.
+        drop_offset_m: for ``leave`` on an area, ``(dx, dy)`` metres: let go this
+            far from the area's centre (``behaviors.executive.placing``).
     """
 
     kind: MotionKind
@@ -68,6 +70,7 @@ class MotionRequest:
     point: GraspPoint | None = None
     depth: str = ""
     hand: str = ""
+    drop_offset_m: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -178,6 +181,9 @@ class Percept:
         other_grasp_points: ``(area, kind)`` → further points to grasp there, best
             first, each away from the better ones (where to go when a grasp at
             the best point took nothing: ``behaviors.executive.regrasp``).
+        cloth_centres: area → ``(x, y)`` world metres, the centre of the visible
+            cloth counted there (where to drop a garment grasped there:
+            ``behaviors.executive.placing``); areas with no cloth left out.
     """
 
     seen_left: int
@@ -193,6 +199,7 @@ class Percept:
     other_grasp_points: dict[tuple[Area, PointKind], tuple[GraspPoint, ...]] = field(
         default_factory=dict
     )
+    cloth_centres: dict[Area, tuple[float, float]] = field(default_factory=dict)
 
     def seen(self, area: Area) -> int:
         """Garments seen in ``area``."""

@@ -19,6 +19,14 @@ planned.  A grasp that fails or is refused (no grasp
 point, unreachable) takes 0 — in an episode nothing would move either.
 A trial whose physics faults measures nothing and is counted as discarded.
 
+In a named world (``world``: ``laundry``, the hard one, twin/world.py) a
+trial's pile is drawn by the world from the trial's seed (garments like
+laundry, the world's grasps and camera), as in an episode of that world; and
+its frame is counted by every perception mode (``MODES``: the project's and
+the paper's colour histogram, the same RANSAC draws for each), so that one
+batch of trials gives a model for each mode: the grasps are the same (their
+points come from the same detectors), only the observation table differs.
+
 Grasp kinds are the model's grasps without their direction: the paper's 20
 moves are 2 directions × 10 kinds (grasp point × depth × hand), plus the
 remove grasp.  Modelling choices, written into the statistics file:
@@ -39,19 +47,23 @@ Trials are independent and run one per fresh process
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
 from behaviors.episodes.scenario import Garment
+from behaviors.executive.placing import drop_offset
 from behaviors.executive.ports import (
     Area,
+    GraspPoint,
     MotionKind,
     MotionRequest,
+    Percept,
     PhysicsFault,
     Place,
     PointKind,
 )
+from perception.params import PerceptionMode
 from planning.buckets import PAPER_BUCKETS, CountBuckets
 from planning.clothes_actions import ActionSpec
 
@@ -63,6 +75,9 @@ REMOVE_KIND = "remove"
 HANDLING_GRASP: tuple[PointKind, str, str] = ("highest", "deep", "config-4")
 #: At most this many moves carry the pile over.
 HANDLING_MOVES = 2
+#: The perception modes a named world's trial counts its frame with; the first
+#: is the one whose grasp points the trial uses (the project's).
+MODES: tuple[PerceptionMode, ...] = ("project", "colour-histogram")
 
 
 @dataclass(frozen=True)
@@ -115,6 +130,8 @@ class TrialSpec:
         depth_noise_m: camera depth noise (standard deviation at 1 m).
         handled: the pile is first carried to the left area by the robot (see the
             module docstring), and the trial grasps there.
+        world: a named world (twin/world.py) that draws the pile from ``seed``
+            (``garments`` then empty); "": the clean twin with ``garments``.
     """
 
     index: int
@@ -125,6 +142,7 @@ class TrialSpec:
     seed: int
     depth_noise_m: float
     handled: bool = False
+    world: str = ""
 
 
 @dataclass(frozen=True)
@@ -143,6 +161,8 @@ class TrialResult:
         area: the area grasped (``right``; ``left`` for a handled pile).
         present_other: garments in the other area at the frame (ground truth).
         handled: the pile was made by the robot's moves.
+        seen_modes: in a named world, perception mode → ``[seen_left,
+            seen_right]`` on the same frame ({} otherwise, or if discarded first).
     """
 
     index: int
@@ -157,11 +177,17 @@ class TrialResult:
     area: str = "right"
     present_other: int = 0
     handled: bool = False
+    seen_modes: dict[str, list[int]] = field(default_factory=dict)
 
-    def observation_samples(self) -> tuple[tuple[int, int], tuple[int, int]]:
-        """((present, seen), (present, seen)): the grasped area's and the other area's."""
-        seen_here = self.seen_right if self.area == "right" else self.seen_left
-        seen_other = self.seen_left if self.area == "right" else self.seen_right
+    def observation_samples(self, mode: str = "") -> tuple[tuple[int, int], tuple[int, int]]:
+        """((present, seen), (present, seen)): the grasped area's and the other area's,
+        seen by perception ``mode`` ("": the mode the trial grasped with).
+
+        Raises:
+            KeyError: the trial holds no counts of ``mode``."""
+        left, right = self.seen_modes[mode] if mode else (self.seen_left, self.seen_right)
+        seen_here = right if self.area == "right" else left
+        seen_other = left if self.area == "right" else right
         return (self.present, seen_here), (self.present_other, seen_other)
 
     def to_dict(self) -> dict[str, object]:
@@ -178,6 +204,7 @@ def plan_trials(
     handled: bool = True,
     buckets: CountBuckets = PAPER_BUCKETS,
     rows: Sequence[int] | None = None,
+    world: str = "",
 ) -> list[TrialSpec]:
     """Trials for every grasp kind × present bucket 1..K, >K, ``trials_per_cell`` each.
 
@@ -192,22 +219,27 @@ def plan_trials(
     2 or more garments alternate partial and total occlusion (a total pile
     always holds the pool's smallest garment: the one the others can hide); with
     ``handled``, every second trial of a cell is a handled one (fresh and
-    handled each meet both occlusion modes).
+    handled each meet both occlusion modes).  With a named ``world`` the pool
+    is not used: the world draws each trial's garments from its seed (a total
+    pile's first garment drawn small).
 
     Raises:
-        ValueError: ``trials_per_cell < 1``, a pool of fewer than K + 1 garments,
-            or a row outside ``1 .. K + 1``.
+        ValueError: ``trials_per_cell < 1``, a pool of fewer than K + 1 garments
+            (without a world), or a row outside ``1 .. K + 1``.
     """
     over = buckets.cap + 1  # the first count in >K
     if trials_per_cell < 1:
         raise ValueError(f"trials per cell must be >= 1, got {trials_per_cell}")
-    if len(pool) < over:
+    if world:
+        pool = ()
+    elif len(pool) < over:
         raise ValueError(f"the garment pool needs at least {over} garments, has {len(pool)}")
     all_rows = range(1, over + 1)
     if rows is not None and any(r not in all_rows for r in rows):
         raise ValueError(f"rows are present buckets 1..{over}, got {sorted(rows)}")
     cells = [(kind, row) for kind in kinds for row in all_rows]
-    smallest = min(range(len(pool)), key=lambda i: pool[i].width_m * pool[i].length_m)
+    areas = [g.width_m * g.length_m for g in pool]
+    smallest = min(range(len(pool)), key=areas.__getitem__) if pool else -1
     seeds = np.random.SeedSequence(seed).spawn(len(cells) * trials_per_cell)
     specs: list[TrialSpec] = []
     for number, (kind, row) in enumerate(cells):
@@ -216,10 +248,11 @@ def plan_trials(
         for t in range(trials_per_cell):
             child = seeds[number * trials_per_cell + t]
             rng = np.random.default_rng(child)
-            present = row if row < over else (over if t % 2 == 0 or len(pool) <= over else over + 1)
+            one_more = world or len(pool) > over  # >K alternates K + 1 and K + 2
+            present = row if row < over else (over + 1 if t % 2 == 1 and one_more else over)
             occlusion = "partial" if present < 2 or (t // 2) % 2 == 0 else "total"
-            picked = rng.permutation(len(pool))[:present]
-            if occlusion == "total" and smallest not in picked:
+            picked = rng.permutation(len(pool))[:present] if pool else np.zeros(0, int)
+            if pool and occlusion == "total" and smallest not in picked:
                 picked[0] = smallest  # a total pile hides its smallest garment
             specs.append(
                 TrialSpec(
@@ -231,6 +264,7 @@ def plan_trials(
                     seed=int(child.generate_state(1, np.uint64)[0] >> np.uint64(2)),
                     depth_noise_m=depth_noise_m,
                     handled=handled and t % 2 == 1,
+                    world=world,
                 )
             )
     return specs
@@ -249,15 +283,18 @@ def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
 
 def run_trial(spec: TrialSpec) -> TrialResult:
     """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
-    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, seeded_pile
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, seeded_pile, world_pile
 
-    config, perception_rng = seeded_pile(
-        spec.garments,
-        spec.occlusion,
-        spec.seed,
-        spec.depth_noise_m,
-        f"calibration trial {spec.index}",
-    )
+    label = f"calibration trial {spec.index}"
+    if spec.world:
+        config, perception_rng = world_pile(
+            spec.world, spec.present, spec.occlusion, spec.seed, label
+        )
+    else:
+        config, perception_rng = seeded_pile(
+            spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, label
+        )
+    seen_modes: dict[str, list[int]] = {}
 
     area: Area = "left" if spec.handled else "right"
     counts = {"present": spec.present, "other": 0}
@@ -275,6 +312,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             area=area,
             present_other=counts["other"],
             handled=spec.handled,
+            seen_modes=seen_modes if seen[0] >= 0 else {},
         )
 
     try:
@@ -289,7 +327,15 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             counts["present"], counts["other"] = truth.left, truth.right
             if truth.left == 0:
                 return result((-1, -1), None, "discarded: handling left no garment on the left")
-        percept = perception.perceive(adapter.capture())
+        frame = adapter.capture()
+        if spec.world:
+            state = perception_rng.bit_generator.state
+            for mode in reversed(MODES):  # the same RANSAC draws for each; MODES[0] last
+                perception_rng.bit_generator.state = state
+                percept = PerceptionAdapter(perception_rng, mode=mode).perceive(frame)
+                seen_modes[mode] = [percept.seen_left, percept.seen_right]
+        else:
+            percept = perception.perceive(frame)
         seen = (percept.seen_left, percept.seen_right)
         point = percept.grasp_points.get((area, spec.kind.point))
         if point is None:
@@ -307,8 +353,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         if not gripped:
             return result(seen, 0, reason or "grasp failed")
         target: Place = "basket" if spec.kind.remove else ("left" if area == "right" else "right")
-        for kind in ("lift", "leave", "settle"):
-            _run_motion(adapter, MotionRequest(kind=kind, place=target))
+        _lift_leave_settle(adapter, percept, area, point, target)
         after = adapter.twin.ground_truth()
         still = set(after.right if area == "right" else after.left)
         astray = sorted((source - still) & set(after.stray + after.elsewhere))
@@ -329,12 +374,23 @@ def carry_pile_left(adapter: object, perception: object) -> None:
     for _ in range(HANDLING_MOVES):
         if adapter.ground_truth().right == 0:
             return
-        point = perception.perceive(adapter.capture()).grasp_points.get(("right", point_kind))
+        percept = perception.perceive(adapter.capture())
+        point = percept.grasp_points.get(("right", point_kind))
         if point is None:
             return
         grasp = MotionRequest(kind="grasp", place="right", point=point, depth=depth, hand=hand)
         if not _run_motion(adapter, grasp)[0]:
             return
-        kinds: tuple[MotionKind, ...] = ("lift", "leave", "settle")
-        for kind in kinds:
-            _run_motion(adapter, MotionRequest(kind=kind, place="left"))
+        _lift_leave_settle(adapter, percept, "right", point, "left")
+
+
+def _lift_leave_settle(
+    adapter: object, percept: Percept, area: Area, point: GraspPoint, target: Place
+) -> None:
+    """After a grasp at ``point`` in ``area``: lift, leave on ``target`` (on an area, let
+    go where the executive would: ``behaviors.executive.placing``), settle."""
+    centre = percept.cloth_centres.get(area)
+    offset = (0.0, 0.0) if target == "basket" else drop_offset(point, centre)
+    kinds: tuple[MotionKind, ...] = ("lift", "leave", "settle")
+    for kind in kinds:
+        _run_motion(adapter, MotionRequest(kind=kind, place=target, drop_offset_m=offset))

@@ -48,8 +48,14 @@ def count(
     results: Sequence[TrialResult],
     kind_names: Sequence[str],
     buckets: CountBuckets = PAPER_BUCKETS,
+    mode: str = "",
 ) -> CountTables:
-    """Tally the trials into count tables of the model's ``buckets`` (discarded trials left out)."""
+    """Tally the trials into count tables of the model's ``buckets`` (discarded trials left
+    out); the observation table from perception ``mode``'s counts ("": the trials' own).
+
+    Raises:
+        KeyError: a trial used holds no counts of ``mode``.
+    """
     size, bucket = buckets.size, buckets.bucket
     grasp = {name: np.zeros((size, size), dtype=np.int64) for name in kind_names}
     observe = np.zeros((size, size), dtype=np.int64)
@@ -60,7 +66,7 @@ def count(
             continue
         used += 1
         grasp[r.kind][bucket(int(r.present)), bucket(int(r.taken))] += 1
-        for present, seen in r.observation_samples():
+        for present, seen in r.observation_samples(mode):
             observe[bucket(int(present)), bucket(int(seen))] += 1
     return CountTables(grasp, observe, used, discarded)
 

@@ -64,7 +64,7 @@ from behaviors.lab.fidelity_tables import (
 )
 from perception.params import PerceptionMode
 from planning.statistics import read_statistics
-from twin.config import Occlusion, TwinConfig
+from twin.config import TwinConfig
 from twin.grasp_physics import grasp_physics_from_mapping
 from twin.intervals import wilson_percent
 from twin.world import World, world_named
@@ -224,15 +224,14 @@ def with_spares(
 def trial_config(spec: FidelitySpec, world: World) -> tuple[TwinConfig, np.random.Generator]:
     """The trial's twin configuration (:meth:`twin.world.World.config`) and its perception
     generator, both from the trial's seed."""
-    twin_seq, perception_seq = np.random.SeedSequence(spec.seed).spawn(2)
-    twin_seed = int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2))
-    config = world.config(
-        spec.present, twin_seed, Occlusion(spec.occlusion), source=f"fidelity trial {spec.index}"
-    )
+    from behaviors.episodes.wiring import world_pile
+
+    source = f"fidelity trial {spec.index}"
+    config, perception_rng = world_pile(world.name, spec.present, spec.occlusion, spec.seed, source)
     if spec.grasps:
         grasps = grasp_physics_from_mapping(dict(spec.grasps), "bench fidelity", config.grasps)
         config = dataclasses.replace(config, grasps=grasps)
-    return config, np.random.default_rng(perception_seq)
+    return config, perception_rng
 
 
 def _run_motion(adapter: Any, request: MotionRequest) -> tuple[bool, str]:

@@ -87,6 +87,7 @@ class FakeTwin:
         steps: physics steps taken.
         calls: ``(kind, place)`` of every motion started.
         grasped_at: the point of every grasp started (``grasp`` and ``remove_grasp``).
+        requests: every motion request, in order.
         steps_per_call: physics steps per ``Motion.step`` call (2 breaks lockstep).
         fail_settle: every settle motion fails ("not at rest").
         truth_reads: calls of ``ground_truth`` so far.
@@ -105,6 +106,7 @@ class FakeTwin:
     cancelled: int = 0
     calls: list[tuple[str, str]] = field(default_factory=list)
     grasped_at: list[GraspPoint | None] = field(default_factory=list)
+    requests: list[MotionRequest] = field(default_factory=list)
     rng: np.random.Generator | None = None
     closed: bool = False
     steps_per_call: int = 1
@@ -130,6 +132,7 @@ class FakeTwin:
 
     def start(self, request: MotionRequest) -> FakeMotion:
         self.calls.append((request.kind, request.place))
+        self.requests.append(request)
         if request.kind in ("grasp", "remove_grasp"):
             self.grasped_at.append(request.point)
             if self.grasps:
@@ -183,6 +186,8 @@ class FakePerception:
             (a grasp point for each side that has some).
         offers_others: also offer a further point of each kind, 0.05 m from the best
             (y + 0.05), wherever a garment is seen.
+
+    The cloth seen in an area is centred 0.04 m from its highest point (at y = -0.04).
     """
 
     misses: list[tuple[int, int]] = field(default_factory=list)
@@ -221,6 +226,7 @@ class FakePerception:
             stray_near=self.stray_near,
             stray_points=stray_points,
             other_grasp_points=others,
+            cloth_centres={area: (x, -0.04) for area, count, x in areas if count > 0},
         )
 
 

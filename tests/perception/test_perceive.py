@@ -73,3 +73,15 @@ def test_a_frame_without_any_return_sees_nothing() -> None:
     assert result.plane.source == "known"
     assert result.left.highest is None and result.right.wrinkled is None
     assert not result.garments.any()
+
+
+def test_the_cloth_centre_of_an_area_is_the_middle_of_the_garment_seen_there() -> None:
+    from perception.synthetic import PALETTE, add_layer, rectangle
+    from tests.perception.scenes import shoot, table
+
+    field = table()
+    centre = (TABLE.right.x_min + 0.12, TABLE.right.y_min + 0.20)
+    field = add_layer(field, rectangle(field, centre, (0.16, 0.12), 0.0, 0.01), PALETTE[0])
+    seen = perceive(shoot(field))
+    assert seen.right.seen == 1 and seen.left.cloth_centre is None
+    assert seen.right.cloth_centre == pytest.approx(centre, abs=0.005)

@@ -5,7 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from twin.motions import path_fractions
+from twin import layout
+from twin.actions import Target
+from twin.motions import MAX_DROP_OFFSET_M, drop_spot, path_fractions
 
 DT = 1 / 240
 
@@ -38,3 +40,15 @@ def test_a_loaded_transit_speeds_up_and_slows_down_within_its_acceleration(
 
 def test_a_path_of_no_length_is_one_step() -> None:
     assert path_fractions(0.0, 1.6, DT, 4.0).tolist() == [1.0]
+
+
+def test_a_drop_on_an_area_moves_by_the_offset_within_its_bound_and_the_basket_never() -> None:
+    centre = layout.area_centre(layout.LEFT_AREA)
+    assert drop_spot(Target.LEFT, (0.0, 0.0)) == pytest.approx(centre)
+    assert drop_spot(Target.LEFT, (0.03, -0.05)) == pytest.approx(
+        centre + np.array([0.03, -0.05, 0.0])
+    )
+    far = drop_spot(Target.LEFT, (0.5, -0.5))
+    assert far == pytest.approx(centre + np.array([MAX_DROP_OFFSET_M, -MAX_DROP_OFFSET_M, 0.0]))
+    assert layout.LEFT_AREA.contains(np.array([far[0]]), np.array([far[1]])).all()
+    assert drop_spot(Target.BASKET, (0.05, 0.05)) == pytest.approx(layout.BASKET.centre)

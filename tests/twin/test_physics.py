@@ -68,7 +68,14 @@ def test_untouched_garment_stays_where_it_was() -> None:
         before = twin.node_positions()[0]
         empty = layout.area_centre(layout.LEFT_AREA)
         assert twin.run(twin.grasp(empty, GraspDepth.DEEP, "tripod-wide"))
+        assert not twin.holds_cloth()
+        steps = twin.steps
+        # an empty hand's lift and leave move nothing, so no time passes in them
         assert twin.run(twin.lift())
+        assert twin.run(twin.leave(Target.RIGHT))
+        assert twin.steps == steps
+        assert twin.arm is not None
+        assert np.linalg.norm(twin.arm.flange() - layout.HOME_FLANGE) < 0.008
         assert twin.ground_truth().carried == ()
         after = twin.node_positions()[0]
         # resting cloth creeps: a fold may relax by a centimetre in the deformable world

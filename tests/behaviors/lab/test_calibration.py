@@ -133,6 +133,36 @@ def test_counts_become_a_statistics_file_the_planning_package_accepts(tmp_path: 
     assert np.allclose(model.grasp[0].sum(axis=1), 1.0)
 
 
+def test_a_world_plan_leaves_the_piles_to_the_world_and_alternates_the_more_than_k_rows() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)[:1]
+    specs = plan_trials(kinds, 4, (), seed=5, depth_noise_m=0.002, world="laundry")
+    assert all(s.world == "laundry" and s.garments == () for s in specs)
+    assert [s.present for s in specs] == [1] * 4 + [2] * 4 + [3] * 4 + [4, 5, 4, 5]
+    assert {s.occlusion for s in specs[4:8]} == {"partial", "total"}
+    # the trials' seeds are those of the clean plan of the same seed: the world only
+    # draws the garments differently
+    clean = plan_trials(kinds, 4, POOL, seed=5, depth_noise_m=0.002)
+    assert [s.seed for s in specs] == [s.seed for s in clean]
+
+
+def test_a_world_trials_counts_by_each_perception_mode_give_their_own_observation_table() -> None:
+    kinds = [k.name for k in grasp_kinds(PAPER_ACTIONS)]
+    trial = TrialResult(
+        0, REMOVE_KIND, 2, "partial", 1, 0, 2, 1, "", seen_modes={"colour-histogram": [1, 3]}
+    )
+    assert trial.observation_samples() == ((2, 2), (0, 0))
+    assert trial.observation_samples("colour-histogram") == ((2, 3), (0, 1))
+    assert count([trial], kinds).observe[2].tolist() == [0, 0, 1, 0, 0]
+    histogram = count([trial], kinds, mode="colour-histogram")
+    assert histogram.observe[2].tolist() == [0, 0, 0, 1, 0]
+    assert histogram.observe[0].tolist() == [0, 1, 0, 0, 0]
+    assert (
+        histogram.grasp[REMOVE_KIND].tolist() == count([trial], kinds).grasp[REMOVE_KIND].tolist()
+    )
+    with pytest.raises(KeyError):
+        count([_result(1, REMOVE_KIND, 1, 1, 1)], kinds, mode="colour-histogram")
+
+
 def test_one_real_trial_in_a_fresh_process() -> None:
     kinds = {k.name: k for k in grasp_kinds(PAPER_ACTIONS)}
     spec = plan_trials([kinds[REMOVE_KIND]], 1, POOL, seed=3, depth_noise_m=0.002)[0]
@@ -143,12 +173,22 @@ def test_one_real_trial_in_a_fresh_process() -> None:
     assert result.seen_left == 0 and result.seen_right == 1, result
 
 
+def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes() -> None:
+    kinds = {k.name: k for k in grasp_kinds(PAPER_ACTIONS)}
+    spec = plan_trials([kinds[REMOVE_KIND]], 1, (), seed=3, depth_noise_m=0.002, world="laundry")[0]
+    (result,) = run_batch(run_trial, [spec], workers=1)
+    assert result.taken in (0, 1), result
+    assert set(result.seen_modes) == {"project", "colour-histogram"}, result
+    assert result.seen_modes["project"] == [result.seen_left, result.seen_right] == [0, 1]
+
+
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
         (["--trials", "0"], "calibrate: --trials: expected >= 1, found 0"),
         (["--kinds", "sideways"], "calibrate: --kinds: expected some of"),
         (["--rows", "4"], "calibrate: --rows: expected present rows 1..3 or gt3"),
+        (["--histogram-out", "h.yaml"], "calibrate: --histogram-out: expected --world as well"),
     ],
 )
 def test_bad_calibrate_arguments_get_one_line(
