@@ -8,6 +8,7 @@ trial log (JSON lines, one per trial in trial order, flushed as it goes).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -69,6 +70,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         choices=("laundry", "clean"),
         help="draw every pile in this named world (its garments, grasps and camera, "
         "twin/world.py), as its episodes do; count each frame with both perception modes",
+    )
+    p.add_argument(
+        "--frames",
+        type=Path,
+        metavar="DIR",
+        help="keep every trial's frame in DIR (trial-NNNN.npz), to count again later",
     )
     p.add_argument(
         "--histogram-out",
@@ -260,6 +267,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         rows=rows,
         world=args.world or "",
     )
+    if args.frames:
+        specs = [dataclasses.replace(s, frames=str(args.frames)) for s in specs]
     log_path = args.log or Path("runs") / f"calibration-seed{args.seed}.jsonl"
     log_path.parent.mkdir(parents=True, exist_ok=True)
     header = {

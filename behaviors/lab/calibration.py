@@ -48,6 +48,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -63,6 +64,7 @@ from behaviors.executive.ports import (
     Place,
     PointKind,
 )
+from perception.frame import save_frame
 from perception.params import PerceptionMode
 from planning.buckets import PAPER_BUCKETS, CountBuckets
 from planning.clothes_actions import ActionSpec
@@ -132,6 +134,8 @@ class TrialSpec:
             module docstring), and the trial grasps there.
         world: a named world (twin/world.py) that draws the pile from ``seed``
             (``garments`` then empty); "": the clean twin with ``garments``.
+        frames: "" or a folder to keep the trial's frame in (:func:`frame_file`), so
+            that its counts can be made again by another perception, with no physics.
     """
 
     index: int
@@ -143,6 +147,12 @@ class TrialSpec:
     depth_noise_m: float
     handled: bool = False
     world: str = ""
+    frames: str = ""
+
+
+def frame_file(folder: Path, index: int) -> Path:
+    """Where trial ``index``'s frame (``.npz``, :func:`perception.frame.save_frame`) is kept."""
+    return folder / f"trial-{index:04d}.npz"
 
 
 @dataclass(frozen=True)
@@ -328,6 +338,8 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             if truth.left == 0:
                 return result((-1, -1), None, "discarded: handling left no garment on the left")
         frame = adapter.capture()
+        if spec.frames:
+            save_frame(frame_file(Path(spec.frames), spec.index), frame)
         if spec.world:
             state = perception_rng.bit_generator.state
             for mode in reversed(MODES):  # the same RANSAC draws for each; MODES[0] last

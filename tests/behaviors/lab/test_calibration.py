@@ -173,13 +173,22 @@ def test_one_real_trial_in_a_fresh_process() -> None:
     assert result.seen_left == 0 and result.seen_right == 1, result
 
 
-def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes() -> None:
+def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    from behaviors.lab.calibration import frame_file
+    from perception.frame import load_frame
+    from perception.perceive import perceive
+
     kinds = {k.name: k for k in grasp_kinds(PAPER_ACTIONS)}
     spec = plan_trials([kinds[REMOVE_KIND]], 1, (), seed=3, depth_noise_m=0.002, world="laundry")[0]
-    (result,) = run_batch(run_trial, [spec], workers=1)
+    (result,) = run_batch(run_trial, [replace(spec, frames=str(tmp_path))], workers=1)
     assert result.taken in (0, 1), result
     assert set(result.seen_modes) == {"project", "colour-histogram"}, result
     assert result.seen_modes["project"] == [result.seen_left, result.seen_right] == [0, 1]
+    # the kept frame is the one counted: counted again, it gives the trial's counts
+    kept = perceive(load_frame(frame_file(tmp_path, spec.index)))
+    assert [kept.left.raw_count, kept.right.raw_count] == result.seen_modes["project"]
 
 
 @pytest.mark.parametrize(
