@@ -3,9 +3,9 @@
 Monsó, Alenyà & Torras (IROS 2012) counted the garments in an area with a
 colour histogram.  This is that count on the project's colour classes
 (:func:`perception.garments.colour_classes`: the peaks of the circular hue
-histogram of all the cloth in view, plus one achromatic class, or, with
-``CountParams.histogram_value_cuts``, the achromatic pixels binned by how
-light they are: black, grey, white): an area counts one garment per colour
+histogram of all the cloth in view, and the achromatic pixels binned by how
+light they are, ``CountParams.histogram_value_cuts``: black, grey, white;
+with no cuts one achromatic class): an area counts one garment per colour
 class whose pixels in it cover at least
 ``CountParams.min_area_m2`` of table (as a number of ``stride``-grid pixels,
 :func:`perception.garments.min_component_pixels`).  Nothing else: no

@@ -193,14 +193,16 @@ class CountParams:
         join_level: least share of the two pieces' shared boundary that is
             level (the rest stepped: one lying on the other).
         histogram_value_cuts: the colour histogram's (``colour-histogram`` mode only)
-            achromatic bins: HSV value (0-255) cuts, increasing.  Empty (the
-            default): one achromatic class, as the project's count has.  ``(65,
+            achromatic bins: HSV value (0-255) cuts, increasing; empty: one
+            achromatic class, as the project's count has.  The default ``(65,
             155)``: black below 65, grey below 155, white above, each cut half-way
             between what the laundry world's Kinect shows of them (1st-99th
             percentile of a lone plain garment's pixels, 12 piles: black 17-33,
-            grey 99-139, white 175-247).  Measured on the laundry world (README,
-            *The hard world*): it lifts Table II's row for more than three but
-            parts the white-and-black pairs that make the row for two match.
+            grey 99-139, white 175-247).  Chosen on the 140 partially occluded
+            laundry piles of ``bench counting --world laundry --seed 1`` (README,
+            *The hard world*): Table II's cells more than 10 points from the
+            paper's, 8 with one achromatic class, 3 with these cuts (the rows
+            for three and for more than three then match).
         max_colours: with ``colour_join``, pieces of one colour in one pile
             that no step keeps apart are one garment only if together they
             show at most this many colour classes (a garment has a base
@@ -226,7 +228,7 @@ class CountParams:
     join_share: float = 0.3
     join_level: float = 0.8
     max_colours: int = 2
-    histogram_value_cuts: tuple[int, ...] = ()
+    histogram_value_cuts: tuple[int, ...] = (65, 155)
 
 
 #: How garments are counted per area (:attr:`PerceptionParams.mode`):

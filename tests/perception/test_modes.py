@@ -117,13 +117,16 @@ def test_a_garment_on_a_collared_garment_of_its_collars_colour_counts_two_by_pro
 ) -> None:
     # Blue with a white collar, and a white garment lying on its other half: the
     # collar joins the blue (level), the white garment stays apart (a step), and
-    # one garment cannot be both the collar's and lie on it.
+    # one garment cannot be both the collar's and lie on it.  The colour histogram
+    # sees blue, white, and grey: the white cloth's shaded edges, in its grey bin.
     field = _collared(table(), (0.25, 0.0), (0.16, 0.2), PALETTE[2], (240, 240, 240))
     field = add_layer(
         field, rectangle(field, (0.33, -0.06), (0.14, 0.12), 0.1, 0.01), (240, 240, 240)
     )
     frame = shoot(field, np.random.default_rng(5), noisy=noisy)
-    assert _counts(frame) == {"project": (0, 2), "colour-histogram": (0, 2)}
+    assert _counts(frame) == {"project": (0, 2), "colour-histogram": (0, 3)}
+    one_grey = PerceptionParams(mode="colour-histogram", count=CountParams(histogram_value_cuts=()))
+    assert perceive(frame, one_grey).right.raw_count == 2
 
 
 @pytest.mark.parametrize("noisy", [False, True])
