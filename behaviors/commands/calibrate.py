@@ -78,6 +78,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         help="keep every trial's frame in DIR (trial-NNNN.npz), to count again later",
     )
     p.add_argument(
+        "--recount",
+        action="store_true",
+        help="run no trial: count the frames a finished calibration kept (--frames, --log) "
+        "again with today's perception, and write the statistics files from those counts",
+    )
+    p.add_argument(
         "--histogram-out",
         type=Path,
         metavar="FILE",
@@ -221,15 +227,94 @@ def _trial_line(result: TrialResult) -> str:
     return f"{head}: {seen}, {taken}{note}"
 
 
+def _run_trials(
+    args: argparse.Namespace,
+    header: dict[str, Any],
+    specs: list[Any],
+    log_path: Path,
+    kinds: Sequence[Any],
+    model: Any,
+) -> list[TrialResult]:
+    """Run the trials not yet in the log (all, without ``--resume``), writing each to it in
+    trial order; every trial's result, in trial order."""
+    from behaviors.episodes.episode_log import EpisodeLogWriter
+    from behaviors.lab.batch import run_batch
+    from behaviors.lab.calibration import run_trial
+    from behaviors.lab.calibration_tables import count
+    from behaviors.lab.progress import Progress
+
+    kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
+    results: dict[int, TrialResult] = dict(enumerate(kept))
+    next_to_write = len(kept)  # a resumed log holds these already: append the rest
+    progress = Progress(len(specs), quiet=args.quiet, counted="", unit="trials")
+    progress.resumed(True for _ in kept)
+    summary_written = bool(kept) and _ends_with_summary(log_path)
+    with log_path.open("a" if kept else "w", encoding="utf-8") as stream:
+        log = EpisodeLogWriter(stream)
+        if not kept:
+            log.write(header)
+
+        def write_ready() -> None:
+            nonlocal next_to_write
+            while next_to_write in results:  # the log keeps trial order, whatever finishes first
+                log.write({"type": "trial", **results[next_to_write].to_dict()})
+                next_to_write += 1
+
+        def on_result(position: int, result: TrialResult) -> None:
+            results[len(kept) + position] = result
+            if not args.quiet:
+                print(_trial_line(result), flush=True)
+            progress.finished()
+            write_ready()
+
+        write_ready()
+        run_batch(
+            run_trial,
+            specs[len(kept) :],
+            workers=args.workers,
+            on_result=on_result,
+            cluster=args.cluster,
+        )
+        ordered = [results[i] for i in range(len(specs))]
+        own = count(ordered, [k.name for k in kinds], model.buckets)
+        if not summary_written:
+            log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
+    return ordered
+
+
+def _recounted(
+    log_path: Path, header: dict[str, Any], frames: Path, planned: int
+) -> list[TrialResult]:
+    """The finished calibration's trials (``log_path``, written with ``header``), each
+    frame kept in ``frames`` counted again by every perception mode.
+
+    Raises:
+        ExecutiveInputError: the log is another calibration's or unfinished, or a frame
+            is missing.
+    """
+    from behaviors.lab.calibration import recount
+    from perception.errors import PerceptionInputError
+
+    if not log_path.is_file():
+        raise ExecutiveInputError(f"{log_path}: expected the calibration's trial log")
+    trials = _resumable(log_path, header)
+    if len(trials) != planned:
+        raise ExecutiveInputError(
+            f"{log_path}: trials: expected all {planned} of the calibration, found {len(trials)}"
+        )
+    try:
+        return [recount(t, frames) for t in trials]
+    except PerceptionInputError as bad:
+        raise ExecutiveInputError(f"{bad} (--frames: the folder the calibration kept)") from None
+
+
 def _calibrate(args: argparse.Namespace) -> int:
     import yaml
 
-    from behaviors.episodes.episode_log import EpisodeLogWriter, file_sha256, package_version
+    from behaviors.episodes.episode_log import file_sha256, package_version
     from behaviors.episodes.scenario import load_scenario
-    from behaviors.lab.batch import run_batch
-    from behaviors.lab.calibration import grasp_kinds, plan_trials, run_trial
+    from behaviors.lab.calibration import grasp_kinds, plan_trials
     from behaviors.lab.calibration_tables import count, statistics_document, write_statistics
-    from behaviors.lab.progress import Progress
     from planning.clothes import load_clothes_model
 
     if args.trials < 1:
@@ -248,6 +333,10 @@ def _calibrate(args: argparse.Namespace) -> int:
         kinds = tuple(k for k in kinds if k.name in args.kinds)
     if args.histogram_out and not args.world:
         raise ExecutiveInputError("calibrate: --histogram-out: expected --world as well")
+    if args.recount and not (args.frames and args.log and args.world):
+        raise ExecutiveInputError(
+            "calibrate: --recount: expected --world, --frames and --log of the calibration"
+        )
     scenario = load_scenario(args.garments)
     pool = () if args.world else scenario.garments
     cap = model.buckets.cap
@@ -285,42 +374,10 @@ def _calibrate(args: argparse.Namespace) -> int:
         header["world"] = args.world
     if rows is not None:
         header["rows"] = rows
-    kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
-    results: dict[int, TrialResult] = dict(enumerate(kept))
-    next_to_write = len(kept)  # a resumed log holds these already: append the rest
-    progress = Progress(len(specs), quiet=args.quiet, counted="", unit="trials")
-    progress.resumed(True for _ in kept)
-    summary_written = bool(kept) and _ends_with_summary(log_path)
-    with log_path.open("a" if kept else "w", encoding="utf-8") as stream:
-        log = EpisodeLogWriter(stream)
-        if not kept:
-            log.write(header)
-
-        def write_ready() -> None:
-            nonlocal next_to_write
-            while next_to_write in results:  # the log keeps trial order, whatever finishes first
-                log.write({"type": "trial", **results[next_to_write].to_dict()})
-                next_to_write += 1
-
-        def on_result(position: int, result: TrialResult) -> None:
-            results[len(kept) + position] = result
-            if not args.quiet:
-                print(_trial_line(result), flush=True)
-            progress.finished()
-            write_ready()
-
-        write_ready()
-        run_batch(
-            run_trial,
-            specs[len(kept) :],
-            workers=args.workers,
-            on_result=on_result,
-            cluster=args.cluster,
-        )
-        ordered = [results[i] for i in range(len(specs))]
-        own = count(ordered, [k.name for k in kinds], model.buckets)
-        if not summary_written:
-            log.write({"type": "summary", "used": own.used, "discarded": own.discarded})
+    if args.recount:
+        ordered = _recounted(log_path, header, args.frames, len(specs))
+    else:
+        ordered = _run_trials(args, header, specs, log_path, kinds, model)
     earlier = [r for path in args.add for r in read_trial_log(path)]
     tables = count([*earlier, *ordered], [k.name for k in kinds], model.buckets)
     if args.kinds:

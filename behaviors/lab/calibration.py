@@ -47,7 +47,7 @@ Trials are independent and run one per fresh process
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -153,6 +153,30 @@ class TrialSpec:
 def frame_file(folder: Path, index: int) -> Path:
     """Where trial ``index``'s frame (``.npz``, :func:`perception.frame.save_frame`) is kept."""
     return folder / f"trial-{index:04d}.npz"
+
+
+def recount(result: TrialResult, folder: Path) -> TrialResult:
+    """``result`` with its frame (kept in ``folder``) counted again by every mode of
+    ``MODES`` with today's perception (RANSAC drawn from the trial's seed); a
+    discarded trial, which measured nothing, as it was.
+
+    Raises:
+        perception.errors.PerceptionInputError: the trial's frame is not in ``folder``
+            or is no frame file.
+    """
+    from behaviors.episodes.wiring import PerceptionAdapter
+    from perception.frame import load_frame
+
+    if result.taken is None:
+        return result
+    frame = load_frame(frame_file(folder, result.index))
+    seen_modes: dict[str, list[int]] = {
+        mode: [p.seen_left, p.seen_right]
+        for mode in MODES
+        for p in [PerceptionAdapter(np.random.default_rng(result.seed), mode).perceive(frame)]
+    }
+    left, right = seen_modes[MODES[0]]
+    return replace(result, seen_left=left, seen_right=right, seen_modes=seen_modes)
 
 
 @dataclass(frozen=True)

@@ -176,7 +176,8 @@ def test_one_real_trial_in_a_fresh_process() -> None:
 def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_path: Path) -> None:
     from dataclasses import replace
 
-    from behaviors.lab.calibration import frame_file
+    from behaviors.lab.calibration import frame_file, recount
+    from perception.errors import PerceptionInputError
     from perception.frame import load_frame
     from perception.perceive import perceive
 
@@ -189,6 +190,9 @@ def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_pat
     # the kept frame is the one counted: counted again, it gives the trial's counts
     kept = perceive(load_frame(frame_file(tmp_path, spec.index)))
     assert [kept.left.raw_count, kept.right.raw_count] == result.seen_modes["project"]
+    assert recount(result, tmp_path) == result
+    with pytest.raises(PerceptionInputError, match="no such frame file"):
+        recount(result, tmp_path / "elsewhere")
 
 
 @pytest.mark.parametrize(
@@ -198,6 +202,7 @@ def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_pat
         (["--kinds", "sideways"], "calibrate: --kinds: expected some of"),
         (["--rows", "4"], "calibrate: --rows: expected present rows 1..3 or gt3"),
         (["--histogram-out", "h.yaml"], "calibrate: --histogram-out: expected --world as well"),
+        (["--world", "laundry", "--recount"], "calibrate: --recount: expected --world, --frames"),
     ],
 )
 def test_bad_calibrate_arguments_get_one_line(
