@@ -198,8 +198,8 @@ class CountParams:
             155)``: black below 65, grey below 155, white above, each cut half-way
             between what the laundry world's Kinect shows of them (1st-99th
             percentile of a lone plain garment's pixels, 12 piles: black 17-33,
-            grey 99-139, white 175-247).  Measured on the laundry world (README,
-            *The hard world*): it lifts Table II's row for more than three but
+            grey 99-139, white 175-247).  Measured on the laundry world (docs/twin.md,
+            *Fidelity*): it lifts Table II's row for more than three but
             parts the white-and-black pairs that make the row for two match.
         max_colours: with ``colour_join``, pieces of one colour in one pile
             that no step keeps apart are one garment only if together they

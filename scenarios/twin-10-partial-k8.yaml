@@ -15,11 +15,11 @@ garments:                      # all start in the right area; size_m = [width, l
   - {size_m: [0.16, 0.18], colour: [64, 33, 217]}   # violet, hue 250
   - {size_m: [0.17, 0.14], colour: [217, 33, 156]}   # magenta, hue 320
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
-model: ../models/twin-k8-learned.yaml   # K = 8 (counts 0..8, >8), learned: README, Piles of up to ten garments
+model: ../models/twin-k8-learned.yaml   # K = 8 (counts 0..8, >8), learned: docs/experiments.md
 policy: ../models/twin-k8-learned.policy  # solved for it (clothsep solve --timeout 600)
 planner: pomdp                 # pomdp (belief + policy) or mdp (perceptions taken as truth)
 step_budget: 80                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
 camera_noise: {depth_std_m: 0.002}
 motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
-retire_in_basket: true         # garments at rest in the basket leave the simulation: ~35 % faster (README)
+retire_in_basket: true         # garments at rest in the basket leave the simulation: ~35 % faster (docs/twin.md)

@@ -49,7 +49,7 @@ class Occlusion(enum.Enum):
 
 
 class SoftWorld(enum.Enum):
-    """PyBullet's two soft-body worlds (README "The twin" compares them)."""
+    """PyBullet's two soft-body worlds (docs/twin.md compares them)."""
 
     DEFORMABLE = "deformable"  # resetSimulation(RESET_USE_DEFORMABLE_WORLD)
     CLASSIC = "classic"  # plain resetSimulation()

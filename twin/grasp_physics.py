@@ -148,7 +148,7 @@ class GraspPhysics:
         return self.remove_sweeps_table if remove else self.shallow_sweeps_table
 
 
-#: The hard world (see the module docstring).  Fitted (README "The hard world") to the
+#: The hard world (see the module docstring).  Fitted (docs/twin.md, "The two worlds") to the
 #: paper's Table I (its action 9, a shallow grasp, piles of 1-3) and to a remove on a
 #: pile of two taking both in >= 25 % of trials with a lone garment still removed every
 #: time, from the grip columns ``clothsep bench fidelity`` records (every node under the

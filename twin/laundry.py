@@ -16,7 +16,7 @@ garment.  A draw (:func:`laundry_garments`) takes, per garment:
   collar or pocket, a print) with an accent colour other than the base.
 
 The weights are the world's look, fitted with ``clothsep bench fidelity``
-(the README says to what); the clean world's garments are
+(docs/twin.md says to what); the clean world's garments are
 ``twin.config.default_garments`` (one far-apart hue each, no pattern).
 """
 

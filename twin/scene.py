@@ -144,7 +144,7 @@ class Twin:
         pb.setGravity(0, 0, -9.81, physicsClientId=c)
         pb.setTimeStep(self.dt, physicsClientId=c)
         # two internal substeps per step: with one, heaps of garments push nodes up to
-        # 4 cm into the table; with two, about 1.5 cm (twin/worlds.py, README)
+        # 4 cm into the table; with two, about 1.5 cm (twin/worlds.py, docs/twin.md)
         pb.setPhysicsEngineParameter(numSubSteps=PHYSICS_SUBSTEPS, physicsClientId=c)
         if self.config.gui:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)

@@ -1,4 +1,4 @@
-"""Measuring PyBullet's two soft-body worlds on this scene (README "The twin").
+"""Measuring PyBullet's two soft-body worlds on this scene (docs/twin.md).
 
 For each world (:class:`twin.config.SoftWorld`) :func:`measure_world` runs:
 

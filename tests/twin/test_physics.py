@@ -155,7 +155,7 @@ def _after_grasp_lift_leave(seed: int) -> list[np.ndarray]:
 
 def test_same_config_and_seed_give_the_same_nodes_bit_for_bit() -> None:
     # Each run in a fresh process: PyBullet keeps process-wide soft-body state, so a
-    # second world built in the same process differs (README "The twin").
+    # second world built in the same process differs (docs/twin.md).
     with multiprocessing.get_context("spawn").Pool(2, maxtasksperchild=1) as pool:
         a, b = pool.map(_after_grasp_lift_leave, [7, 7])
     for x, y in zip(a, b, strict=True):

@@ -1,4 +1,4 @@
-"""The PyBullet facts the twin's design rests on, re-measured (README "The twin")."""
+"""The PyBullet facts the twin's design rests on, re-measured (docs/twin.md)."""
 
 from __future__ import annotations
 
