@@ -199,10 +199,10 @@ class CountParams:
             between what the laundry world's Kinect shows of them (1st-99th
             percentile of a lone plain garment's pixels, 12 piles: black 17-33,
             grey 99-139, white 175-247).  Chosen on the 140 partially occluded
-            laundry piles of ``bench counting --world laundry --seed 1`` (README,
-            *The hard world*): Table II's cells more than 10 points from the
-            paper's, 8 with one achromatic class, 3 with these cuts (the rows
-            for three and for more than three then match).
+            laundry piles of ``bench counting --world laundry --seed 1``
+            (docs/perception.md, *Counting laundry*): Table II's cells more than 10
+            points from the paper's, 8 with one achromatic class, 3 with these cuts
+            (the rows for three and for more than three then match).
         max_colours: with ``colour_join``, pieces of one colour in one pile
             that no step keeps apart are one garment only if together they
             show at most this many colour classes (a garment has a base
