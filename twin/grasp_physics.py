@@ -62,7 +62,10 @@ class GraspPhysics:
             table top, metres.
         pad_reach_m: cloth this far below the fingertips is still pinched, metres.
         grip_height_m: how far above the fingertips the closing fingers wrap and
-            hold cloth in a deep or remove grasp, metres (the grip volume's height).
+            hold cloth in a remove grasp, metres (the grip volume's height).
+        deep_grip_height_m: the same for a deep grasp, whose fingers close from the
+            table up: the cloth of a heap between the finger shafts is squeezed too,
+            metres.
         min_pinch_m2: a deep or remove grasp holds a garment only with at least this
             much of its cloth in the grip volume, m² (its nodes there times its mesh
             cell's area): a fold's tip or a corner caught by the fingers slips out.
@@ -92,6 +95,7 @@ class GraspPhysics:
     deep_clearance_m: float = 0.008
     pad_reach_m: float = GRIP_BELOW_M
     grip_height_m: float = GRIP_HEIGHT_M
+    deep_grip_height_m: float = GRIP_HEIGHT_M
     min_pinch_m2: float = 0.0
     shallow_grip_height_m: float = GRIP_HEIGHT_M
     shallow_min_pinch_m2: float = 0.0
@@ -108,6 +112,7 @@ class GraspPhysics:
             ("deep_clearance_m", self.deep_clearance_m, 0.0, 0.03),
             ("pad_reach_m", self.pad_reach_m, 0.0, 0.02),
             ("grip_height_m", self.grip_height_m, 0.002, 0.05),
+            ("deep_grip_height_m", self.deep_grip_height_m, 0.002, 0.09),
             ("min_pinch_m2", self.min_pinch_m2, 0.0, 0.02),
             ("shallow_grip_height_m", self.shallow_grip_height_m, 0.002, 0.05),
             ("shallow_min_pinch_m2", self.shallow_min_pinch_m2, 0.0, 0.02),
@@ -137,10 +142,13 @@ class GraspPhysics:
                 f"found {self.top_layer_m!r}"
             )
 
-    def grip_volume(self, shallow: bool) -> tuple[float, float]:
-        """(grip height, m; least pinched cloth, m²) of a shallow or another grasp."""
+    def grip_volume(self, shallow: bool, deep: bool = False) -> tuple[float, float]:
+        """(grip height, m; least pinched cloth, m²) of a shallow, a deep or a remove
+        grasp (neither ``shallow`` nor ``deep``)."""
         if shallow:
             return self.shallow_grip_height_m, self.shallow_min_pinch_m2
+        if deep:
+            return self.deep_grip_height_m, self.min_pinch_m2
         return self.grip_height_m, self.min_pinch_m2
 
     def sweeps_table(self, remove: bool) -> bool:
@@ -161,6 +169,12 @@ LAUNDRY = GraspPhysics(
     remove_below_m=0.012,
     pad_reach_m=0.004,
     grip_height_m=0.025,
+    # two thirds of the 0.09 m fingers.  At 0.025 m (the remove's) a deep grasp on a lone
+    # garment the robot had moved, lying heaped with its cloth between the fingertips 3-6
+    # cm up, took it in 20 of 30 calibration trials (seed 11, config-1 and config-2),
+    # against 30 of 30 on a fresh one; of the 10 misses re-run at 0.05 m, 8 took it (the
+    # two left had their cloth 5-6 cm up); at 0.06 m all 10 did
+    deep_grip_height_m=0.06,
     min_pinch_m2=0.0015,
     shallow_grip_height_m=0.006,
     shallow_min_pinch_m2=0.003,
@@ -183,6 +197,7 @@ FIELDS = (
     "deep_clearance_m",
     "pad_reach_m",
     "grip_height_m",
+    "deep_grip_height_m",
     "min_pinch_m2",
     "shallow_grip_height_m",
     "shallow_min_pinch_m2",

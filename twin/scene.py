@@ -361,7 +361,7 @@ class Twin:
         """
         assert self.arm is not None
         physics = self.config.grasps
-        height_m, min_pinch_m2 = physics.grip_volume(shallow)
+        height_m, min_pinch_m2 = physics.grip_volume(shallow, deep=not top_layer_only)
         origin, rot = self.arm.hand_frame()
         inside: dict[int, NDArray[np.int64]] = {}
         tops: dict[int, float] = {}

@@ -48,3 +48,18 @@ def test_grip_volume_holds_nodes_between_the_fingers_at_fingertip_height() -> No
         ]
     )
     assert grip_mask(nodes, config).tolist() == [True, False, False, False]
+
+
+def test_a_deep_grasp_closing_from_the_table_holds_a_heaps_cloth_higher_up_than_a_remove() -> None:
+    from twin.grasp_physics import LAUNDRY
+
+    config = CONFIGURATIONS["parallel-narrow"]
+    tips = config.fingertips(config.preshape_flex_rad)
+    centre = tips.mean(axis=0)
+    # the cloth of a heaped garment between the fingers, 4 cm above the fingertips
+    # (hand frame: z grows downwards from the flange)
+    heap = np.array([[centre[0], centre[1], config.tip_depth_m() - 0.04]])
+    deep_height, _ = LAUNDRY.grip_volume(shallow=False, deep=True)
+    remove_height, _ = LAUNDRY.grip_volume(shallow=False)
+    assert grip_mask(heap, config, height_m=deep_height).tolist() == [True]
+    assert grip_mask(heap, config, height_m=remove_height).tolist() == [False]
