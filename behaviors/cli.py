@@ -56,7 +56,7 @@ BENCH_MODULES = {
     "perception": "perception.bench",
     "episode": "behaviors.lab.bench",
     "twin": "twin.bench",
-    "separation": "twin.separation",
+    "separation": "behaviors.lab.separation_bench",
     "counting": "behaviors.lab.counting",
     "fidelity": "behaviors.lab.fidelity",
     "startup": "behaviors.lab.startup_bench",

@@ -34,9 +34,10 @@ Every trial also counts its actions (a grasp with its lift, leave and settle), i
 lifts and those that ended carrying a garment the hand did not hold, the
 physics faults (a :class:`twin.errors.TwinFault` ends the trial and counts
 as its failure) and the deepest garment–garment penetration
-(:mod:`twin.penetration`) after each action.  :func:`run` prints each rate
-with its count and Wilson 95 % interval, faults per 1,000 actions and the
-deepest penetration.
+(:mod:`twin.penetration`) after each action.  :func:`run` gives each rate as
+its counts (successes, trials), faults per 1,000 actions and the deepest
+penetration; the command prints each rate with its Wilson 95 % interval
+(:mod:`behaviors.lab.separation_bench`: the twin holds no statistics).
 """
 
 from __future__ import annotations
@@ -54,7 +55,6 @@ from twin import layout
 from twin.config import Occlusion
 from twin.errors import TwinFault, TwinInputError
 from twin.hand import CONFIGURATIONS, REMOVE_CONFIGURATION
-from twin.intervals import wilson
 from twin.motions import GraspDepth, Motion, Target
 from twin.penetration import max_penetration
 from twin.scene import Twin
@@ -330,15 +330,14 @@ def run_trials(
 
 
 def summarise(results: list[TrialResult]) -> dict[str, Any]:
-    """The bench's figures from trial results."""
+    """The bench's figures from trial results: each kind run → ``(successes, trials)``
+    and ``{kind}_means`` (what success means), then the counts and extremes of all."""
     figures: dict[str, Any] = {}
     for kind, meaning in KINDS.items():
         mine = [r for r in results if r.kind == kind]
         if not mine:
             continue
-        ok = sum(r.success for r in mine)
-        low, high = wilson(ok, len(mine))
-        figures[kind] = f"{ok}/{len(mine)} = {ok / max(1, len(mine)):.0%} [{low:.0%}, {high:.0%}]"
+        figures[kind] = (sum(r.success for r in mine), len(mine))
         figures[f"{kind}_means"] = meaning
     actions = sum(r.actions for r in results)
     faults = sum(r.faults for r in results)

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from behaviors.lab.stats import wilson
 from planning.buckets import PAPER_BUCKETS, CountBuckets
-from twin.intervals import wilson
 
 
 def confusion(

@@ -39,7 +39,7 @@ from typing import Any
 
 from behaviors.episodes.episode import Summary
 from behaviors.episodes.paper import PAPER_TABLE_III
-from twin.intervals import mean_interval, wilson_percent
+from behaviors.lab.stats import mean_interval, wilson_percent
 
 
 @dataclass(frozen=True)

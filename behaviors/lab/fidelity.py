@@ -62,11 +62,11 @@ from behaviors.lab.fidelity_tables import (
     rows_to_json,
     table_rows,
 )
+from behaviors.lab.stats import wilson_percent
 from perception.params import PerceptionMode
 from planning.statistics import read_statistics
 from twin.config import TwinConfig
 from twin.grasp_physics import grasp_physics_from_mapping
-from twin.intervals import wilson_percent
 from twin.world import World, world_named
 
 #: The paper's model file: its Table I (action 9) and Table II are read from it.

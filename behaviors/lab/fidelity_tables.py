@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from twin.intervals import wilson_percent
+from behaviors.lab.stats import wilson_percent
 
 #: A cell matches the paper within this many percentage points of the twin's rate.
 MATCH_PP = 10.0

@@ -27,21 +27,7 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from twin.intervals import mean_interval, wilson_percent
-
-
-def sign_test_p(only_a: int, only_b: int) -> float:
-    """Exact two-sided sign-test p-value for ``only_a`` against ``only_b`` discordant pairs.
-
-    1.0 when there are none; p = min(1, 2 · P(X ≤ min(only_a, only_b))), X ~ Binomial(d, ½).
-    """
-    if only_a < 0 or only_b < 0:
-        raise ValueError(f"discordant counts must be >= 0, got {only_a}, {only_b}")
-    d = only_a + only_b
-    if d == 0:
-        return 1.0
-    tail = math.fsum(math.comb(d, k) for k in range(min(only_a, only_b) + 1)) / 2.0**d
-    return min(1.0, 2.0 * tail)
+from behaviors.lab.stats import mean_interval, sign_test_p, wilson_percent
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,8 @@
-"""The separation bench's summary from hand-made trial results (no physics)."""
+"""The separation bench's summary from hand-made trial results (no physics).
+
+The rates as printed, with their intervals, are the lab's
+(tests/behaviors/lab/test_separation_bench.py).
+"""
 
 from __future__ import annotations
 
@@ -29,12 +33,12 @@ def _trial(
     )
 
 
-def test_summary_gives_each_rate_with_its_count_and_interval() -> None:
+def test_summary_gives_each_rate_as_its_counts() -> None:
     results = [_trial("remove_lone", s, s != 3) for s in range(4)]
     results += [_trial("deep_3", 9, False, faults=1, depth=0.012, lost=2)]
     figures = summarise(results)
-    assert figures["remove_lone"] == "3/4 = 75% [30%, 95%]"
-    assert figures["deep_3"] == "0/1 = 0% [0%, 79%]"
+    assert figures["remove_lone"] == (3, 4)  # successes, trials: the lab adds the interval
+    assert figures["deep_3"] == (0, 1)
     assert "move_lone" not in figures  # kinds not run are not shown
     assert figures["faults"] == "1 in 10 actions"
     assert figures["faults_per_1000_actions"] == 100.0

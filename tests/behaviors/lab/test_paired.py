@@ -1,15 +1,14 @@
-"""``clothsep compare``: two batches paired on their seeds, and the exact sign test."""
+"""``clothsep compare``: two batches paired on their seeds (the sign test itself: test_stats.py)."""
 
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import pytest
 
 from behaviors.cli import main
-from behaviors.lab.paired import compare, render_text, sign_test_p
+from behaviors.lab.paired import compare, render_text
 
 
 def _row(scenario: str, seed: int, separated: bool, actions: int, total: int = 8) -> dict:
@@ -24,24 +23,6 @@ def _write(path: Path, rows: list[dict]) -> Path:
     header = {"type": "header", "jobs": len(rows)}
     path.write_text("".join(json.dumps(r) + "\n" for r in [header, *rows]), encoding="utf-8")
     return path
-
-
-@pytest.mark.parametrize(
-    ("only_a", "only_b", "p"),
-    [
-        (0, 0, 1.0),
-        (3, 3, 1.0),
-        (0, 5, 2 / 32),  # all five one way: 2 * (1/2)^5
-        (1, 4, 2 * 6 / 32),  # P(X <= 1 | Bin(5, 1/2)) = 6/32
-        (10, 0, 2 / 1024),
-        (2, 9, 2 * (1 + 11 + 55) / 2048),
-    ],
-)
-def test_the_sign_test_is_the_exact_two_sided_binomial_tail(
-    only_a: int, only_b: int, p: float
-) -> None:
-    assert math.isclose(sign_test_p(only_a, only_b), p, rel_tol=1e-12)
-    assert sign_test_p(only_b, only_a) == sign_test_p(only_a, only_b)
 
 
 def test_compare_pairs_the_shared_seeds_and_counts_who_separated_which_pile() -> None:
