@@ -20,11 +20,11 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-import pybullet as pb
 import pybullet_data
 from numpy.typing import NDArray
 
 from twin import layout
+from twin._pybullet import pb
 from twin.hand import HandConfiguration
 
 ARM_URDF = "kuka_iiwa/model.urdf"

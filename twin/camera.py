@@ -20,10 +20,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 from numpy.typing import NDArray
 
 from perception.frame import Frame, Intrinsics, TableGeometry
+from twin._pybullet import pb
 from twin.kinect import KinectNoise, apply_kinect_noise
 
 

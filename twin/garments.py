@@ -19,9 +19,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet as pb
 from numpy.typing import NDArray
 
+from twin._pybullet import pb
 from twin.appearance import texture_file
 from twin.cloth_mesh import grid_obj_file
 from twin.config import GarmentSpec

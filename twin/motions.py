@@ -26,10 +26,10 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-import pybullet as pb
 from numpy.typing import NDArray
 
 from twin import layout, pile
+from twin._pybullet import pb
 from twin.actions import GraspDepth, Target
 from twin.arm import DOWN, REACH_TOLERANCE_M, Arm
 from twin.config import TwinConfig

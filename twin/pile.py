@@ -28,10 +28,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 from numpy.typing import NDArray
 
 from twin import layout
+from twin._pybullet import pb
 from twin.cloth_mesh import wrinkle_heights
 from twin.config import GarmentSpec, Occlusion
 

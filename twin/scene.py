@@ -33,11 +33,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 from numpy.typing import NDArray
 
 from perception.frame import Frame
 from twin import layout, pile
+from twin._pybullet import pb
 from twin.arm import EE_LINK, Arm
 from twin.camera import KINECT, RgbdCapture, render
 from twin.config import SoftWorld, TwinConfig

@@ -22,9 +22,9 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
 from twin import layout, pile
+from twin._pybullet import pb
 from twin.config import SoftWorld, make_config
 from twin.garments import load_garment
 from twin.scene import Twin

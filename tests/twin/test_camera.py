@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-import pybullet as pb
 
 from twin import layout
+from twin._pybullet import pb
 from twin.camera import KINECT, render
 
 

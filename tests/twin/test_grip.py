@@ -5,9 +5,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-import pybullet as pb
 import pytest
 
+from twin._pybullet import pb
 from twin.config import Occlusion, make_config
 from twin.errors import TwinInputError
 from twin.grasp_physics import CLEAN, LAUNDRY, GraspPhysics, grasp_physics_from_mapping

@@ -5,12 +5,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-import pybullet as pb
 import pytest
 from numpy.typing import NDArray
 
 from perception.frame import Intrinsics
 from twin import layout
+from twin._pybullet import pb
 from twin.camera import render
 from twin.errors import TwinInputError
 from twin.kinect import (

@@ -6,10 +6,10 @@ import dataclasses
 import multiprocessing
 
 import numpy as np
-import pybullet as pb
 import pytest
 
 from twin import layout, pile
+from twin._pybullet import pb
 from twin.config import Occlusion, make_config
 from twin.errors import HandStuckFault, PileFault, ThroughTableFault
 from twin.motions import GraspDepth, Status, Target
