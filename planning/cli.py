@@ -4,34 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import TYPE_CHECKING, Any
-
-if TYPE_CHECKING:  # the handlers import the models when they run
-    from planning.model import POMDP
-
-
-def summary(model: POMDP, source: str) -> dict[str, Any]:
-    """What ``model check`` reports: sizes, discount, start belief (non-zero entries)."""
-    import numpy as np
-
-    start = {
-        model.states[s]: float(model.initial_belief[s])
-        for s in np.flatnonzero(model.initial_belief)
-    }
-    return {
-        "file": source,
-        "states": model.n_states,
-        "actions": model.n_actions,
-        "observations": model.n_observations,
-        "discount": float(model.discount),
-        "terminal_states": [model.states[s] for s in np.flatnonzero(model.terminal)],
-        "start_belief": start,
-        "digest": model.digest(),
-    }
+from typing import Any
 
 
 def _check(args: argparse.Namespace) -> int:
     from planning.loading import load_clothes_or_none, load_model
+    from planning.model_summary import FEW, more_hidden, render_text, summary
 
     clothes = load_clothes_or_none(args.file)
     model = clothes.pomdp if clothes is not None else load_model(args.file)
@@ -52,11 +30,15 @@ def _check(args: argparse.Namespace) -> int:
     if clothes is not None:
         labels = clothes.buckets.labels
         print(f"  count cap     {clothes.buckets.cap} (buckets {', '.join(labels)})")
-    terminal = ", ".join(info["terminal_states"]) or "none"
-    print(f"  terminal      {terminal}")
-    start = ", ".join(f"{name} {p:.4g}" for name, p in info["start_belief"].items())
-    print(f"  start belief  {start}")
+    terminal = info["terminal_states"]
+    shown = terminal if args.all else terminal[:FEW]
+    more = f", … {len(terminal) - len(shown)} more" if len(shown) < len(terminal) else ""
+    print(f"  terminal      {', '.join(shown) or 'none'}{more}")
     print(f"  digest        {info['digest'][:16]}")
+    for line in render_text(model, every=args.all):
+        print(line)
+    if not args.all and (more_hidden(model) or more):
+        print(f"  (the first {FEW} of each; --all prints every entry)")
     return 0
 
 
@@ -124,7 +106,17 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     sub = model.add_subparsers(dest="model_command", required=True, metavar="ACTION")
     check = sub.add_parser("check", help="validate a model file and print a summary")
     check.add_argument("file", help="a statistics file (.yaml/.json) or a .pomdp file")
-    check.add_argument("--json", action="store_true", help="print the summary as JSON")
+    check.add_argument(
+        "--json",
+        action="store_true",
+        help="print the summary as JSON (sizes, the whole start belief, no table entries)",
+    )
+    check.add_argument(
+        "--all",
+        action="store_true",
+        help="print every non-zero entry of the start belief and of each table, one per line "
+        "(default: the first few of each)",
+    )
     check.set_defaults(func=_check)
     export = sub.add_parser("export", help="write a model in Cassandra's .pomdp format")
     export.add_argument("file", help="a statistics file (.yaml/.json) or a .pomdp file")

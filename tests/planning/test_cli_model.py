@@ -5,11 +5,12 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from behaviors.cli import main
-from planning.cassandra import read_pomdp
-from planning.clothes import load_clothes_model
+from planning.cassandra import read_pomdp, write_pomdp
+from planning.clothes import ClothesModel, load_clothes_model
 
 PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
 
@@ -19,7 +20,70 @@ def test_check_prints_summary(capsys: pytest.CaptureFixture[str]) -> None:
     out = capsys.readouterr().out
     assert "valid statistics model" in out
     assert "states        25" in out and "actions       22" in out
-    assert "L0-R1 0.25" in out
+    assert "  start belief  4 of 25 non-zero, P(s)\n    L0-R1 0.25\n    L0-R2 0.25\n" in out
+    assert f"  digest        {load_clothes_model(PAPER).pomdp.digest()[:16]}" in out
+    assert "  transition    1754 of 22 × 25 × 25 non-zero, P(s' | s, a)\n" in out
+    assert "    move R->L highest deep/config-1: L0-R1 -> L1-R0 0.9\n" in out
+    assert "    move R->L highest deep/config-1: L0-R1 sees seen-L0-R1 0.79\n" in out
+    assert "  reward        528 of 22 × 25 non-zero, R(s, a)\n" in out
+
+
+def _sections(out: str) -> dict[str, list[str]]:
+    """Each table's (and the start belief's) entry lines in ``model check`` text."""
+    sections: dict[str, list[str]] = {}
+    name = ""
+    for line in out.splitlines():
+        if line.startswith("    "):
+            sections[name].append(line.strip())
+        else:
+            name = line[2:16].strip()
+            sections[name] = []
+    return sections
+
+
+def test_check_shows_a_few_entries_of_each_table_and_all_of_them_with_all(
+    k8: ClothesModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A 100-state model: five entries of each and how many more; ``--all``: every one."""
+    path = tmp_path / "k8.pomdp"
+    write_pomdp(k8.pomdp, path)
+    assert main(["model", "check", str(path)]) == 0
+    short = capsys.readouterr().out
+    sections = _sections(short)
+    tables = ("start belief", "transition", "observation", "reward")
+    model = k8.pomdp
+    arrays = (model.initial_belief, model.transition, model.observation, model.reward)
+    nonzero = {name: int(np.count_nonzero(a)) for name, a in zip(tables, arrays, strict=True)}
+    assert nonzero["start belief"] == 9  # all on the right, 1..>8 garments
+    for name in tables:
+        assert sections[name][:-1] == sections[name][:5] and len(sections[name]) == 6
+        assert sections[name][-1] == f"… {nonzero[name] - 5} more"
+    assert sections["start belief"][0] == "L0-R1 0.1111"
+    assert "--all prints every entry" in short and len(short.splitlines()) < 40
+    assert main(["model", "check", str(path), "--all"]) == 0
+    full = capsys.readouterr().out
+    sections = _sections(full)
+    assert {name: len(sections[name]) for name in tables} == nonzero
+    assert "more" not in full and "--all" not in full
+    assert full.count("L0-R1 0.1111") == 1
+
+
+def test_a_model_with_few_entries_is_shown_whole(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "two.pomdp"
+    path.write_text(
+        "discount: 0.9\nvalues: reward\nstates: a b\nactions: stay\nobservations: o\n"
+        "start: 1.0 0.0\nT: stay : a : a 1.0\nT: stay : b : b 1.0\n"
+        "O: stay : * : o 1.0\nR: stay : b : * : * 2.0\n"
+    )
+    assert main(["model", "check", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert _sections(out)["start belief"] == ["a 1"]
+    assert _sections(out)["transition"] == ["stay: a -> a 1", "stay: b -> b 1"]
+    assert _sections(out)["observation"] == ["stay: a sees o 1", "stay: b sees o 1"]
+    assert _sections(out)["reward"] == ["stay: b 2"]
+    assert "more" not in out and "--all" not in out
 
 
 def test_check_json(capsys: pytest.CaptureFixture[str]) -> None:
