@@ -63,8 +63,10 @@ from behaviors.episodes.paper import PAPER_TABLE_II_RIGHT_PERCENT
 from behaviors.episodes.scenario import SCENARIO_DIR, Garment, Scenario, load_scenario
 from behaviors.errors import ExecutiveInputError
 from behaviors.executive.ports import Percept
+from behaviors.lab import counting_report
 from behaviors.lab.batch import run_batch
 from behaviors.lab.confusion import confusion, row_accuracy
+from behaviors.lab.counting_piles import MAX_PILE
 from behaviors.lab.progress import Progress
 from perception.errors import PerceptionInputError
 from perception.files import write_text_atomic
@@ -87,8 +89,6 @@ GARMENT_SCENARIO = SCENARIO_DIR / "paper-5-partial.yaml"
 #: the sixth colour of perception's synthetic palette too.  The twin's own sixth
 #: colour, orange (30°), lies 23° from the yellow.
 SIXTH_GARMENT = Garment(width_m=0.16, length_m=0.15, colour=(30, 180, 190))
-#: The largest pile the bench builds by default (its scenario's five garments and a sixth).
-MAX_PILE = 6
 #: The scenario whose ten garments piles of more than :data:`MAX_PILE` are drawn from.
 LARGE_GARMENT_SCENARIO = SCENARIO_DIR / "twin-10-partial.yaml"
 #: A garment is *visible* in an area when at least this much of it is seen there, m²:
@@ -622,9 +622,7 @@ def run(
     figures = summarise(results, seed, CountBuckets(cap), largest, modes)
     figures["world"] = world
     if png is not None:
-        from behaviors.lab.counting_report import write_png
-
-        write_png(figures, png)
+        counting_report.write_png(figures, png)
     return figures
 
 
@@ -659,6 +657,4 @@ def _check_writable(png: Path) -> None:
 
 def render_text(figures: dict[str, Any]) -> str:
     """The figures as the bench prints them (see :mod:`behaviors.lab.counting_report`)."""
-    from behaviors.lab.counting_report import text
-
-    return text(figures)
+    return counting_report.text(figures)

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from behaviors.lab.counting import MAX_PILE
+from behaviors.lab.counting_piles import MAX_PILE
 from planning.buckets import PAPER_BUCKETS
 
 _TITLES = {"partial": "partial occlusion", "total": "total occlusion", "all": "all piles"}

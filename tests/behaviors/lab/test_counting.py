@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -196,6 +198,18 @@ def test_counting_again_from_frames_that_are_not_there_is_one_line(
     assert len(err) == 1 and "pile-0000.json: seed: expected" in err[0] and "found 1" in err[0]
     assert main(["bench", "counting", "--frames", "a", "--from-frames", "b"]) == 2
     assert "--frames: not with --from-frames" in capsys.readouterr().err
+
+
+def test_the_report_imports_no_bench_and_the_bench_imports_the_report() -> None:
+    """No import circle: the report (and the pile size both need) loads without the bench."""
+    code = (
+        "import sys; import behaviors.lab.counting_report; "
+        "print('behaviors.lab.counting' in sys.modules); import behaviors.lab.counting; "
+        "print(sys.modules['behaviors.lab.counting'].counting_report is "
+        "sys.modules['behaviors.lab.counting_report'])"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["False", "True"]
 
 
 def test_other_benches_refuse_the_counting_options(capsys: pytest.CaptureFixture[str]) -> None:
