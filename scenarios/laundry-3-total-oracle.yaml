@@ -1,0 +1,15 @@
+# 3 garments like laundry, total occlusion, hard world, oracle (diagnostic: reads the twin's ground truth, the physics ceiling)
+name: laundry-3-total-oracle
+description: "3 garments like laundry, total occlusion, hard world, oracle (diagnostic: reads the twin's ground truth, the physics ceiling)"
+seed: 208
+world: laundry                 # the hard world (twin/world.py): grasps hold every layer the
+                               # fingertips reach, a Kinect v1 camera, garments like laundry
+garments: {draw: 3}            # 3 garments drawn like laundry from each episode's seed
+occlusion: total               # partial: garments overlap; total: some lie fully under others
+model: ../models/twin.yaml     # the clothes model calibrated in the twin (clothsep calibrate)
+policy: ../models/twin.policy  # alpha-vector policy solved for that model
+planner: oracle                 # DIAGNOSTIC: reads the twin's ground truth (the physics ceiling)
+step_budget: 40                # actions before the episode is truncated
+goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
+camera_noise: {depth_std_m: 0.002}  # the Kinect model's depth noise at 1 m
+motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
