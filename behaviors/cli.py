@@ -60,6 +60,7 @@ BENCH_MODULES = {
     "counting": "behaviors.lab.counting",
     "fidelity": "behaviors.lab.fidelity",
     "startup": "behaviors.lab.startup_bench",
+    "gym": "planning.envs.bench",
 }
 
 #: ``clothsep bench`` options beyond ``--json``, and the parts that take each (the

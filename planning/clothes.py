@@ -22,7 +22,10 @@ observe["right"][n_right, seen_right]`` — the areas are independent.
 Reward of ``a`` in ``s`` (expected over the grasp outcome): a remove that
 takes 2 or more → ``remove_several`` (−100); exactly one → ``remove_one``
 (+1), or ``remove_last`` (+5) if the table is then empty; everything else
-(moves, a remove that takes nothing) → ``otherwise`` (−1).
+(moves, a remove that takes nothing) → ``otherwise`` (−1).  Which of these
+four a grasp outcome is (:data:`OUTCOMES`), jointly with the next state, is
+:func:`outcome_table` (what a simulator draws from: the POMDP keeps only the
+expectation).
 """
 
 from __future__ import annotations
@@ -41,14 +44,28 @@ from planning.model import POMDP, FloatArray
 from planning.statistics import Rewards, Statistics, read_statistics
 
 __all__ = [
+    "EMPTY",
+    "OTHERWISE",
+    "OUTCOMES",
+    "REMOVE_LAST",
+    "REMOVE_ONE",
+    "REMOVE_SEVERAL",
     "ActionSpec",
     "ClothesModel",
     "build_clothes_model",
     "load_clothes_model",
+    "outcome_rewards",
+    "outcome_table",
 ]
 
 #: Index of the terminal (empty-table) state, for every count cap.
 EMPTY = 0
+
+#: What a step's grasp did, as the rewards tell it apart, in index order:
+#: anything but a remove that took garments, a remove that took one (the
+#: table not emptied), one that took the last garment, one that took several.
+OUTCOMES = ("otherwise", "remove_one", "remove_last", "remove_several")
+OTHERWISE, REMOVE_ONE, REMOVE_LAST, REMOVE_SEVERAL = range(len(OUTCOMES))
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,6 +134,42 @@ def _outcomes(
                 yield k, buckets.bucket(m - k), m - k, p
 
 
+def _steps(
+    spec: ActionSpec,
+    left: int,
+    right: int,
+    row: FloatArray,
+    buckets: CountBuckets,
+    more_than_cap: tuple[tuple[int, float], ...],
+) -> Iterator[tuple[int, int, float]]:
+    """``(next state, outcome index, probability)`` of ``spec`` from buckets ``(left, right)``.
+
+    ``row`` is the action's grasp row for its source area's bucket; the state
+    is not the empty table (that one is absorbing).  Outcomes of equal next
+    state and index may repeat (one per count behind ``>K``).
+    """
+    size = buckets.size
+    src, other = (left, right) if spec.source == "left" else (right, left)
+    for k, rest, rest_count, p in _outcomes(src, row, buckets, more_than_cap):
+        if spec.kind == "move":
+            new_src, new_other, outcome = rest, min(other + k, size - 1), OTHERWISE
+        else:
+            new_src, new_other = rest, other
+            if k == 0:
+                outcome = OTHERWISE
+            elif k == 1:
+                outcome = REMOVE_LAST if rest_count == 0 and other == 0 else REMOVE_ONE
+            else:
+                outcome = REMOVE_SEVERAL
+        new = (new_src, new_other) if spec.source == "left" else (new_other, new_src)
+        yield buckets.index(*new), outcome, p
+
+
+def outcome_rewards(rewards: Rewards) -> tuple[float, float, float, float]:
+    """The reward of each of :data:`OUTCOMES`, in its order."""
+    return (rewards.otherwise, rewards.remove_one, rewards.remove_last, rewards.remove_several)
+
+
 def build_clothes_model(stats: Statistics) -> ClothesModel:
     """Build the POMDP of the module docstring from validated statistics."""
     buckets = stats.buckets
@@ -125,6 +178,7 @@ def build_clothes_model(stats: Statistics) -> ClothesModel:
     transition = np.zeros((n_a, n_s, n_s))
     reward = np.zeros((n_a, n_s))
     rw = stats.rewards
+    values = outcome_rewards(rw)
     grasp = tuple(table.probabilities for table in stats.grasp)
     for a, spec in enumerate(stats.actions):
         for left in range(size):
@@ -133,29 +187,17 @@ def build_clothes_model(stats: Statistics) -> ClothesModel:
                 if s == EMPTY:
                     transition[a, s, s] = 1.0
                     continue
-                src, other = (left, right) if spec.source == "left" else (right, left)
+                src = left if spec.source == "left" else right
                 by_reward: dict[float, float] = {}
-                outcomes = _outcomes(src, grasp[a][src], buckets, stats.more_than_cap)
-                for k, rest, rest_count, p in outcomes:
-                    if spec.kind == "move":
-                        new_src, new_other = rest, min(other + k, size - 1)
-                        r = rw.otherwise
-                    else:
-                        new_src, new_other = rest, other
-                        if k == 0:
-                            r = rw.otherwise
-                        elif k == 1:
-                            emptied = rest_count == 0 and other == 0
-                            r = rw.remove_last if emptied else rw.remove_one
-                        else:
-                            r = rw.remove_several
-                    new = (new_src, new_other) if spec.source == "left" else (new_other, new_src)
-                    transition[a, s, buckets.index(*new)] += p
+                steps = _steps(spec, left, right, grasp[a][src], buckets, stats.more_than_cap)
+                for s2, outcome, p in steps:
+                    transition[a, s, s2] += p
+                    r = values[outcome]
                     by_reward[r] = by_reward.get(r, 0.0) + p
                 # one possible reward (every move) is kept exact, not summed
-                values = list(by_reward)
+                possible = list(by_reward)
                 reward[a, s] = (
-                    values[0] if len(values) == 1 else sum(r * p for r, p in by_reward.items())
+                    possible[0] if len(possible) == 1 else sum(r * p for r, p in by_reward.items())
                 )
     left_obs = stats.observe["left"].probabilities
     right_obs = stats.observe["right"].probabilities
@@ -198,3 +240,24 @@ def load_clothes_model(path: str | os.PathLike[str]) -> ClothesModel:
         PlanningInputError: naming the file, the action/area and the cell.
     """
     return build_clothes_model(read_statistics(path))
+
+
+def outcome_table(model: ClothesModel) -> FloatArray:
+    """``(A, S, S, 4)`` float64: ``[a, s, s2, c]`` = P(next state ``s2`` and outcome
+    ``OUTCOMES[c]`` | state ``s``, action ``a``) — the joint distribution behind the
+    POMDP's ``transition`` (its sum over ``c``) and ``reward`` (its expectation under
+    :func:`outcome_rewards`).  The empty table's rows are zero: it is terminal."""
+    buckets = model.buckets
+    size = buckets.size
+    table = np.zeros((len(model.actions), buckets.n_pairs, buckets.n_pairs, len(OUTCOMES)))
+    for a, spec in enumerate(model.actions):
+        for left in range(size):
+            for right in range(size):
+                s = buckets.index(left, right)
+                if s == EMPTY:
+                    continue
+                src = left if spec.source == "left" else right
+                row = model.grasp[a][src]
+                for s2, outcome, p in _steps(spec, left, right, row, buckets, model.more_than_cap):
+                    table[a, s, s2, outcome] += p
+    return table

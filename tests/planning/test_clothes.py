@@ -10,7 +10,19 @@ import pytest
 from planning.buckets import CountBuckets
 from planning.cassandra import format_pomdp, parse_pomdp
 from planning.checks import terminal_states
-from planning.clothes import ClothesModel, build_clothes_model, load_clothes_model
+from planning.clothes import (
+    EMPTY,
+    OTHERWISE,
+    OUTCOMES,
+    REMOVE_LAST,
+    REMOVE_ONE,
+    REMOVE_SEVERAL,
+    ClothesModel,
+    build_clothes_model,
+    load_clothes_model,
+    outcome_rewards,
+    outcome_table,
+)
 from planning.statistics import read_statistics
 
 PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
@@ -174,3 +186,34 @@ def test_cap_eight_samples_exact_counts_above_the_cap(k8: ClothesModel) -> None:
     taken = [k8.sample_taken(a, 12, rng) for _ in range(300)]
     assert set(taken) <= set(range(10)) and max(taken) >= 3
     assert {k8.sample_seen("right", 12, rng) for _ in range(100)} <= {8, 9}
+
+
+def test_outcome_table_is_the_joint_behind_transition_and_reward(paper: ClothesModel) -> None:
+    table = outcome_table(paper)
+    pomdp = paper.pomdp
+    assert table.shape == (22, 25, 25, len(OUTCOMES))
+    assert np.all(table[:, EMPTY] == 0.0)  # terminal: nothing is drawn from it
+    live = np.arange(25) != EMPTY
+    np.testing.assert_array_equal(table.sum(axis=3)[:, live], pomdp.transition[:, live])
+    expected = (table * np.array(outcome_rewards(paper.rewards))).sum(axis=(2, 3))
+    np.testing.assert_allclose(expected[:, live], pomdp.reward[:, live], rtol=0, atol=1e-12)
+
+
+def test_outcome_table_tells_what_a_grasp_did(paper: ClothesModel) -> None:
+    table = outcome_table(paper)
+    rem_r = paper.action_index("remove R")
+    g = paper.grasp[rem_r]
+    moves = [i for i, a in enumerate(paper.actions) if a.kind == "move"]
+    assert np.all(table[moves][..., OTHERWISE + 1 :] == 0.0)  # a move is always "otherwise"
+    # one garment on the right, one on the left: taking it is one, not the last
+    s = state_index(1, 1)
+    assert table[rem_r, s, state_index(1, 0), REMOVE_ONE] == pytest.approx(g[1, 1])
+    assert table[rem_r, s, :, REMOVE_LAST].sum() == 0.0
+    # the last garment: its taking empties the table
+    assert table[rem_r, state_index(0, 1), EMPTY, REMOVE_LAST] == pytest.approx(g[1, 1])
+    # two on the right: both taken is "several", landing on the empty table
+    assert table[rem_r, state_index(0, 2), EMPTY, REMOVE_SEVERAL] == pytest.approx(g[2, 2])
+    # >3 on the right (4 or 5): taking 2 of 4 leaves 2, of 5 leaves 3
+    several = table[rem_r, state_index(0, 4), :, REMOVE_SEVERAL]
+    assert several[state_index(0, 3)] == pytest.approx(0.5 * g[4, 2])
+    assert several[state_index(0, 2)] == pytest.approx(0.5 * g[4, 2] + 0.5 * g[4, 3])
