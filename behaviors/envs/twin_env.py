@@ -57,8 +57,9 @@ SEED_LIMIT = 2**31
 #: What an episode's process runs (not ``-m``: the messages must pickle as
 #: ``behaviors.episodes.remote``'s classes, not as ``__main__``'s).
 SERVE = "import sys; from behaviors.episodes.remote import main; sys.exit(main(sys.argv[1:]))"
-#: Seconds a stopped episode's process is given to close its twin before it is killed.
-CLOSE_TIMEOUT_S = 60.0
+#: Seconds a stopped episode's process is given to close its twin before it is killed
+#: (one waiting for an action closes at once; one stopped mid-action has nothing to save).
+CLOSE_TIMEOUT_S = 10.0
 
 
 class TwinEnvError(RuntimeError):

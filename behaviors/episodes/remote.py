@@ -1,13 +1,13 @@
 """One episode of a scenario whose actions come from another process (the gymnasium twin env).
 
-:func:`main` (``READ_FD WRITE_FD``, run by ``behaviors.envs.twin_env`` in a fresh
-process) runs the episode
-exactly as ``clothsep run`` does — :func:`behaviors.episodes.session.run_scenario`
-with the real parts of :func:`behaviors.episodes.wiring.build_real`, the
-scenario's seed streams, the same tree, leaves and motions — except that the
-planner port is the other process: when the tree's Plan leaf asks for an
-action, the episode sends a :class:`Turn` (what the planner port was just
-told, and how the last action went) and waits for an :class:`Act`.
+:func:`main` (arguments ``READ_FD WRITE_FD``; ``behaviors.envs.twin_env`` runs it
+in a fresh process per episode) runs the episode exactly as ``clothsep run``
+does — :func:`behaviors.episodes.session.run_scenario` with the real parts of
+:func:`behaviors.episodes.wiring.build_real`, the scenario's seed streams, the
+same tree, leaves and motions — except that the planner port is the other
+process: when the tree's Plan leaf asks for an action, the episode sends a
+:class:`Turn` (what the planner port was just told, and how the last action
+went) and waits for an :class:`Act`.
 
 The planner port keeps no belief (its belief is all zeros, so the tree's goal
 guard never ends the episode: the agent decides when to stop); the tree's
