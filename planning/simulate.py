@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from planning.clothes import ClothesModel
 from planning.model import POMDP, FloatArray
+from planning.prediction import predictor
 
 IntArray = NDArray[np.int64]
 
@@ -53,8 +54,13 @@ class Agent(Protocol):
 def bayes_update(
     model: POMDP, beliefs: FloatArray, actions: IntArray, observations: IntArray
 ) -> FloatArray:
-    """Batched Bayes update ``(E, S)``; rows whose observation is impossible keep the prediction."""
-    predicted = np.einsum("es,est->et", beliefs, model.transition[actions])
+    """Batched Bayes update ``(E, S)``; rows whose observation is impossible keep the prediction.
+
+    The prediction is :func:`planning.prediction.predictor`'s, per action
+    taken (never the ``(E, S, S)`` gather of every row's transition matrix:
+    12 GB for 2000 beliefs on an 870-state model).
+    """
+    predicted = predictor(model).predict(beliefs, actions)
     joint = predicted * model.observation[actions, :, observations]
     total = joint.sum(axis=1, keepdims=True)
     ok = total[:, 0] > 0.0
@@ -171,18 +177,15 @@ def simulate(
     episodes: int,
     seed: int,
     max_steps: int | None = None,
-    visited: list[FloatArray] | None = None,
 ) -> SimulationResult:
     """Run ``episodes`` episodes of ``agent`` on ``model`` from states drawn from b0.
 
     An episode ends when it reaches a terminal state or after ``max_steps``
     actions (default: :func:`default_horizon`, so the cut costs < 1e-3).
-    With ``visited``, the agent's internal state at each decision is appended
-    to it (one ``(live, S)`` array per step).
     """
     rng = np.random.default_rng(seed)
     horizon = default_horizon(model) if max_steps is None else max_steps
-    states = _draw(rng, np.tile(model.initial_belief, (episodes, 1)))
+    states = draw(rng, np.tile(model.initial_belief, (episodes, 1)))
     internal = agent.start(episodes)
     returns = np.zeros(episodes)
     steps = np.zeros(episodes, dtype=np.int64)
@@ -192,14 +195,12 @@ def simulate(
         if not alive.any():
             break
         live = np.flatnonzero(alive)
-        if visited is not None:
-            visited.append(internal[live].copy())
         actions = agent.act(internal[live])
         s = states[live]
         returns[live] += weight * model.reward[actions, s]
         steps[live] += 1
-        nxt = _draw(rng, model.transition[actions, s])
-        obs = _draw(rng, model.observation[actions, nxt])
+        nxt = draw(rng, model.transition[actions, s])
+        obs = draw(rng, model.observation[actions, nxt])
         internal[live] = agent.observe(internal[live], actions, obs)
         states[live] = nxt
         alive[live] = ~model.terminal[nxt]
@@ -207,49 +208,7 @@ def simulate(
     return SimulationResult(returns=returns, steps=steps, seed=seed, max_steps=horizon)
 
 
-def compact_vectors(
-    model: POMDP,
-    alphas: FloatArray,
-    vector_actions: IntArray,
-    episodes: int = 2000,
-    rounds: int = 3,
-    seed: int = 0,
-) -> IntArray:
-    """Indices of the vectors a greedy policy actually uses, found by simulation.
-
-    Round ``r`` simulates ``episodes`` episodes (seed ``seed + r``) with the
-    vectors kept so far (all of them in round 0) and keeps, at every belief
-    met, the vector the *full* set would pick; b0's best vector is always
-    kept.  On every belief met the compacted policy therefore acts exactly
-    as the full one; only beliefs never met may be handled differently.
-    """
-    order = np.argsort(-(alphas @ model.initial_belief), kind="stable")
-    keep = {int(order[0])}
-    subset = np.arange(len(alphas))
-    for r in range(rounds):
-        visited: list[FloatArray] = []
-        policy = _Greedy(alphas[subset], vector_actions[subset])
-        simulate(model, BeliefAgent(model, policy), episodes, seed + r, visited=visited)
-        beliefs = np.vstack(visited)
-        before = len(keep)
-        keep.update(int(i) for i in np.unique(np.argmax(beliefs @ alphas.T, axis=1)))
-        subset = np.array(sorted(keep), dtype=np.int64)
-        if r > 0 and len(keep) == before:
-            break
-    return subset
-
-
-@dataclass(frozen=True)
-class _Greedy:
-    alphas: FloatArray
-    vector_actions: IntArray
-
-    def actions(self, beliefs: FloatArray) -> IntArray:
-        result: IntArray = self.vector_actions[np.argmax(beliefs @ self.alphas.T, axis=1)]
-        return result
-
-
-def _draw(rng: np.random.Generator, probabilities: FloatArray) -> IntArray:
+def draw(rng: np.random.Generator, probabilities: FloatArray) -> IntArray:
     """One draw per row of ``probabilities`` (E, K)."""
     cumulative = probabilities.cumsum(axis=1)
     u = rng.random(len(probabilities)) * cumulative[:, -1]

@@ -24,11 +24,19 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "solve",
         help="solve a model (statistics file or .pomdp) into an alpha-vector policy",
         description="Point-based solving with lower and upper bounds; stops at the precision "
-        "or the timeout, printing both bounds at b0 as it goes (stderr).",
+        "or the timeout, printing both bounds at b0 as it goes (stderr).  The timeout "
+        "holds search (85 %%), compaction (10 %% and what the search left) and writing; "
+        "the set-up (parsing, bounds without search) is reported apart.",
     )
     p.add_argument("model", help="statistics file (.yaml/.json) or Cassandra .pomdp")
     p.add_argument("--precision", type=float, default=1e-3, help="target gap at b0 (default 1e-3)")
-    p.add_argument("--timeout", type=float, default=60.0, help="seconds (default 60)")
+    p.add_argument(
+        "--timeout",
+        type=float,
+        default=60.0,
+        help="seconds for search, compaction and writing together, after the model's "
+        "set-up (default 60)",
+    )
     p.add_argument("-o", "--output", required=True, help="policy file to write")
     p.add_argument(
         "--format",
@@ -40,8 +48,9 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "--compact-episodes",
         type=int,
         default=2000,
-        help="keep only the vectors the policy uses in this many simulated episodes "
-        "per round (faster lookups; 0 keeps every vector; default 2000)",
+        help="keep only the vectors the policy uses in simulated episodes, stopping once "
+        "this many in a row add none, or at the budget's compaction deadline "
+        "(faster lookups; 0 keeps every vector; default 2000)",
     )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
@@ -101,6 +110,7 @@ def _positive(value: float, name: str) -> None:
 
 
 def _solve(args: argparse.Namespace) -> int:
+    import time
 
     from planning.loading import load_model
     from planning.policy import save_policy
@@ -110,23 +120,40 @@ def _solve(args: argparse.Namespace) -> int:
 
     _positive(args.precision, "--precision")
     _positive(args.timeout, "--timeout")
+    if args.compact_episodes < 0:
+        raise PlanningInputError(
+            f"--compact-episodes: expected 0 or more, found {args.compact_episodes}"
+        )
+    began = time.perf_counter()
     model = load_model(args.model)
+    parsed = time.perf_counter() - began
     settings = SolverSettings(
         precision=args.precision,
         timeout=args.timeout,
         progress_every=0.0 if args.quiet else 5.0,
     )
-    policy, result = solve_to_policy(
+
+    def write(policy: AlphaVectorPolicy) -> None:
+        if args.format == "sarsop":
+            write_sarsop_policy(policy, args.output, model_name=Path(args.model).name)
+        else:
+            save_policy(policy, args.output)
+
+    solved = solve_to_policy(
         model,
         settings,
         args.compact_episodes,
         f"clothsep solve {Path(args.model).name} --precision {args.precision:g} "
         f"--timeout {args.timeout:g} --compact-episodes {args.compact_episodes}",
+        write,
+        setup_seconds=parsed,
     )
-    if args.format == "sarsop":
-        write_sarsop_policy(policy, args.output, model_name=Path(args.model).name)
-    else:
-        save_policy(policy, args.output)
+    result, policy, phases, compaction = (
+        solved.result,
+        solved.policy,
+        solved.phases,
+        solved.compaction,
+    )
     figures = {
         "model": args.model,
         "policy": args.output,
@@ -139,15 +166,30 @@ def _solve(args: argparse.Namespace) -> int:
         "converged": result.converged,
         "trials": result.trials,
         "backups": result.backups,
+        "budget": solved.budget.seconds,
+        "phases": phases.as_dict(),
+        "budgeted_seconds": phases.budgeted,
+        "compaction": None
+        if compaction is None
+        else {
+            "complete": compaction.complete,
+            "episodes": compaction.episodes,
+            "beliefs": compaction.steps,
+        },
     }
     if args.json:
         print(json.dumps(figures, indent=2))
     else:
+        cut = compaction is not None and not compaction.complete
         print(
             f"{args.model}: lower {result.lower:.6f}  upper {result.upper:.6f}  "
-            f"gap {result.upper - result.lower:.6f} after {result.seconds:.1f} s "
+            f"gap {result.upper - result.lower:.6f} "
             f"({'precision reached' if result.converged else 'timeout'}); "
-            f"{len(policy.alphas)} of {len(result.alphas)} vectors -> {args.output}"
+            f"{len(policy.alphas)} of {len(result.alphas)} vectors"
+            f"{' (compaction cut at its deadline)' if cut else ''} -> {args.output}\n"
+            f"seconds: set-up {phases.setup:.2f} (not budgeted), search {phases.search:.2f}, "
+            f"compaction {phases.compaction:.2f}, writing {phases.writing:.2f}; "
+            f"{phases.budgeted:.2f} of the {solved.budget.seconds:g} s budget"
         )
     return 0
 

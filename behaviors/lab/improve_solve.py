@@ -15,19 +15,19 @@ COMPACT_EPISODES = 2000
 
 
 def solve_policy(model_path: Path, policy_path: Path, timeout_s: float) -> tuple[float, float]:
-    """Solve the model for at most ``timeout_s`` seconds (precision 1e-3) and write the policy.
+    """Solve the model, compact and write the policy within ``timeout_s`` seconds (precision 1e-3).
 
     Returns:
         ``(lower, upper)``: the bounds on the value at b0.
     """
     model = load_model(model_path)
     with single_threaded_blas():
-        policy, result = solve_to_policy(
+        solved = solve_to_policy(
             model,
             SolverSettings(precision=1e-3, timeout=timeout_s, progress_every=0),
             COMPACT_EPISODES,
             f"clothsep improve: solve {model_path.name} --precision 0.001 "
             f"--timeout {timeout_s:g} --compact-episodes {COMPACT_EPISODES}",
+            lambda policy: save_policy(policy, policy_path),
         )
-    save_policy(policy, policy_path)
-    return result.lower, result.upper
+    return solved.result.lower, solved.result.upper

@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from planning.model import POMDP, FloatArray
+from planning.prediction import Predictor
 from planning.solver.bounds import blind_alphas, fib_alphas
 from planning.solver.lower import LowerBound
 from planning.solver.prepared import Prepared
@@ -31,6 +32,11 @@ from planning.solver.upper import UpperBound
 
 #: Successors with a smaller probability than this are not evaluated.
 _LIVE = 1e-14
+
+#: Elements of the ``(B, A, O, N)`` values array of one sweep chunk at most
+#: (32 MB): sets the chunk's beliefs B, so that a chunk takes a bounded time
+#: (~0.1 s on one core) however many vectors N the lower bound holds.
+_SWEEP_ELEMENTS = 1 << 22
 
 
 @dataclass(frozen=True)
@@ -106,6 +112,7 @@ class Solver:
 
     def __init__(self, model: POMDP, clock: Callable[[], float] = time.perf_counter) -> None:
         self.prep = Prepared.of(model)
+        self.predictor = Predictor.for_transition(self.prep.transition)
         self.terminal = np.array(model.terminal)
         self.clock = clock
         n_a = self.prep.shape[0]
@@ -215,15 +222,21 @@ class Solver:
     def sweep_lower(self, beliefs: FloatArray, chunk: int = 32, deadline: float = math.inf) -> int:
         """Back up the lower bound at each row of ``beliefs`` (K, S); return vectors added.
 
-        Stops between chunks of ``chunk`` beliefs once the clock passes ``deadline``.
+        Works in chunks of at most ``chunk`` beliefs (fewer when the lower
+        bound holds many vectors: see :data:`_SWEEP_ELEMENTS`) and stops
+        between chunks once the clock passes ``deadline``.
         """
         prep = self.prep
+        n_a, _, n_o = prep.shape
         added = 0
-        for start in range(0, len(beliefs), chunk):
+        start = 0
+        while start < len(beliefs):
             if self.clock() > deadline:
                 break
-            batch = beliefs[start : start + chunk]  # (B, S)
             alphas = self.lower.alphas.copy()
+            size = max(1, min(chunk, _SWEEP_ELEMENTS // (n_a * n_o * len(alphas))))
+            batch = beliefs[start : start + size]  # (B, S)
+            start += size
             predicted = np.einsum("bs,ast->bat", batch, prep.transition)
             succ = predicted[:, :, None, :] * prep.obs_t[None]  # (B, A, O, S)
             values = succ @ alphas.T  # (B, A, O, N)
@@ -241,11 +254,13 @@ class Solver:
             self.backups += len(batch)
         return added
 
-    def backup_corners(self) -> None:
-        """Back up the upper bound at every corner (unit belief)."""
+    def backup_corners(self, deadline: float = math.inf) -> None:
+        """Back up the upper bound at every corner (unit belief), until ``deadline``."""
         n_s = self.prep.shape[1]
         corners = self.upper.corners.copy()
         for s in range(n_s):
+            if self.clock() > deadline:
+                break
             unit = np.zeros(n_s)
             unit[s] = 1.0
             corners[s] = min(corners[s], float(self._evaluate(unit, _key(unit)).q_upper.max()))
@@ -284,16 +299,24 @@ class Solver:
         for b in path:
             self.beliefs.setdefault(_key(b), b)
         for belief in reversed(path[:-1]):
+            if self.clock() > deadline:
+                break
             self.backup(belief)
 
     def explore(
-        self, rng: np.random.Generator, episodes: int, steps: int, randomness: float
+        self,
+        rng: np.random.Generator,
+        episodes: int,
+        steps: int,
+        randomness: float,
+        deadline: float = math.inf,
     ) -> FloatArray:
         """Beliefs met by simulating the lower bound's policy from b0, ``(m, S)``.
 
         Each step takes a uniformly random action with probability
         ``randomness``; the states, actions and observations are drawn from the
         model.  These beliefs widen the lower-bound sweeps beyond the trials' paths.
+        Stops early (fewer steps) once the clock passes ``deadline``.
         """
         prep = self.prep
         n_a, n_s, _ = prep.shape
@@ -302,7 +325,7 @@ class Solver:
         found: list[FloatArray] = []
         for _ in range(steps):
             live = np.flatnonzero(~self.terminal[states])
-            if not len(live):
+            if not len(live) or self.clock() > deadline:
                 break
             b = beliefs[live]
             actions = self.lower.actions[np.argmax(b @ self.lower.alphas.T, axis=1)]
@@ -310,9 +333,7 @@ class Solver:
             actions = np.where(random, rng.integers(0, n_a, len(live)), actions)
             nxt = _draw(rng, prep.transition[actions, states[live]])
             obs = _draw(rng, prep.obs_t[actions, :, nxt])
-            joint = (np.einsum("es,est->et", b, prep.transition[actions])) * prep.obs_t[
-                actions, obs
-            ]
+            joint = self.predictor.predict(b, actions) * prep.obs_t[actions, obs]
             joint /= joint.sum(axis=1, keepdims=True)
             beliefs[live] = joint
             states[live] = nxt
@@ -377,7 +398,9 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
         now = clock()
         if sweep_time < settings.sweep_share * (now - start) and solver.beliefs:
             half = settings.sweep_size // 2
-            pool = solver.explore(rng, max(4, half // 16), min(max_depth, 60), settings.explore)
+            pool = solver.explore(
+                rng, max(4, half // 16), min(max_depth, 60), settings.explore, deadline
+            )
             solver.explored = [*solver.explored[-3:], pool]
             drawn = pool[rng.choice(len(pool), min(half, len(pool)), replace=False)]
             visited = list(solver.beliefs.values())
@@ -391,7 +414,7 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
             solver.prune()
             next_prune = now + max(1.0, 0.1 * (now - start))
         if now >= next_corners:
-            solver.backup_corners()
+            solver.backup_corners(deadline)
             next_corners = now + max(2.0, 0.2 * (now - start))
         lower, upper = solver.bounds()
         trace.append((now - start, lower, upper))

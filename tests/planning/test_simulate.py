@@ -11,7 +11,6 @@ from planning.simulate import (
     BeliefAgent,
     TrustingAgent,
     bayes_update,
-    compact_vectors,
     observed_states,
     simulate,
 )
@@ -50,11 +49,11 @@ def test_lower_bound_is_honest_on_a_random_model() -> None:
 
 def test_batched_bayes_update_matches_the_formula() -> None:
     model = random_model(np.random.default_rng(1), 3, 2, 2, 0.9)
-    beliefs = np.array([[0.2, 0.3, 0.5], [1.0, 0.0, 0.0]])
-    actions = np.array([0, 1])
-    obs = np.array([1, 0])
+    beliefs = np.array([[0.2, 0.3, 0.5], [1.0, 0.0, 0.0], [0.1, 0.8, 0.1]])
+    actions = np.array([0, 1, 0])
+    obs = np.array([1, 0, 0])
     updated = bayes_update(model, beliefs, actions, obs)
-    for e in range(2):
+    for e in range(3):
         expected = (beliefs[e] @ model.transition[actions[e]]) * model.observation[
             actions[e], :, obs[e]
         ]
@@ -83,19 +82,6 @@ def test_trusting_agent_is_mdp_optimal_when_it_sees_the_state() -> None:
     sim = simulate(model, agent, 4000, seed=0)
     v_mdp = agent.q.max(axis=0)[0]
     assert abs(sim.mean - v_mdp) <= sim.ci95 + 1e-9
-
-
-def test_compacted_vectors_act_like_all_of_them_on_the_beliefs_met() -> None:
-    model = random_model(np.random.default_rng(9), 4, 3, 3, 0.9)
-    result = solve(model, SolverSettings(precision=1e-4, timeout=2.0))
-    keep = compact_vectors(model, result.alphas, result.actions, episodes=300, seed=4)
-    assert len(keep) <= len(result.alphas) and len(set(keep.tolist())) == len(keep)
-    full = AlphaVectorPolicy.for_model(model, result.alphas, result.actions)
-    small = AlphaVectorPolicy.for_model(model, result.alphas[keep], result.actions[keep])
-    assert small.value(model.initial_belief) == full.value(model.initial_belief)
-    a = simulate(model, BeliefAgent(model, full), 300, seed=4)
-    b = simulate(model, BeliefAgent(model, small), 300, seed=4)
-    assert np.array_equal(a.returns, b.returns)
 
 
 def test_cap_eight_model_simulates_seeded_and_the_trusting_agent_reads_its_names(

@@ -30,7 +30,25 @@ def test_solve_writes_a_policy_and_prints_json(
     figures = json.loads(capsys.readouterr().out)
     assert abs(figures["lower"] - 19.37) <= 0.01 and abs(figures["upper"] - 19.37) <= 0.01
     assert figures["vectors"] == len(load_policy(out, tiger()).alphas)
-    assert set(figures) >= {"lower", "upper", "seconds", "vectors"}
+    assert set(figures) >= {"lower", "upper", "seconds", "vectors", "budget", "compaction"}
+    phases = figures["phases"]
+    assert set(phases) == {"setup", "search", "compaction", "writing"}
+    budgeted = phases["search"] + phases["compaction"] + phases["writing"]
+    assert figures["budgeted_seconds"] == pytest.approx(budgeted)
+    assert figures["compaction"]["complete"] is True  # Tiger converges early: time is left
+
+
+def test_a_tiny_budget_still_writes_a_valid_policy(
+    tiger_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "tiger.json"
+    args = ["solve", str(tiger_file), "--timeout", "0.05", "--precision", "1e-9", "-o", str(out)]
+    assert main([*args, "--json", "--quiet"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    policy = load_policy(out, tiger())
+    value = policy.value(tiger().initial_belief)
+    assert figures["lower"] - 1e-9 <= value <= figures["upper"] + 1e-9
+    assert figures["budgeted_seconds"] < 5.0  # loose on purpose: the fake-clock tests are exact
 
 
 def test_solve_sarsop_format_round_trips(tiger_file: Path, tmp_path: Path) -> None:
