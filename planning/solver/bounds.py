@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from planning.model import FloatArray
+from planning.solver.informed import InformedLookAhead
 from planning.solver.prepared import Prepared
 
 
@@ -54,22 +55,25 @@ def qmdp_alphas(prep: Prepared) -> FloatArray:
 
 
 def fib_alphas(
-    prep: Prepared, tolerance: float = 1e-9, max_iterations: int = 100_000
+    prep: Prepared,
+    tolerance: float = 1e-9,
+    max_iterations: int = 100_000,
+    successors_only: bool | None = None,
 ) -> FloatArray:
     """Fast informed bound (Hauskrecht 2000), ``(A, S)``; tighter than QMDP.
 
     ``α_a(s) = R(s, a) + γ Σ_o max_a' Σ_s2 P(s2|s,a) P(o|s2,a) α_a'(s2)``,
     iterated to a fixed point from QMDP (every iterate stays an upper bound).
+    ``successors_only``: how the look-ahead holds ``P(s2|s,a) P(o|s2,a)``
+    (None: by the successors per state; see
+    :class:`~planning.solver.informed.InformedLookAhead`).
     """
     gamma = prep.discount
     alphas = qmdp_alphas(prep)
-    # M[a, o, s, s2] = P(s2 | s, a) P(o | s2, a)
-    joint = prep.transition[:, None, :, :] * prep.obs_t[:, :, None, :]
+    look_ahead = InformedLookAhead(prep, successors_only)
     threshold = tolerance * (1.0 - gamma) / gamma
     for _ in range(max_iterations):
-        # projected[a, o, s, a2] = Σ_s2 M[a,o,s,s2] α_a2(s2)
-        projected = joint @ alphas.T
-        new = prep.reward + gamma * projected.max(axis=3).sum(axis=1)
+        new = prep.reward + gamma * look_ahead(alphas)
         residual = float(np.max(np.abs(new - alphas)))
         alphas = new
         if residual <= threshold:

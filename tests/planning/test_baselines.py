@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -53,3 +55,17 @@ def test_qmdp_and_fib_policies_have_one_vector_per_action() -> None:
         assert policy.alphas.shape == (3, 2)
         assert policy.vector_actions.tolist() == [0, 1, 2]
         assert policy.model_digest == model.digest()
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_informed_bound_over_successors_is_the_dense_one(seed: int) -> None:
+    model = random_model(np.random.default_rng(seed), 8, 3, 4, 0.9)
+    transition = np.array(model.transition)
+    # three successors per state (the large models have few): the successor form is chosen
+    smallest = np.argsort(transition, axis=2)[:, :, :-3]
+    np.put_along_axis(transition, smallest, 0.0, axis=2)
+    transition /= transition.sum(axis=2, keepdims=True)
+    prep = Prepared.of(dataclasses.replace(model, transition=transition))
+    dense = fib_alphas(prep, successors_only=False)
+    assert np.allclose(fib_alphas(prep), dense, rtol=0.0, atol=1e-9)
+    assert np.allclose(fib_alphas(prep, successors_only=True), dense, rtol=0.0, atol=1e-9)
