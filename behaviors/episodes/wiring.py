@@ -306,6 +306,19 @@ def world_pile(
 # -- perception ----------------------------------------------------------------------------
 
 
+def perceive_in_modes(
+    frame: Frame, rng: np.random.Generator, modes: Sequence[PerceptionMode]
+) -> dict[PerceptionMode, Percept]:
+    """``frame`` perceived by each of ``modes`` in turn, each with the same RANSAC draws
+    (``rng`` is set back to its state before each); ``rng`` ends as the last mode left it."""
+    state = rng.bit_generator.state
+    percepts: dict[PerceptionMode, Percept] = {}
+    for mode in modes:
+        rng.bit_generator.state = state
+        percepts[mode] = PerceptionAdapter(rng, mode=mode).perceive(frame)
+    return percepts
+
+
 class PerceptionAdapter:
     """``perception.perceive`` behind :class:`behaviors.executive.ports.PerceptionPort`.
 

@@ -164,17 +164,14 @@ def recount(result: TrialResult, folder: Path) -> TrialResult:
         perception.errors.PerceptionInputError: the trial's frame is not in ``folder``
             or is no frame file.
     """
-    from behaviors.episodes.wiring import PerceptionAdapter
+    from behaviors.episodes.wiring import perceive_in_modes
     from perception.frame import load_frame
 
     if result.taken is None:
         return result
     frame = load_frame(frame_file(folder, result.index))
-    seen_modes: dict[str, list[int]] = {
-        mode: [p.seen_left, p.seen_right]
-        for mode in MODES
-        for p in [PerceptionAdapter(np.random.default_rng(result.seed), mode).perceive(frame)]
-    }
+    percepts = perceive_in_modes(frame, np.random.default_rng(result.seed), MODES)
+    seen_modes: dict[str, list[int]] = {m: [p.seen_left, p.seen_right] for m, p in percepts.items()}
     left, right = seen_modes[MODES[0]]
     return replace(result, seen_left=left, seen_right=right, seen_modes=seen_modes)
 
@@ -317,7 +314,13 @@ def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
 
 def run_trial(spec: TrialSpec) -> TrialResult:
     """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
-    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, seeded_pile, world_pile
+    from behaviors.episodes.wiring import (
+        PerceptionAdapter,
+        TwinAdapter,
+        perceive_in_modes,
+        seeded_pile,
+        world_pile,
+    )
 
     label = f"calibration trial {spec.index}"
     if spec.world:
@@ -364,12 +367,10 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         frame = adapter.capture()
         if spec.frames:
             save_frame(frame_file(Path(spec.frames), spec.index), frame)
-        if spec.world:
-            state = perception_rng.bit_generator.state
-            for mode in reversed(MODES):  # the same RANSAC draws for each; MODES[0] last
-                perception_rng.bit_generator.state = state
-                percept = PerceptionAdapter(perception_rng, mode=mode).perceive(frame)
-                seen_modes[mode] = [percept.seen_left, percept.seen_right]
+        if spec.world:  # MODES[0] last: the stream goes on from the mode grasped with
+            percepts = perceive_in_modes(frame, perception_rng, MODES[::-1])
+            seen_modes.update({m: [p.seen_left, p.seen_right] for m, p in percepts.items()})
+            percept = percepts[MODES[0]]
         else:
             percept = perception.perceive(frame)
         seen = (percept.seen_left, percept.seen_right)

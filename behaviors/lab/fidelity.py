@@ -244,7 +244,7 @@ def _run_motion(adapter: Any, request: MotionRequest) -> tuple[bool, str]:
 
 def run_trial(spec: FidelitySpec) -> FidelityResult:
     """Build the pile, count it in every mode, grasp, count what left the right area."""
-    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter
+    from behaviors.episodes.wiring import TwinAdapter, perceive_in_modes
 
     start = time.perf_counter()
     world = world_named(spec.world)
@@ -269,14 +269,8 @@ def run_trial(spec: FidelitySpec) -> FidelityResult:
         return result({}, None, f"discarded: pile: {fault}")
     try:
         frame = adapter.capture()
-        state = perception_rng.bit_generator.state
-        seen: dict[str, list[int]] = {}
-        percepts = {}
-        for mode in MODES:
-            perception_rng.bit_generator.state = state  # the same RANSAC draws for each mode
-            percept = PerceptionAdapter(perception_rng, mode=mode).perceive(frame)
-            percepts[mode] = percept
-            seen[mode] = [percept.seen_left, percept.seen_right]
+        percepts = perceive_in_modes(frame, perception_rng, MODES)
+        seen: dict[str, list[int]] = {m: [p.seen_left, p.seen_right] for m, p in percepts.items()}
         if spec.kind == "look":
             return result(seen, 0, "")
         point_kind, depth, hand, remove = KINDS[spec.kind]
