@@ -14,9 +14,10 @@
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
-name: twin-seed5
-provenance: 'Measured in the twin (clothsep 0.1.0): 1319 trials used, 1 discarded, 30 per cell, seed 5,
-  garments from paper-5-partial.yaml; actions and settings from paper.yaml.'
+name: twin-laundry-seed13
+provenance: 'Measured in the twin (clothsep 0.1.0): 1317 trials used, 3 discarded, 20 per cell, seed 13;
+  plus the 440 trials of calibration-laundry-seed12.jsonl (sha256 e77e62e0ccae25e5), world laundry, frames
+  counted by the project''s perception; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -36,37 +37,37 @@ observe:
   left: &id001
     units: counts
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
-    trials: 2638
+    trials: 2634
     table:
-    - [1318, 0, 0, 0, 0]
-    - [0, 331, 0, 0, 0]
-    - [0, 154, 176, 1, 0]
-    - [0, 59, 101, 168, 1]
-    - [0, 35, 73, 52, 169]
+    - [1315, 1, 0, 0, 0]
+    - [0, 332, 0, 0, 0]
+    - [0, 162, 164, 2, 0]
+    - [0, 77, 113, 135, 3]
+    - [0, 45, 79, 75, 131]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [3, 27, 0, 0, 0]
-    - [0, 4, 26, 0, 0]
-    - [0, 1, 1, 28, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 1, 28, 0]
     - [0, 0, 0, 0, 30]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 2, 28, 0, 0]
-    - [0, 0, 0, 30, 0]
-    - [0, 0, 0, 1, 29]
+    - [0, 31, 0, 0, 0]
+    - [0, 5, 23, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
@@ -74,10 +75,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
+    - [1, 29, 0, 0, 0]
     - [0, 3, 27, 0, 0]
-    - [0, 0, 0, 30, 0]
-    - [0, 0, 0, 1, 29]
+    - [0, 1, 0, 29, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
@@ -85,10 +86,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 28, 1, 1, 0]
-    - [1, 28, 1, 0, 0]
+    - [20, 10, 0, 0, 0]
+    - [22, 4, 5, 0, 0]
+    - [19, 2, 8, 0, 0]
+    - [19, 1, 10, 0, 0]
   move R->L highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
@@ -96,21 +97,21 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 31, 0, 0, 0]
-    - [0, 27, 2, 0, 0]
-    - [0, 30, 0, 0, 0]
+    - [16, 14, 0, 0, 0]
+    - [20, 6, 4, 0, 0]
+    - [18, 4, 8, 0, 0]
+    - [14, 3, 13, 0, 0]
   move R->L wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 119
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 1, 29, 0, 0]
-    - [0, 0, 2, 28, 0]
-    - [0, 0, 1, 5, 23]
+    - [0, 5, 25, 0, 0]
+    - [0, 0, 11, 19, 0]
+    - [0, 0, 1, 10, 19]
   move R->L wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
@@ -119,9 +120,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 1, 29, 0]
-    - [0, 0, 1, 2, 27]
+    - [0, 4, 26, 0, 0]
+    - [0, 0, 6, 24, 0]
+    - [0, 0, 1, 3, 26]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
@@ -130,9 +131,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 1, 29, 0, 0]
-    - [0, 0, 1, 29, 0]
-    - [0, 0, 0, 1, 29]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 3, 27]
   move R->L wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
@@ -140,10 +141,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 28, 2, 0, 0]
-    - [0, 26, 3, 1, 0]
-    - [0, 25, 4, 1, 0]
+    - [16, 14, 0, 0, 0]
+    - [10, 10, 10, 0, 0]
+    - [19, 6, 4, 1, 0]
+    - [19, 5, 3, 2, 1]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
@@ -151,32 +152,32 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 26, 2, 1, 1]
+    - [9, 21, 0, 0, 0]
+    - [10, 13, 7, 0, 0]
+    - [11, 5, 12, 2, 0]
+    - [14, 3, 7, 4, 2]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [3, 27, 0, 0, 0]
-    - [0, 4, 26, 0, 0]
-    - [0, 1, 1, 28, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 1, 28, 0]
     - [0, 0, 0, 0, 30]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 2, 28, 0, 0]
-    - [0, 0, 0, 30, 0]
-    - [0, 0, 0, 1, 29]
+    - [0, 31, 0, 0, 0]
+    - [0, 5, 23, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
@@ -184,10 +185,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
+    - [1, 29, 0, 0, 0]
     - [0, 3, 27, 0, 0]
-    - [0, 0, 0, 30, 0]
-    - [0, 0, 0, 1, 29]
+    - [0, 1, 0, 29, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
@@ -195,10 +196,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 28, 1, 1, 0]
-    - [1, 28, 1, 0, 0]
+    - [20, 10, 0, 0, 0]
+    - [22, 4, 5, 0, 0]
+    - [19, 2, 8, 0, 0]
+    - [19, 1, 10, 0, 0]
   move L->R highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
@@ -206,21 +207,21 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 31, 0, 0, 0]
-    - [0, 27, 2, 0, 0]
-    - [0, 30, 0, 0, 0]
+    - [16, 14, 0, 0, 0]
+    - [20, 6, 4, 0, 0]
+    - [18, 4, 8, 0, 0]
+    - [14, 3, 13, 0, 0]
   move L->R wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 119
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 1, 29, 0, 0]
-    - [0, 0, 2, 28, 0]
-    - [0, 0, 1, 5, 23]
+    - [0, 5, 25, 0, 0]
+    - [0, 0, 11, 19, 0]
+    - [0, 0, 1, 10, 19]
   move L->R wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
@@ -229,9 +230,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 1, 29, 0]
-    - [0, 0, 1, 2, 27]
+    - [0, 4, 26, 0, 0]
+    - [0, 0, 6, 24, 0]
+    - [0, 0, 1, 3, 26]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
@@ -240,9 +241,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 1, 29, 0, 0]
-    - [0, 0, 1, 29, 0]
-    - [0, 0, 0, 1, 29]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 3, 27]
   move L->R wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
@@ -250,10 +251,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 28, 2, 0, 0]
-    - [0, 26, 3, 1, 0]
-    - [0, 25, 4, 1, 0]
+    - [16, 14, 0, 0, 0]
+    - [10, 10, 10, 0, 0]
+    - [19, 6, 4, 1, 0]
+    - [19, 5, 3, 2, 1]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
@@ -261,27 +262,27 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 29, 1, 0, 0]
-    - [0, 26, 2, 1, 1]
+    - [9, 21, 0, 0, 0]
+    - [10, 13, 7, 0, 0]
+    - [11, 5, 12, 2, 0]
+    - [14, 3, 7, 4, 2]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 29, 0, 1, 0]
+    - [0, 19, 10, 0, 0]
+    - [0, 5, 25, 0, 0]
+    - [0, 5, 24, 0, 1]
   remove R:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 30, 0, 0, 0]
-    - [0, 29, 0, 1, 0]
+    - [0, 19, 10, 0, 0]
+    - [0, 5, 25, 0, 0]
+    - [0, 5, 24, 0, 1]

@@ -1,5 +1,5 @@
 # The default before the hard world (world: clean): 3 garments partially occluded, POMDP planner (the paper's first setup)
-# on the grasp and observation tables calibrated in the twin (models/twin.yaml)
+# on the grasp and observation tables calibrated in the twin (models/twin-clean.yaml)
 name: default-clean
 description: "The default in the clean world (one far-apart hue per garment, a perfect single-layer pinch, Gaussian depth noise): 3 garments partially occluded, POMDP planner (the paper's first setup) on the model calibrated in the twin"
 seed: 7
@@ -8,8 +8,8 @@ garments:                      # all start in the right area; size_m = [width, l
   - {size_m: [0.18, 0.16], colour: [40, 170, 60]}
   - {size_m: [0.19, 0.14], colour: [40, 70, 200]}
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
-model: ../models/twin.yaml     # the clothes model calibrated in the twin (clothsep calibrate)
-policy: ../models/twin.policy  # alpha-vector policy solved for that model
+model: ../models/twin-clean.yaml    # the clothes model calibrated in the twin (clothsep calibrate)
+policy: ../models/twin-clean.policy # alpha-vector policy solved for that model
 planner: pomdp                 # pomdp (belief + policy) or mdp (perceptions taken as truth)
 step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal

@@ -7,8 +7,8 @@ garments:                      # all start in the right area; size_m = [width, l
   - {size_m: [0.18, 0.16], colour: [40, 170, 60]}
   - {size_m: [0.12, 0.1], colour: [40, 70, 200]}   # small: the one the others hide
 occlusion: total               # partial: garments overlap; total: some lie fully under others
-model: ../models/twin.yaml     # the clothes model (statistics file), relative to this file
-policy: ../models/twin.policy  # alpha-vector policy solved for that model
+model: ../models/twin-clean.yaml    # the clothes model (statistics file), relative to this file
+policy: ../models/twin-clean.policy # alpha-vector policy solved for that model
 planner: oracle                 # DIAGNOSTIC: reads the twin's ground truth (the physics ceiling)
 step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal

@@ -9,8 +9,8 @@ garments:                      # all start in the right area; size_m = [width, l
   - {size_m: [0.12, 0.1], colour: [220, 200, 40]}   # small: a total pile hides it
   - {size_m: [0.18, 0.18], colour: [170, 50, 170]}
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
-model: ../models/twin.yaml     # the clothes model (statistics file), relative to this file
-policy: ../models/twin.policy  # alpha-vector policy solved for that model
+model: ../models/twin-clean.yaml    # the clothes model (statistics file), relative to this file
+policy: ../models/twin-clean.policy # alpha-vector policy solved for that model
 planner: random                 # DIAGNOSTIC: uniform random actions (counts physics faults)
 step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal

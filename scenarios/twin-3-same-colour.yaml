@@ -8,8 +8,8 @@ garments:                      # all start in the right area; size_m = [width, l
   - {size_m: [0.18, 0.16], colour: [200, 40, 40]}
   - {size_m: [0.19, 0.14], colour: [40, 70, 200]}
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
-model: ../models/twin.yaml     # the clothes model calibrated in the twin (clothsep calibrate)
-policy: ../models/twin.policy  # alpha-vector policy solved for that model
+model: ../models/twin-clean.yaml    # the clothes model calibrated in the twin (clothsep calibrate)
+policy: ../models/twin-clean.policy # alpha-vector policy solved for that model
 planner: pomdp                 # pomdp (belief + policy) or mdp (perceptions taken as truth)
 step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal

@@ -14,9 +14,10 @@
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
-name: twin-laundry-seed12
-provenance: 'Measured in the twin (clothsep 0.1.0): 440 trials used, 0 discarded, 10 per cell, seed 12,
-  world laundry, frames counted by the project''s perception; actions and settings from paper.yaml.'
+name: twin-laundry-seed13-histogram
+provenance: 'Measured in the twin (clothsep 0.1.0): 1317 trials used, 3 discarded, 20 per cell, seed 13;
+  plus the 440 trials of calibration-laundry-seed12.jsonl (sha256 e77e62e0ccae25e5), world laundry, frames
+  counted by the colour-histogram count; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -36,252 +37,252 @@ observe:
   left: &id001
     units: counts
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
-    trials: 880
+    trials: 2634
     table:
-    - [440, 0, 0, 0, 0]
-    - [0, 110, 0, 0, 0]
-    - [0, 45, 65, 1, 0]
-    - [0, 19, 34, 55, 1]
-    - [0, 11, 21, 28, 50]
+    - [1311, 4, 1, 0, 0]
+    - [0, 284, 48, 0, 0]
+    - [0, 142, 161, 22, 3]
+    - [0, 70, 123, 109, 26]
+    - [0, 45, 81, 85, 119]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 1, 28, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 31, 0, 0, 0]
+    - [0, 5, 23, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 1, 9, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [1, 29, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 1, 0, 29, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [7, 3, 0, 0, 0]
-    - [8, 0, 3, 0, 0]
-    - [6, 0, 3, 0, 0]
-    - [6, 1, 3, 0, 0]
+    - [20, 10, 0, 0, 0]
+    - [22, 4, 5, 0, 0]
+    - [19, 2, 8, 0, 0]
+    - [19, 1, 10, 0, 0]
   move R->L highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [6, 4, 0, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [7, 0, 3, 0, 0]
-    - [7, 0, 3, 0, 0]
+    - [16, 14, 0, 0, 0]
+    - [20, 6, 4, 0, 0]
+    - [18, 4, 8, 0, 0]
+    - [14, 3, 13, 0, 0]
   move R->L wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 3, 7, 0, 0]
-    - [0, 0, 5, 5, 0]
-    - [0, 0, 0, 2, 8]
+    - [0, 30, 0, 0, 0]
+    - [0, 5, 25, 0, 0]
+    - [0, 0, 11, 19, 0]
+    - [0, 0, 1, 10, 19]
   move R->L wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 1, 9]
+    - [0, 30, 0, 0, 0]
+    - [0, 4, 26, 0, 0]
+    - [0, 0, 6, 24, 0]
+    - [0, 0, 1, 3, 26]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 3, 27]
   move R->L wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [5, 2, 3, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [6, 2, 0, 2, 0]
+    - [16, 14, 0, 0, 0]
+    - [10, 10, 10, 0, 0]
+    - [19, 6, 4, 1, 0]
+    - [19, 5, 3, 2, 1]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [3, 5, 2, 0, 0]
-    - [3, 2, 4, 1, 0]
-    - [2, 1, 4, 2, 1]
+    - [9, 21, 0, 0, 0]
+    - [10, 13, 7, 0, 0]
+    - [11, 5, 12, 2, 0]
+    - [14, 3, 7, 4, 2]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 1, 28, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 31, 0, 0, 0]
+    - [0, 5, 23, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 1, 9, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [1, 29, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 1, 0, 29, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [7, 3, 0, 0, 0]
-    - [8, 0, 3, 0, 0]
-    - [6, 0, 3, 0, 0]
-    - [6, 1, 3, 0, 0]
+    - [20, 10, 0, 0, 0]
+    - [22, 4, 5, 0, 0]
+    - [19, 2, 8, 0, 0]
+    - [19, 1, 10, 0, 0]
   move L->R highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [6, 4, 0, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [7, 0, 3, 0, 0]
-    - [7, 0, 3, 0, 0]
+    - [16, 14, 0, 0, 0]
+    - [20, 6, 4, 0, 0]
+    - [18, 4, 8, 0, 0]
+    - [14, 3, 13, 0, 0]
   move L->R wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 3, 7, 0, 0]
-    - [0, 0, 5, 5, 0]
-    - [0, 0, 0, 2, 8]
+    - [0, 30, 0, 0, 0]
+    - [0, 5, 25, 0, 0]
+    - [0, 0, 11, 19, 0]
+    - [0, 0, 1, 10, 19]
   move L->R wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 1, 9]
+    - [0, 30, 0, 0, 0]
+    - [0, 4, 26, 0, 0]
+    - [0, 0, 6, 24, 0]
+    - [0, 0, 1, 3, 26]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 0, 3, 27]
   move L->R wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [5, 2, 3, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [6, 2, 0, 2, 0]
+    - [16, 14, 0, 0, 0]
+    - [10, 10, 10, 0, 0]
+    - [19, 6, 4, 1, 0]
+    - [19, 5, 3, 2, 1]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [3, 5, 2, 0, 0]
-    - [3, 2, 4, 1, 0]
-    - [2, 1, 4, 2, 1]
+    - [9, 21, 0, 0, 0]
+    - [10, 13, 7, 0, 0]
+    - [11, 5, 12, 2, 0]
+    - [14, 3, 7, 4, 2]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 7, 3, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 2, 8, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 19, 10, 0, 0]
+    - [0, 5, 25, 0, 0]
+    - [0, 5, 24, 0, 1]
   remove R:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 7, 3, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 2, 8, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 19, 10, 0, 0]
+    - [0, 5, 25, 0, 0]
+    - [0, 5, 24, 0, 1]

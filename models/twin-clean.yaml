@@ -14,9 +14,9 @@
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
-name: twin-laundry-seed12-histogram
-provenance: 'Measured in the twin (clothsep 0.1.0): 440 trials used, 0 discarded, 10 per cell, seed 12,
-  world laundry, frames counted by the colour-histogram count; actions and settings from paper.yaml.'
+name: twin-seed5
+provenance: 'Measured in the twin (clothsep 0.1.0): 1319 trials used, 1 discarded, 30 per cell, seed 5,
+  garments from paper-5-partial.yaml; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -36,252 +36,252 @@ observe:
   left: &id001
     units: counts
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
-    trials: 880
+    trials: 2638
     table:
-    - [440, 0, 0, 0, 0]
-    - [0, 94, 16, 0, 0]
-    - [0, 37, 67, 5, 2]
-    - [0, 21, 37, 40, 11]
-    - [0, 10, 21, 32, 47]
+    - [1318, 0, 0, 0, 0]
+    - [0, 331, 0, 0, 0]
+    - [0, 154, 176, 1, 0]
+    - [0, 59, 101, 168, 1]
+    - [0, 35, 73, 52, 169]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 0, 10]
+    - [3, 27, 0, 0, 0]
+    - [0, 4, 26, 0, 0]
+    - [0, 1, 1, 28, 0]
+    - [0, 0, 0, 0, 30]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 2, 28, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 1, 29]
   move R->L highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 1, 9, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 1, 29]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [7, 3, 0, 0, 0]
-    - [8, 0, 3, 0, 0]
-    - [6, 0, 3, 0, 0]
-    - [6, 1, 3, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 28, 1, 1, 0]
+    - [1, 28, 1, 0, 0]
   move R->L highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [6, 4, 0, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [7, 0, 3, 0, 0]
-    - [7, 0, 3, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 31, 0, 0, 0]
+    - [0, 27, 2, 0, 0]
+    - [0, 30, 0, 0, 0]
   move R->L wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 3, 7, 0, 0]
-    - [0, 0, 5, 5, 0]
-    - [0, 0, 0, 2, 8]
+    - [0, 30, 0, 0, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 1, 5, 23]
   move R->L wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 1, 9]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 1, 2, 27]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 0, 1, 29]
   move R->L wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [5, 2, 3, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [6, 2, 0, 2, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 26, 3, 1, 0]
+    - [0, 25, 4, 1, 0]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [3, 5, 2, 0, 0]
-    - [3, 2, 4, 1, 0]
-    - [2, 1, 4, 2, 1]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 26, 2, 1, 1]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 0, 10]
+    - [3, 27, 0, 0, 0]
+    - [0, 4, 26, 0, 0]
+    - [0, 1, 1, 28, 0]
+    - [0, 0, 0, 0, 30]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 2, 28, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 1, 29]
   move L->R highest deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 1, 9, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 27, 0, 0]
+    - [0, 0, 0, 30, 0]
+    - [0, 0, 0, 1, 29]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [7, 3, 0, 0, 0]
-    - [8, 0, 3, 0, 0]
-    - [6, 0, 3, 0, 0]
-    - [6, 1, 3, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 28, 1, 1, 0]
+    - [1, 28, 1, 0, 0]
   move L->R highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [6, 4, 0, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [7, 0, 3, 0, 0]
-    - [7, 0, 3, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 31, 0, 0, 0]
+    - [0, 27, 2, 0, 0]
+    - [0, 30, 0, 0, 0]
   move L->R wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 3, 7, 0, 0]
-    - [0, 0, 5, 5, 0]
-    - [0, 0, 0, 2, 8]
+    - [0, 30, 0, 0, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 2, 28, 0]
+    - [0, 0, 1, 5, 23]
   move L->R wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 0, 1, 9, 0]
-    - [0, 0, 0, 1, 9]
+    - [0, 30, 0, 0, 0]
+    - [0, 0, 30, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 1, 2, 27]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 0, 10, 0, 0]
-    - [0, 0, 0, 10, 0]
-    - [0, 0, 0, 0, 10]
+    - [0, 30, 0, 0, 0]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 0, 1, 29]
   move L->R wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [5, 2, 3, 0, 0]
-    - [8, 2, 0, 0, 0]
-    - [6, 2, 0, 2, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 28, 2, 0, 0]
+    - [0, 26, 3, 1, 0]
+    - [0, 25, 4, 1, 0]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [5, 5, 0, 0, 0]
-    - [3, 5, 2, 0, 0]
-    - [3, 2, 4, 1, 0]
-    - [2, 1, 4, 2, 1]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 29, 1, 0, 0]
+    - [0, 26, 2, 1, 1]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 7, 3, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 2, 8, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 0, 1, 0]
   remove R:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 40
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 10, 0, 0, 0]
-    - [0, 7, 3, 0, 0]
-    - [0, 2, 8, 0, 0]
-    - [0, 2, 8, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 29, 0, 1, 0]
