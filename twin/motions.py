@@ -40,6 +40,7 @@ from twin.hand import (
     REMOVE_CONFIGURATION,
     HandConfiguration,
 )
+from twin.step_ledger import IDLE, StepLedger
 from twin.watchdog import Watchdog, check_budget
 
 
@@ -56,6 +57,7 @@ class Twin(Protocol):
     carried: tuple[int, ...]
     held_configuration: HandConfiguration
     config: TwinConfig
+    ledger: StepLedger
 
     def step(self) -> None:
         """Advance the world one physics step."""
@@ -173,6 +175,13 @@ class MotionStatus:
 
 # A motion body yields after every physics step and returns (succeeded, reason).
 Body = Generator[None, None, tuple[bool, str]]
+Steps = Generator[None, None, None]
+
+
+def _phase(twin: Twin, name: str, steps: Steps) -> Steps:
+    """``steps``, booked to the phase ``name`` in ``twin.ledger`` (twin/step_ledger.py)."""
+    twin.ledger.phase = name
+    yield from steps
 
 
 class Motion:
@@ -198,6 +207,7 @@ class Motion:
             self.status = MotionStatus(Status.RUNNING, "", steps)
         except StopIteration as stop:
             ok, reason = stop.value
+            self._twin.ledger.phase = IDLE
             self.status = MotionStatus(Status.SUCCESS if ok else Status.FAILURE, reason, steps)
         return self.status
 
@@ -339,14 +349,14 @@ def _grasp_body(
     twin.release()
     twin.carried = ()  # the last grasp is this one now
     twin.arm.set_fingers(config, config.preshape_flex_rad)
-    yield from _travel(twin, above, EMPTY_SPEED_M_S)
-    yield from _fingers(twin, config, config.preshape_flex_rad)
-    yield from _move(twin, down, APPROACH_SPEED_M_S)
+    yield from _phase(twin, "travel to grasp", _travel(twin, above, EMPTY_SPEED_M_S))
+    yield from _phase(twin, "preshape", _fingers(twin, config, config.preshape_flex_rad))
+    yield from _phase(twin, "approach", _move(twin, down, APPROACH_SPEED_M_S))
     # the grip rule: nodes inside the closing fingers (a deep grasp: all of them)
     shallow = below_m is not None and not remove
     held = twin.grip(config, grip_below, top_layer_only=below_m is not None, shallow=shallow)
     twin.held_configuration = config
-    yield from _fingers(twin, config, CLOSED_FLEX_RAD)
+    yield from _phase(twin, "close", _fingers(twin, config, CLOSED_FLEX_RAD))
     return True, f"hand closed ({'holding cloth' if held else 'empty'})"
 
 
@@ -385,16 +395,17 @@ def _lift_body(twin: Twin) -> Body:
     if reason:
         return False, reason
     if not twin.holds_cloth():  # an empty hand lifts nothing: no time passes
-        yield from _travel(twin, goal, FREE_SPEED_M_S)
+        yield from _phase(twin, "lift", _travel(twin, goal, FREE_SPEED_M_S))
         twin.record_carried()
         return True, "lifted (empty hand)"
     peel = twin.arm.flange().copy()
     peel[2] = min(float(goal[2]), float(peel[2]) + PEEL_M)
-    yield from _move(twin, peel, APPROACH_SPEED_M_S)
-    yield from _move(twin, goal, FREE_SPEED_M_S)
+    yield from _phase(twin, "peel", _move(twin, peel, APPROACH_SPEED_M_S))
+    yield from _phase(twin, "lift", _move(twin, goal, FREE_SPEED_M_S))
     # cloth that only hangs on the gripped garment by a fold slides off here, not on
     # the way across the table (where it fell on the border between the areas)
-    yield from _hold(twin, goal, HOLD_AFTER_LIFT_STEPS, untangle=UNTANGLE_IN_AIR)
+    hold = _hold(twin, goal, HOLD_AFTER_LIFT_STEPS, untangle=UNTANGLE_IN_AIR)
+    yield from _phase(twin, "hold after lift", hold)
     twin.record_carried()
     return True, "lifted"
 
@@ -452,28 +463,25 @@ def _leave_body(twin: Twin, target: Target, offset_m: Sequence[float]) -> Body:
     if not twin.holds_cloth():  # an empty hand carries nothing: no time passes
         twin.release()
         twin.arm.set_fingers(config, config.preshape_flex_rad)
-        yield from _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S)
+        yield from _phase(twin, "return home", _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S))
         return True, f"left at the {target.value} (empty hand)"
-    yield from _move(twin, over, TRANSIT_SPEED_M_S, TRANSIT_ACCEL_M_S2)
+    yield from _phase(twin, "carry", _move(twin, over, TRANSIT_SPEED_M_S, TRANSIT_ACCEL_M_S2))
     if target is Target.BASKET:
         # a garment still swinging from the transit catches on the rim on the way down
-        yield from _hold(twin, over, HOLD_OVER_BASKET_STEPS)
+        yield from _phase(twin, "hold over basket", _hold(twin, over, HOLD_OVER_BASKET_STEPS))
     land = drop.copy()
     land[2] = min(float(over[2]), float(drop[2]) + LAND_M)
-    yield from _move(twin, land, FREE_SPEED_M_S)
-    yield from _move(twin, drop, APPROACH_SPEED_M_S)
-    for _ in range(HOLD_BEFORE_RELEASE_STEPS):  # let the hanging cloth stop swinging
-        assert twin.arm is not None
-        twin.arm.track(drop)
-        twin.step()
-        yield
+    yield from _phase(twin, "descend", _move(twin, land, FREE_SPEED_M_S))
+    yield from _phase(twin, "land", _move(twin, drop, APPROACH_SPEED_M_S))
+    # let the hanging cloth stop swinging
+    yield from _phase(twin, "hold before release", _hold(twin, drop, HOLD_BEFORE_RELEASE_STEPS))
     twin.release()
     # the hand has no collision shapes, so the empty hand leaves the released cloth
     # at once (the settle that follows steps the cloth's fall)
     twin.arm.set_fingers(config, config.preshape_flex_rad)
-    if target is Target.BASKET:
-        yield from _travel(twin, over, TRANSIT_SPEED_M_S)  # up out of the basket first
-    yield from _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S)
+    if target is Target.BASKET:  # up out of the basket first
+        yield from _phase(twin, "return home", _travel(twin, over, TRANSIT_SPEED_M_S))
+    yield from _phase(twin, "return home", _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S))
     return True, f"left at the {target.value}"
 
 
@@ -483,7 +491,8 @@ def leave(twin: Twin, target: Target, offset_m: Sequence[float] = (0.0, 0.0)) ->
     return Motion("leave", twin, _leave_body(twin, target, offset_m), LEAVE_BUDGET)
 
 
-def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float) -> Body:
+def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float, phase: str) -> Body:
+    twin.ledger.phase = phase
     calm = 0
     for _ in range(budget):
         twin.step()
@@ -506,8 +515,10 @@ def settle(
     twin: Twin,
     budget: int = pile.SETTLE_BUDGET_STEPS,
     centroid_speed_m_s: float = pile.REST_CENTROID_SPEED_M_S,
+    phase: str = "settle",
 ) -> Motion:
     """Step until the pile is at rest (twin/pile.py): nodes' 95th-percentile speed below
     REST_SPEED_M_S and every garment's centre slower than ``centroid_speed_m_s``, for
-    REST_STEPS steps in a row, within ``budget`` steps."""
-    return Motion("settle", twin, _settle_body(twin, budget, centroid_speed_m_s), budget + 1)
+    REST_STEPS steps in a row, within ``budget`` steps (booked to ``phase``)."""
+    body = _settle_body(twin, budget, centroid_speed_m_s, phase)
+    return Motion("settle", twin, body, budget + 1)

@@ -29,6 +29,7 @@ state: a second identical world in the same process drifts by millimetres).
 from __future__ import annotations
 
 import os
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -53,6 +54,7 @@ from twin.hand import (
 )
 from twin.motions import GraspDepth, Motion, Target, grasp, leave, lift, remove_grasp, settle
 from twin.penetration import max_penetration
+from twin.step_ledger import StepLedger
 from twin.truth import GroundTruth, ground_truth, in_basket
 from twin.untangle import untangle
 from twin.watchdog import Watchdog
@@ -128,7 +130,9 @@ class Twin:
         #: heights above the fingertips, m, of its nodes in the fingers' triangle).
         self.last_grip: dict[int, tuple[float, tuple[float, ...]]] = {}
         self.held_configuration: HandConfiguration = CONFIGURATIONS[REMOVE_CONFIGURATION]
-        self.watchdog = Watchdog(self.dt)
+        self.watchdog = Watchdog(self.dt, pile.REST_SPEED_M_S)
+        #: where the steps went (measured only: twin/step_ledger.py)
+        self.ledger = StepLedger()
         self.arm: Arm | None = None
         self._build_static()
 
@@ -279,7 +283,7 @@ class Twin:
             self.watchdog.reset()
             fallback = attempt > pile.MAX_ATTEMPTS
             creep = ACTION_REST_CENTROID_SPEED_M_S if fallback else pile.REST_CENTROID_SPEED_M_S
-            settled = self.run(settle(self, pile.SETTLE_BUDGET_STEPS, creep))
+            settled = self.run(settle(self, pile.SETTLE_BUDGET_STEPS, creep, "pile settle"))
             if not settled:
                 rule = f" (centres below {creep * 1000:.0f} mm/s)" if fallback else ""
                 rejected.append(
@@ -308,12 +312,16 @@ class Twin:
 
     # -- stepping ----------------------------------------------------------------
     def step(self) -> None:
-        """Advance the world one physics step and run the watchdog (may raise TwinFault)."""
+        """Advance the world one physics step and run the watchdog (may raise TwinFault);
+        book the step in ``ledger``."""
+        start = time.perf_counter()
         pb.stepSimulation(physicsClientId=self.client)
         self.steps += 1
         assert self.arm is not None
         self.arm.place_hand()
-        self.watchdog.check(self.steps, [g.body for g in self.garments], self.node_positions())
+        dog = self.watchdog
+        dog.check(self.steps, [g.body for g in self.garments], self.node_positions())
+        self.ledger.book(time.perf_counter() - start, len(self.garments), dog.garments_at_rest)
 
     def node_positions(self) -> list[NDArray[np.float64]]:
         """Every garment's (N, 3) node positions, world metres, in config order."""

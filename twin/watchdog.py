@@ -36,10 +36,15 @@ FELL_THROUGH_M = 0.10
 
 
 class Watchdog:
-    """Remembers the previous node positions; :meth:`check` once per step."""
+    """Remembers the previous node positions; :meth:`check` once per step.
 
-    def __init__(self, time_step_s: float) -> None:
+    ``at_rest_speed_m_s``: a garment whose fastest node is slower counts as at rest
+    (``garments_at_rest``; measured, never acted on), m/s.
+    """
+
+    def __init__(self, time_step_s: float, at_rest_speed_m_s: float = 0.03) -> None:
         self.dt = time_step_s
+        self.at_rest_speed_m_s = at_rest_speed_m_s
         self._previous: NDArray[np.float64] | None = None
         self._previous_sizes: tuple[int, ...] = ()
         self._sunk_steps = 0
@@ -47,6 +52,8 @@ class Watchdog:
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
         self.centroid_speed_m_s = 0.0
+        #: garments whose fastest node moved slower than ``at_rest_speed_m_s`` this step
+        self.garments_at_rest = 0
         #: dips that ended without a fault, since the watchdog was made
         self.dips = 0
         #: the deepest a node over the table has lain under its top in a dip (or a fault), metres
@@ -60,13 +67,15 @@ class Watchdog:
         self.max_speed_m_s = 0.0
         self.p95_speed_m_s = 0.0
         self.centroid_speed_m_s = 0.0
+        self.garments_at_rest = 0
 
     def check(self, step: int, bodies: Sequence[int], nodes: Sequence[NDArray[np.float64]]) -> None:
         """Raise a TwinFault if any garment's nodes are broken.
 
         Updates ``max_speed_m_s`` (fastest node), ``p95_speed_m_s`` (95th
         percentile of all nodes' speeds) and ``centroid_speed_m_s`` (fastest
-        garment centroid), m/s, over this step.  All garments are checked in one
+        garment centroid), m/s, over this step, and ``garments_at_rest`` (0 on a
+        step with no previous one to compare with).  All garments are checked in one
         array; the garment is looked up only when a check fails.
         """
         if not nodes:
@@ -111,6 +120,7 @@ class Watchdog:
             self.dips += 1
             self._sunk_steps = 0
         fastest = centroid = p95 = 0.0
+        at_rest = 0
         previous = self._previous
         if previous is not None and sizes == self._previous_sizes:
             node_speed = np.sqrt(((pts - previous) ** 2).sum(axis=1)) / self.dt
@@ -121,11 +131,14 @@ class Watchdog:
             moved = np.add.reduceat(pts - previous, starts, axis=0) / np.array(sizes)[:, None]
             centroid = float(np.sqrt((moved**2).sum(axis=1)).max()) / self.dt
             p95 = float(np.percentile(node_speed, 95))
+            garment_fastest = np.maximum.reduceat(node_speed, starts)
+            at_rest = int((garment_fastest < self.at_rest_speed_m_s).sum())
         self._previous = pts
         self._previous_sizes = sizes
         self.max_speed_m_s = fastest
         self.centroid_speed_m_s = centroid
         self.p95_speed_m_s = p95
+        self.garments_at_rest = at_rest
 
 
 def check_budget(step: int, body: int, motion: str, steps: int, budget: int) -> None:

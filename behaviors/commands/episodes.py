@@ -6,6 +6,7 @@ import argparse
 import dataclasses
 import json
 import sys
+import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -116,8 +117,17 @@ def _run(args: argparse.Namespace) -> int:
             print(flush=True)
 
     log_path.parent.mkdir(parents=True, exist_ok=True)
+    started: list[float] = []
     with log_path.open("w", encoding="utf-8") as log:
-        summary = run_scenario(scenario, build, log=log, on_step=on_step)
+        summary = run_scenario(
+            scenario,
+            build,
+            log=log,
+            on_step=on_step,
+            on_start=lambda: started.append(time.perf_counter()),
+        )
+    # printed, never logged (the log stays reproducible); the pile's build not included
+    wall_s = time.perf_counter() - started[0] if started else 0.0
     if recording is not None and recording.recorder is not None:
         sheet = recording.recorder.finish()
         if not args.json:
@@ -130,9 +140,16 @@ def _run(args: argparse.Namespace) -> int:
         out: dict[str, Any] = dataclasses.asdict(summary)
         out["scenario"] = scenario.name
         out["log"] = str(log_path)
+        out["wall_s"] = wall_s
+        out["real_time_factor"] = summary.sim_time_s / wall_s if wall_s else None
         print(json.dumps(out, indent=2))
     else:
         print(render_summary(summary))
+        if wall_s:
+            print(
+                f"wall time: {wall_s:.1f} s after the pile was built, "
+                f"real-time factor {summary.sim_time_s / wall_s:.2f} (simulated s per wall s)"
+            )
         print(f"episode log: {log_path}")
     return 0
 

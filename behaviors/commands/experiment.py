@@ -58,12 +58,12 @@ def _experiment(args: argparse.Namespace) -> int:
 
 
 def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
-    from behaviors.lab.episode_batch import episode_line, run_episode_batch
+    from behaviors.lab.episode_batch import episode_line, real_time_factors, run_episode_batch
     from behaviors.lab.experiments import render_table, table_iii, table_json
 
-    def print_row(row: dict[str, Any]) -> None:
+    def print_row(row: dict[str, Any], wall_s: float) -> None:
         if not (args.json or args.quiet):
-            print(episode_line(row), flush=True)
+            print(episode_line(row, wall_s), flush=True)
 
     result = run_episode_batch(
         jobs,
@@ -75,14 +75,16 @@ def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:
         on_row=print_row,
     )
     table = table_iii(result.rows)
+    factors = real_time_factors(result.rows, result.walls_s)
     if args.json:
-        print(table_json(table, result.walls_s))
+        print(table_json(table, result.walls_s, factors))
         return 0
     print(render_table(table))
     for name, walls in result.walls_s.items():
+        factor = f", real-time factor {factors[name]:.2f}" if name in factors else ""
         print(
             f"{name}: wall time per episode: median {statistics.median(walls):.1f} s over "
-            f"{len(walls)} (walls.jsonl; workers side by side)"
+            f"{len(walls)}{factor} (walls.jsonl; workers side by side)"
         )
     print(f"episode logs and episodes.jsonl in {args.out}")
     return 0

@@ -62,7 +62,9 @@ def _experiment(args: argparse.Namespace) -> Any:
             workers=args.workers,
             cluster=args.cluster,
             quiet=args.quiet,
-            on_row=None if args.quiet else lambda row: print(episode_line(row), flush=True),
+            on_row=None
+            if args.quiet
+            else lambda row, wall: print(episode_line(row, wall), flush=True),
         ).rows
 
     return run

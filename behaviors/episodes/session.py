@@ -110,8 +110,10 @@ def run_scenario(
     log: IO[str] | None = None,
     on_step: Callable[[StepRecord], None] | None = None,
     on_tick: Callable[[], None] | None = None,
+    on_start: Callable[[], None] | None = None,
 ) -> Summary:
-    """Build the components, run one episode, write the log (if given) as it goes."""
+    """Build the components, run one episode, write the log (if given) as it goes;
+    ``on_start`` is called once the pile is built, before the first tick."""
     writer = EpisodeLogWriter(log) if log is not None else None
     if writer is not None:
         writer.write(header(scenario))
@@ -125,6 +127,8 @@ def run_scenario(
 
     if writer is not None:
         writer.write(start_line(parts.twin.ground_truth()))
+    if on_start is not None:
+        on_start()
 
     def each_step(record: StepRecord) -> None:
         if writer is not None:

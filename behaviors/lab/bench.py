@@ -20,7 +20,7 @@ import multiprocessing
 import statistics
 import time
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from behaviors.episodes.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
 from behaviors.episodes.session import Builder, Components, SeedStreams, run_scenario, seed_streams
@@ -35,6 +35,9 @@ from behaviors.executive.ports import (
     PlannerPort,
     TwinPort,
 )
+
+if TYPE_CHECKING:
+    from twin.step_ledger import StepLedger
 
 T = TypeVar("T")
 
@@ -128,9 +131,13 @@ class _TimedPlanner:
 
 def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
     """One episode's wall time (s) and per-part times (µs per tick, perception also ms per step)."""
+    from behaviors.episodes.wiring import TwinAdapter
+
     watch = _Stopwatch()
     # the build (the twin's pile settling) is not part of the episode: built first, untimed
     parts = build(scenario, seed_streams(scenario.seed))
+    ledger = parts.twin.twin.ledger if isinstance(parts.twin, TwinAdapter) else None
+    before = _ledger_totals(ledger)
     timed = Components(
         twin=_TimedTwin(parts.twin, watch),
         perception=_TimedPerception(parts.perception, watch),
@@ -148,6 +155,8 @@ def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
     tree = wall - sum(watch.seconds.values())
     return {
         "episode_wall_s": wall,
+        "real_time_factor": summary.sim_time_s / wall,
+        **_phase_figures(before, _ledger_totals(ledger)),
         "ticks": float(summary.sim_steps),
         "planning_steps": float(summary.planning_steps),
         "tree_us_per_tick": 1e6 * tree / ticks,
@@ -164,11 +173,43 @@ def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
     }
 
 
+def _ledger_totals(ledger: StepLedger | None) -> dict[str, float]:
+    """The ledger's running totals, flat: ``steps:PHASE``, ``wall:PHASE``, garment-steps."""
+    if ledger is None:
+        return {}
+    totals: dict[str, float] = {f"steps:{k}": float(n) for k, n in ledger.steps.items()}
+    totals.update({f"wall:{k}": t for k, t in ledger.wall_s.items()})
+    totals["garment_steps"] = float(ledger.garment_steps)
+    totals["garment_steps_at_rest"] = float(ledger.garment_steps_at_rest)
+    return totals
+
+
+def _phase_figures(before: dict[str, float], after: dict[str, float]) -> dict[str, float]:
+    """Per phase of the episode (``after`` less ``before``, the pile's build): its steps
+    (``steps_PHASE``) and the wall ms per step they took (``step_ms_PHASE``), and the
+    percent of garment-steps spent on garments at rest."""
+    done = {k: v - before.get(k, 0.0) for k, v in after.items()}
+    figures: dict[str, float] = {}
+    for key, steps in sorted(done.items()):
+        if key.startswith("steps:") and steps > 0:
+            phase = key.removeprefix("steps:")
+            name = phase.replace(" ", "_")
+            figures[f"steps_{name}"] = steps
+            figures[f"step_ms_{name}"] = 1e3 * done[f"wall:{phase}"] / steps
+    if done.get("garment_steps"):
+        figures["garments_at_rest_percent"] = (
+            100.0 * done["garment_steps_at_rest"] / done["garment_steps"]
+        )
+    return figures
+
+
 def medians(runs: list[dict[str, float]], scenario: Scenario) -> dict[str, Any]:
-    """The repeat count, the scenario's name and the median of every figure."""
+    """The repeat count, the scenario's name and the median of every figure (a figure
+    missing from a run, a phase it never entered, counts as 0 there)."""
     figures: dict[str, Any] = {"repeats": len(runs), "scenario": scenario.name}
-    for key in runs[0]:
-        figures[f"{key}_median"] = statistics.median(r[key] for r in runs)
+    keys = sorted({key for r in runs for key in r}, key=lambda k: (k not in runs[0], k))
+    for key in keys:
+        figures[f"{key}_median"] = statistics.median(r.get(key, 0.0) for r in runs)
     return figures
 
 

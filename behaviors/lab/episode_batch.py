@@ -32,13 +32,32 @@ class BatchResult:
     walls_s: dict[str, list[float]]
 
 
-def episode_line(row: dict[str, Any]) -> str:
-    """One finished episode in a line: scenario, seed, outcome, actions, garments removed."""
-    return (
+def episode_line(row: dict[str, Any], wall_s: float | None = None) -> str:
+    """One finished episode in a line: scenario, seed, outcome, actions, garments removed
+    and, given its wall seconds, those and the real-time factor (simulated s per wall s)."""
+    line = (
         f"{row['scenario']} seed {row['seed']}: {row['outcome']}, "
         f"{row['actions']} actions, {row['garments_removed']} of "
         f"{row['garments_total']} removed"
     )
+    if wall_s is None:
+        return line
+    return f"{line}, {wall_s:.0f} s wall, real-time factor {row['sim_time_s'] / wall_s:.2f}"
+
+
+def real_time_factors(
+    rows: Sequence[dict[str, Any]], walls_s: dict[str, list[float]]
+) -> dict[str, float]:
+    """Per scenario whose every episode has a wall time, simulated seconds over wall
+    seconds summed over its episodes (each worker's own: workers ran side by side)."""
+    simulated: dict[str, list[float]] = {}
+    for row in rows:
+        simulated.setdefault(str(row["scenario"]), []).append(float(row["sim_time_s"]))
+    return {
+        name: sum(sims) / sum(walls_s[name])
+        for name, sims in simulated.items()
+        if len(walls_s.get(name, ())) == len(sims) and sum(walls_s[name]) > 0
+    }
 
 
 def run_episode_batch(
@@ -49,11 +68,11 @@ def run_episode_batch(
     workers: int,
     cluster: str | None,
     quiet: bool,
-    on_row: Callable[[dict[str, Any]], None] | None = None,
+    on_row: Callable[[dict[str, Any], float], None] | None = None,
 ) -> BatchResult:
     """Run ``jobs`` (their logs inside ``out``) and write ``out/episodes.jsonl``.
 
-    ``on_row`` sees each newly finished episode's row; ``quiet`` hides the
+    ``on_row`` sees each newly finished episode's row and wall seconds; ``quiet`` hides the
     progress line on stderr.
     """
     from behaviors.episodes.episode_log import EpisodeLogWriter, package_version
@@ -88,18 +107,19 @@ def run_episode_batch(
                 written += 1
 
         def on_result(position: int, row: dict[str, Any]) -> None:
+            wall_s = float(row.pop(WALL_KEY))
             walls_log.write(
                 {
                     "scenario": row["scenario"],
                     "seed": row["seed"],
                     "type": "wall",
-                    "wall_s": float(row.pop(WALL_KEY)),
+                    "wall_s": wall_s,
                     "workers": workers,
                 }
             )
             rows[todo[position]] = row
             if on_row is not None:
-                on_row(row)
+                on_row(row, wall_s)
             progress.finished(bool(row["separated"]))
             write_ready()
 

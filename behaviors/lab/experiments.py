@@ -280,10 +280,15 @@ def render_table(table: Sequence[TableRow]) -> str:
     return "\n".join(lines)
 
 
-def table_json(table: Sequence[TableRow], walls_s: dict[str, list[float]] | None = None) -> str:
+def table_json(
+    table: Sequence[TableRow],
+    walls_s: dict[str, list[float]] | None = None,
+    real_time_factors: dict[str, float] | None = None,
+) -> str:
     """Table III as JSON: each row's fields, ``paper`` (the paper's row it reproduces, or
     null) and, where ``walls_s`` has the scenario's episodes, ``wall_s_median`` and
-    ``wall_episodes`` (wall seconds per episode, from the folder's ``walls.jsonl``)."""
+    ``wall_episodes`` (wall seconds per episode, from the folder's ``walls.jsonl``), and
+    where ``real_time_factors`` has it, ``real_time_factor`` (simulated s per wall s)."""
     import json
 
     out = []
@@ -295,5 +300,8 @@ def table_json(table: Sequence[TableRow], walls_s: dict[str, list[float]] | None
         if walls:
             entry["wall_s_median"] = statistics.median(walls)
             entry["wall_episodes"] = len(walls)
+        factor = (real_time_factors or {}).get(r.scenario.removesuffix(DIAGNOSTIC_LABEL))
+        if factor is not None:
+            entry["real_time_factor"] = factor
         out.append(entry)
     return json.dumps(out, indent=2)

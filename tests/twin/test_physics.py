@@ -88,12 +88,24 @@ def test_remove_grasp_puts_a_lone_garment_in_the_basket() -> None:
         twin.make_pile()
         nodes = twin.node_positions()[0]
         highest = nodes[int(np.argmax(nodes[:, 2]))]  # where the executive grasps
+        built = dict(twin.ledger.steps)
+        steps = twin.steps
         for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
             assert twin.run(motion), motion.status
         assert twin.run(twin.settle())
         truth = twin.ground_truth()
         assert truth.basket == (0,) and truth.right == () and truth.carried == (0,)
         assert twin.garments[0].retired is None  # retire_in_basket is off by default
+        # every step of the action is booked to one of its phases (twin/step_ledger.py)
+        booked = {k: n - built.get(k, 0) for k, n in twin.ledger.steps.items()}
+        booked = {k: n for k, n in booked.items() if n}
+        assert sum(booked.values()) == twin.steps - steps
+        assert set(booked) == {
+            "approach", "close", "peel", "lift", "hold after lift", "carry",
+            "hold over basket", "descend", "land", "hold before release", "settle",
+        }  # fmt: skip
+        assert built.get("pile settle", 0) > 0 and twin.ledger.phase == "idle"
+        assert 0.0 < twin.ledger.at_rest_percent() < 100.0
 
 
 def test_a_garment_at_rest_in_the_basket_leaves_the_simulation_when_asked() -> None:

@@ -116,3 +116,15 @@ def test_a_garment_added_or_removed_resets_the_speeds() -> None:
     assert dog.max_speed_m_s == 0.0 and dog.p95_speed_m_s == 0.0
     dog.check(3, BODIES[:2], [p + 0.001 for p in shifted])
     assert dog.max_speed_m_s > 0.0
+
+
+def test_garments_whose_fastest_node_is_slow_count_as_at_rest() -> None:
+    dog = Watchdog(DT, at_rest_speed_m_s=0.03)
+    nodes = _garments()
+    dog.check(1, BODIES, nodes)
+    assert dog.garments_at_rest == 0  # no previous step to compare with
+    moved = [n.copy() for n in nodes]
+    moved[0][0, 0] += 0.02 * DT  # 0.02 m/s: at rest
+    moved[2][3, 2] += 0.05 * DT  # 0.05 m/s: moving
+    dog.check(2, BODIES, moved)
+    assert dog.garments_at_rest == 2
