@@ -42,7 +42,7 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     # PYTHONDONTWRITEBYTECODE is set every command would compile them again
     # (about 60 ms of `clothsep model check`).
     "$VENV/bin/python" -m compileall -q "$ROOT/twin" "$ROOT/perception" "$ROOT/planning" "$ROOT/behaviors" >/dev/null
-    "$VENV/bin/python" -c "import planning, perception, twin, behaviors, open3d, pybullet, py_trees, gymnasium"
+    "$VENV/bin/python" -c "import planning, perception, twin, behaviors, open3d, pybullet, py_trees, gymnasium, pomdp_py"
     echo "$want" > "$stamp"
 fi
 export PATH="$VENV/bin:$PATH"

@@ -9,7 +9,10 @@ Example (``scenarios/default.yaml``)::
     occlusion: partial              # partial | total
     model: ../models/paper.yaml     # relative to this file
     policy: ../models/paper.policy
-    planner: pomdp                  # pomdp | mdp (diagnostics: oracle | random | greedy)
+    planner: pomdp                  # pomdp | mdp | pomcp | pouct (diagnostics: oracle |
+                                    # random | greedy)
+    planning_budget: {simulations: 1000}   # optional, pomcp and pouct only: the search per
+                                    # decision (behaviors/episodes/scenario_budget.py)
     step_budget: 40                 # actions before the episode is truncated
     goal_threshold: 0.95            # P(table empty) that ends the episode as goal
     camera_noise: {depth_std_m: 0.002}
@@ -37,6 +40,7 @@ from typing import Any
 import yaml
 
 from behaviors.episodes.paper import PAPER_TABLE_III
+from behaviors.episodes.scenario_budget import planning_budget
 from behaviors.episodes.scenario_world import (
     DEFAULT_WORLD,
     Items,
@@ -50,6 +54,7 @@ from behaviors.episodes.scenario_world import (
 )
 from behaviors.errors import ExecutiveInputError
 from perception.params import PERCEPTION_MODES, PerceptionMode
+from planning.online.settings import SearchSettings
 from twin.config import MAX_GARMENTS
 
 #: The repository root: scenario paths are stored relative to it in episode logs.
@@ -59,8 +64,9 @@ DEFAULT_SCENARIO = SCENARIO_DIR / "default.yaml"
 
 OCCLUSIONS = ("partial", "total")
 #: ``oracle`` (reads ground truth), ``random`` (uniform actions) and ``greedy`` (removes
-#: whatever it sees) are diagnostics (behaviors/executive/planners.py).
-PLANNERS = ("pomdp", "mdp", "oracle", "random", "greedy")
+#: whatever it sees) are diagnostics (behaviors/executive/planners.py); ``pomcp`` and
+#: ``pouct`` are pomdp-py's online searches (behaviors/executive/online.py).
+PLANNERS = ("pomdp", "mdp", "pomcp", "pouct", "oracle", "random", "greedy")
 FIELDS = (
     "name",
     "description",
@@ -80,6 +86,7 @@ FIELDS = (
     "world",
     "grasps",
     "camera",
+    "planning_budget",
 )
 REQUIRED = ("seed", "garments", "occlusion", "model", "policy", "planner", "step_budget")
 
@@ -139,8 +146,9 @@ class Scenario:
         occlusion: ``partial`` (garments overlap) or ``total`` (some hidden under others).
         model: statistics file (planning's clothes model), absolute path.
         policy: policy file, absolute path (need not exist for the ``mdp`` planner).
-        planner: ``pomdp`` (alpha-vector policy) or ``mdp`` (baseline, perceptions as truth);
-            or a diagnostic: ``oracle``, ``random`` or ``greedy``.
+        planner: ``pomdp`` (alpha-vector policy) or ``mdp`` (baseline, perceptions as truth),
+            ``pomcp`` or ``pouct`` (pomdp-py's online searches); or a diagnostic:
+            ``oracle``, ``random`` or ``greedy``.
         step_budget: actions before truncation.
         goal_threshold: P(table empty) ending the episode as *goal*, in (0, 1].
         camera_noise: frame noise.
@@ -160,6 +168,9 @@ class Scenario:
         world: ``clean`` (the default) or ``laundry`` (twin/world.py); ``grasps`` and
             ``camera``: its overrides (behaviors/episodes/scenario_world.py); each
             written to a log header only when not the default.
+        planning_budget: the online planners' search per decision
+            (behaviors/episodes/scenario_budget.py); None for the other planners (and
+            then not in a log header).
     """
 
     name: str
@@ -182,6 +193,7 @@ class Scenario:
     garment_draw: int = 0
     grasps: Items = ()
     camera: Items = ()
+    planning_budget: SearchSettings | None = None
 
     @property
     def garment_count(self) -> int:
@@ -243,6 +255,8 @@ class Scenario:
             data["grasps"] = plain(self.grasps)
         if self.camera:
             data["camera"] = plain(self.camera)
+        if self.planning_budget is not None:
+            data["planning_budget"] = self.planning_budget.to_dict()
         return data
 
 
@@ -391,6 +405,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         paper_row=_paper_row(check, data),
         retire_in_basket=check.flag(data, "retire_in_basket"),
         perception=_perception(check, data),
+        planning_budget=planning_budget(data, planner, source),
         **_world(data, source, noise.get("depth_std_m", 0.0)),
     )
 

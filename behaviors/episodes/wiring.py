@@ -100,7 +100,7 @@ def task_model(clothes: ClothesModel) -> TaskModel:
 class _Planner:
     """Any planner, behind the port (keeps the concrete class's name)."""
 
-    def __init__(self, inner: PomdpPlanner | MdpPlanner | OraclePlanner | GreedyPlanner) -> None:
+    def __init__(self, inner: PlannerPort) -> None:
         self.inner = inner
         self.name = inner.name
 
@@ -119,12 +119,17 @@ def load_planner(
     truth: Callable[[], GroundTruth] | None = None,
     rng: np.random.Generator | None = None,
 ) -> tuple[TaskModel, PlannerPort]:
-    """The model and the scenario's planner (POMDP policy file, the MDP baseline, or a
+    """The model and the scenario's planner (POMDP policy file, the MDP baseline,
+    pomdp-py's POMCP or POUCT, which need ``rng`` (the episode's planner stream), or a
     diagnostic: the oracle, which needs ``truth`` (the twin's ground truth), the
-    random planner, which needs ``rng`` (the episode's planner stream), or the greedy
-    planner, which removes whatever it sees))."""
+    random planner, which needs ``rng`` too, or the greedy planner, which removes
+    whatever it sees))."""
     clothes = load_clothes_model(scenario.model)
     model = task_model(clothes)
+    if scenario.planning_budget is not None:  # pomcp, pouct
+        if rng is None:
+            raise ValueError(f"the {scenario.planner} planner needs the episode's planner stream")
+        return model, _Planner(online_planner(clothes, scenario, rng))
     if scenario.planner == "random":
         if rng is None:
             raise ValueError("the random planner needs the episode's planner stream")
@@ -139,6 +144,20 @@ def load_planner(
         return model, _Planner(MdpPlanner(clothes.pomdp, mdp_baseline(clothes.pomdp).q))
     policy = read_policy(scenario.policy, clothes.pomdp)
     return model, _Planner(PomdpPlanner(clothes.pomdp, policy))
+
+
+def online_planner(
+    clothes: ClothesModel, scenario: Scenario, rng: np.random.Generator
+) -> PlannerPort:
+    """The scenario's POMCP or POUCT on the clothes model (imports pomdp-py: ~1.5 s)."""
+    from behaviors.executive.online import OnlinePlannerPort
+    from planning.online.planner import OnlinePlanner
+
+    assert scenario.planning_budget is not None
+    algorithm = "pomcp" if scenario.planner == "pomcp" else "pouct"
+    return OnlinePlannerPort(
+        OnlinePlanner(clothes.pomdp, algorithm, scenario.planning_budget, rng)
+    )
 
 
 # -- twin ----------------------------------------------------------------------------------
@@ -371,12 +390,23 @@ class PerceptionAdapter:
         )
 
 
-def build_real(scenario: Scenario, seeds: SeedStreams) -> Components:
-    """The real parts for a scenario."""
+#: Makes a planner for an episode from the clothes model and the episode's planner stream.
+PlannerFactory = Callable[[ClothesModel, np.random.Generator], PlannerPort]
+
+
+def build_real(
+    scenario: Scenario, seeds: SeedStreams, make_planner: PlannerFactory | None = None
+) -> Components:
+    """The real parts for a scenario; with ``make_planner``, its planner instead of the
+    scenario's (``functools.partial(build_real, make_planner=...)`` is a builder)."""
     twin_seed = int(seeds.twin.integers(0, 2**62))
     twin = TwinAdapter(twin_config(scenario, twin_seed))
     try:
-        model, planner = load_planner(scenario, twin.ground_truth, seeds.planner)
+        if make_planner is None:
+            model, planner = load_planner(scenario, twin.ground_truth, seeds.planner)
+        else:
+            clothes = load_clothes_model(scenario.model)
+            model, planner = task_model(clothes), make_planner(clothes, seeds.planner)
     except BaseException:
         twin.close()
         raise
