@@ -61,16 +61,19 @@ BENCH_MODULES = {
     "fidelity": "behaviors.lab.fidelity",
     "startup": "behaviors.lab.startup_bench",
     "gym": "planning.envs.bench",
+    "planners": "behaviors.lab.planner_bench",
 }
 
 #: ``clothsep bench`` options beyond ``--json``, and the parts that take each (the
 #: others refuse it); ``--repeats`` defaults to :data:`DEFAULT_REPEATS` where taken.
 BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
-    "repeats": tuple(part for part in BENCH_MODULES if part not in ("counting", "fidelity")),
-    "only": ("separation", "solver", "fidelity"),
+    "repeats": tuple(
+        part for part in BENCH_MODULES if part not in ("counting", "fidelity", "planners")
+    ),
+    "only": ("separation", "solver", "fidelity", "planners"),
     "budgets": ("solver",),
     "piles": ("counting",),
-    "seed": ("counting", "fidelity"),
+    "seed": ("counting", "fidelity", "planners"),
     "workers": ("counting", "fidelity"),
     "trials": ("fidelity",),
     "world": ("counting", "fidelity", "separation"),
@@ -83,6 +86,11 @@ BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
     "largest": ("counting",),
     "cap": ("counting",),
     "perception": ("counting",),
+    "episodes": ("planners",),
+    "model": ("planners",),
+    "policy": ("planners",),
+    "simulations": ("planners",),
+    "rollout": ("planners",),
 }
 DEFAULT_REPEATS = 7
 
@@ -159,8 +167,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     bench.add_argument(
         "--only",
         metavar="KINDS",
-        help="separation, fidelity: only these trial kinds; solver: only these parts "
-        "(comma-separated)",
+        help="separation, fidelity: only these trial kinds; solver: only these parts; "
+        "planners: only these of offline, pomcp, pouct (comma-separated)",
     )
     bench.add_argument(
         "--budgets",
@@ -168,8 +176,28 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         help="solver: budgets of the count-cap-8 solve (comma-separated; default 10,60)",
     )
     bench.add_argument("--piles", type=int, help="counting: piles to build (default 12)")
+    bench.add_argument("--episodes", type=int, help="planners: episodes per planner (default 100)")
     bench.add_argument(
-        "--seed", type=int, help="counting, fidelity: the batch's one seed (default 1)"
+        "--model", type=Path, help="planners: the statistics file (default models/twin.yaml)"
+    )
+    bench.add_argument(
+        "--policy", type=Path, help="planners: the offline policy (default models/twin.policy)"
+    )
+    bench.add_argument(
+        "--simulations",
+        type=int,
+        help="planners: POMCP's and POUCT's simulations per decision (default 1000)",
+    )
+    bench.add_argument(
+        "--rollout",
+        choices=("uniform", "mdp"),  # planning.online.settings.ROLLOUTS
+        help="planners: POMCP's and POUCT's rollouts (default uniform)",
+    )
+    bench.add_argument(
+        "--seed",
+        type=int,
+        help="counting, fidelity: the batch's one seed (default 1); planners: the first "
+        "episode's seed (default 0)",
     )
     bench.add_argument(
         "--workers",

@@ -152,12 +152,11 @@ def online_planner(
     """The scenario's POMCP or POUCT on the clothes model (imports pomdp-py: ~1.5 s)."""
     from behaviors.executive.online import OnlinePlannerPort
     from planning.online.planner import OnlinePlanner
+    from planning.online.settings import OnlineAlgorithm
 
     assert scenario.planning_budget is not None
-    algorithm = "pomcp" if scenario.planner == "pomcp" else "pouct"
-    return OnlinePlannerPort(
-        OnlinePlanner(clothes.pomdp, algorithm, scenario.planning_budget, rng)
-    )
+    algorithm: OnlineAlgorithm = "pomcp" if scenario.planner == "pomcp" else "pouct"
+    return OnlinePlannerPort(OnlinePlanner(clothes.pomdp, algorithm, scenario.planning_budget, rng))
 
 
 # -- twin ----------------------------------------------------------------------------------

@@ -90,7 +90,6 @@ class GymAgentPlanner:
             raise ValueError(f"{self.name}: expected one integer action, found {chosen!r}")
         index = int(value.reshape(()))
         if not 0 <= index < self.pomdp.n_actions:
-            raise ValueError(
-                f"{self.name}: action {index} is not one of the model's 0..{self.pomdp.n_actions - 1}"
-            )
+            last = self.pomdp.n_actions - 1
+            raise ValueError(f"{self.name}: action {index} is not one of the model's 0..{last}")
         return index

@@ -42,7 +42,9 @@ class _Indexed:
         return self.index
 
     def __eq__(self, other: object) -> bool:
-        return type(other) is type(self) and other.index == self.index  # type: ignore[attr-defined]
+        return (
+            isinstance(other, _Indexed) and type(other) is type(self) and other.index == self.index
+        )
 
     def __deepcopy__(self, memo: dict[int, Any]) -> _Indexed:
         return self
@@ -51,21 +53,21 @@ class _Indexed:
         return f"{type(self).__name__}({self.index})"
 
 
-class ModelState(_Indexed, pomdp_py.State):  # type: ignore[misc]
+class ModelState(_Indexed, pomdp_py.State):
     """State ``index`` of the POMDP."""
 
     def __init__(self, index: int) -> None:
         self.index = index
 
 
-class ModelAction(_Indexed, pomdp_py.Action):  # type: ignore[misc]
+class ModelAction(_Indexed, pomdp_py.Action):
     """Action ``index`` of the POMDP."""
 
     def __init__(self, index: int) -> None:
         self.index = index
 
 
-class ModelObservation(_Indexed, pomdp_py.Observation):  # type: ignore[misc]
+class ModelObservation(_Indexed, pomdp_py.Observation):
     """Observation ``index`` of the POMDP."""
 
     def __init__(self, index: int) -> None:
@@ -82,7 +84,7 @@ class _Rows:
         return self.codes[row][bisect_right(self.cdf[row], u)]
 
 
-class Transition(pomdp_py.TransitionModel):  # type: ignore[misc]
+class Transition(pomdp_py.TransitionModel):
     """``s2 ~ transition[a, s]``."""
 
     def __init__(self, pomdp: POMDP, states: Sequence[ModelState], uniform: Uniform) -> None:
@@ -97,7 +99,7 @@ class Transition(pomdp_py.TransitionModel):  # type: ignore[misc]
         return self.states[self.rows.draw(row, self.uniform())]
 
 
-class Observe(pomdp_py.ObservationModel):  # type: ignore[misc]
+class Observe(pomdp_py.ObservationModel):
     """``o ~ observation[a, s2]``."""
 
     def __init__(
@@ -114,7 +116,7 @@ class Observe(pomdp_py.ObservationModel):  # type: ignore[misc]
         return self.observations[self.rows.draw(row, self.uniform())]
 
 
-class Reward(pomdp_py.RewardModel):  # type: ignore[misc]
+class Reward(pomdp_py.RewardModel):
     """``reward[a, s]``, the expected reward (see the module docstring)."""
 
     def __init__(self, pomdp: POMDP) -> None:
@@ -125,7 +127,7 @@ class Reward(pomdp_py.RewardModel):  # type: ignore[misc]
         return self.reward[action.index][state.index]
 
 
-class UniformRollout(pomdp_py.RolloutPolicy):  # type: ignore[misc]
+class UniformRollout(pomdp_py.RolloutPolicy):
     """Rollouts (and the tree's actions): every action of the model, drawn uniformly."""
 
     def __init__(self, actions: Sequence[ModelAction], uniform: Uniform) -> None:
@@ -163,7 +165,7 @@ class StateRollout(UniformRollout):
         return self.chosen[state.index]
 
 
-class TableBelief(pomdp_py.GenerativeDistribution):  # type: ignore[misc]
+class TableBelief(pomdp_py.GenerativeDistribution):
     """A belief ``(S,)`` as pomdp-py's distribution: states drawn at ``uniform``."""
 
     def __init__(self, belief: FloatArray, states: Sequence[ModelState], uniform: Uniform) -> None:

@@ -135,9 +135,9 @@ class OnlinePlanner:
         result: FloatArray = counts / counts.sum()
         return result
 
-    def update(self, belief: FloatArray, action: int | None, observation: int) -> tuple[
-        FloatArray, str
-    ]:
+    def update(
+        self, belief: FloatArray, action: int | None, observation: int
+    ) -> tuple[FloatArray, str]:
         """The belief after ``action`` and ``observation`` and a note (``""`` when plain).
 
         Before the first action (``action`` None) the prior is kept.

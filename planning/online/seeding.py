@@ -21,7 +21,7 @@ import numpy as np
 
 @contextmanager
 def global_random_from(rng: np.random.Generator) -> Iterator[None]:
-    """Python's global ``random`` seeded from ``rng`` (one draw) inside the block, restored after."""
+    """Python's global ``random`` seeded from ``rng`` (one draw) in the block, restored after."""
     saved = random.getstate()
     random.seed(int(rng.integers(0, 2**63)))
     try:
