@@ -191,7 +191,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     bench.add_argument(
         "--rollout",
         choices=("uniform", "mdp"),  # planning.online.settings.ROLLOUTS
-        help="planners: POMCP's and POUCT's rollouts (default uniform)",
+        help="planners: POMCP's and POUCT's rollouts (default mdp)",
     )
     bench.add_argument(
         "--seed",

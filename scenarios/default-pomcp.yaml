@@ -12,7 +12,7 @@ planning_budget:               # per decision (behaviors/episodes/scenario_budge
   simulations: 1000            # reproducible (seconds: T is not)
   max_depth: 20                # steps a simulation looks ahead
   particles: 1000              # POMCP's belief
-  rollout: uniform             # uniform | mdp
+  rollout: mdp                 # the MDP policy past the tree (or uniform: every action alike)
 step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
 camera_noise: {depth_std_m: 0.002}  # the Kinect model's depth noise at 1 m

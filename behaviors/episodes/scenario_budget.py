@@ -8,7 +8,7 @@
       max_depth: 20                 # optional: steps a simulation looks ahead
       exploration: 105.0            # optional: UCB1's constant (default: the reward range)
       particles: 1000               # optional: POMCP's particles
-      rollout: uniform              # optional: uniform | mdp (planning/online/settings.py)
+      rollout: mdp                  # optional: mdp | uniform (planning/online/settings.py)
 
 Absent, an online planner gets :class:`planning.online.settings.SearchSettings`'
 defaults.  A bad value raises :class:`ExecutiveInputError`

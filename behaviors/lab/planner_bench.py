@@ -151,7 +151,7 @@ def run(
     names = tuple(only) if only else PLANNERS
     env = ClothesModelEnv(DEFAULT_MODEL if model is None else model, DEFAULT_STEP_BUDGET)
     clothes = env.model
-    chosen = [r for r in ROLLOUTS if r == (rollout or ROLLOUTS[0])]
+    chosen = [r for r in ROLLOUTS if r == (rollout or SearchSettings().rollout)]
     if not chosen:
         raise ExecutiveInputError(f"--rollout: expected {' or '.join(ROLLOUTS)}, found {rollout!r}")
     settings = SearchSettings(

@@ -19,8 +19,10 @@ ALGORITHMS: tuple[OnlineAlgorithm, ...] = ("pomcp", "pouct")
 DEFAULT_SIMULATIONS = 1000
 DEFAULT_MAX_DEPTH = 20
 DEFAULT_PARTICLES = 1000
-#: ``uniform``: every action equally likely (the textbook rollout); ``mdp``: the
-#: MDP policy's action in the simulated state (value iteration on the model).
+#: ``mdp`` (the default): the MDP policy's action in the simulated state (value
+#: iteration on the model); ``uniform``: every action equally likely (the textbook rollout).
+#: On the clothes model uniform rollouts mislead the search: a rollout that removes at
+#: random pays -100 on a pile (docs/planning.md, "Online planners").
 ROLLOUTS: tuple[Rollout, ...] = ("uniform", "mdp")
 
 
@@ -47,7 +49,7 @@ class SearchSettings:
     max_depth: int = DEFAULT_MAX_DEPTH
     exploration: float | None = None
     particles: int = DEFAULT_PARTICLES
-    rollout: Rollout = "uniform"
+    rollout: Rollout = "mdp"
 
     def __post_init__(self) -> None:
         if (self.simulations > 0) == (self.seconds > 0.0):
