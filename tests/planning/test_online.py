@@ -82,8 +82,10 @@ def test_it_listens_when_unsure_and_opens_the_safe_door_when_sure(algorithm: str
     settings = SearchSettings(simulations=500, max_depth=10)
     planner = OnlinePlanner(pomdp, algorithm, settings, np.random.default_rng(0))
     assert planner.action(planner.initial_belief()) == 0  # 50/50: opening is worth -45
-    if algorithm == "pouct":  # POUCT searches from the belief it is given
+    if algorithm == "pouct":  # POUCT searches from the belief it is given (a new tree each)
+        planner.initial_belief()
         assert planner.action(np.array([1.0, 0.0, 0.0])) == 2
+        planner.initial_belief()
         assert planner.action(np.array([0.0, 1.0, 0.0])) == 1
 
 
