@@ -61,6 +61,7 @@ BENCH_MODULES = {
     "fidelity": "behaviors.lab.fidelity",
     "startup": "behaviors.lab.startup_bench",
     "gym": "planning.envs.bench",
+    "policy": "planning.policy_bench",
 }
 
 #: ``clothsep bench`` options beyond ``--json``, and the parts that take each (the
@@ -68,7 +69,8 @@ BENCH_MODULES = {
 BENCH_OPTIONS: dict[str, tuple[str, ...]] = {
     "repeats": tuple(part for part in BENCH_MODULES if part not in ("counting", "fidelity")),
     "only": ("separation", "solver", "fidelity"),
-    "budgets": ("solver",),
+    "budgets": ("solver", "policy"),
+    "peer": ("solver",),
     "piles": ("counting",),
     "seed": ("counting", "fidelity"),
     "workers": ("counting", "fidelity"),
@@ -165,7 +167,15 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     bench.add_argument(
         "--budgets",
         metavar="SECONDS",
-        help="solver: budgets of the count-cap-8 solve (comma-separated; default 10,60)",
+        help="solver: budgets of the count-cap-8 solve, or with --peer of both tools; policy: "
+        "the TagAvoid solve's (comma-separated seconds; default 10,60; policy: 60)",
+    )
+    bench.add_argument(
+        "--peer",
+        metavar="POMDPSOL",
+        help="solver: compare with C++ SARSOP's pomdpsol (built by the user) on the same "
+        "files and budgets; --only then names models (tiger, hallway, hallway2, tagavoid, "
+        "paper, k8, k10) or model files",
     )
     bench.add_argument("--piles", type=int, help="counting: piles to build (default 12)")
     bench.add_argument(

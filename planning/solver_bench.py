@@ -16,6 +16,10 @@ them: they are wall-clock times), by part (``--only`` picks some):
   each of ``budgets`` seconds of one solve as long as the largest (default
   :data:`CAP8_BUDGETS`), the vectors and trials then, one policy lookup on
   that policy (µs), and the process's peak resident memory (MB).
+
+With ``peer`` (``--peer POMDPSOL``) it runs the comparison with C++ SARSOP
+instead (:mod:`planning.peer_bench`): ``only`` then names models, ``budgets``
+the limits of both tools.
 """
 
 from __future__ import annotations
@@ -174,18 +178,28 @@ def _budgets(values: Sequence[str] | None) -> tuple[float, ...]:
 
 
 def run(
-    repeats: int, only: Sequence[str] | None = None, budgets: Sequence[str] | None = None
+    repeats: int,
+    only: Sequence[str] | None = None,
+    budgets: Sequence[str] | None = None,
+    peer: str | None = None,
 ) -> dict[str, Any]:
     """Measure the figures of the module docstring; medians over ``repeats`` runs.
 
     Args:
         repeats: runs per figure.
-        only: the parts to run (default: all of :data:`PARTS`).
-        budgets: the ``cap8`` part's budgets, seconds, as text (default :data:`CAP8_BUDGETS`).
+        only: the parts to run (default: all of :data:`PARTS`); with ``peer``, the models.
+        budgets: the ``cap8`` part's budgets, seconds, as text (default :data:`CAP8_BUDGETS`);
+            with ``peer``, both tools' budgets.
+        peer: C++ SARSOP's ``pomdpsol``: compare with it (:mod:`planning.peer_bench`).
 
     Raises:
-        PlanningInputError: an unknown part or a budget that is not positive seconds.
+        PlanningInputError: an unknown part or a budget that is not positive seconds;
+            ``peer`` not an executable.
     """
+    if peer is not None:
+        from planning import peer_bench
+
+        return peer_bench.run(peer, repeats, only, _budgets(budgets))
     parts = tuple(only) if only else PARTS
     unknown = [p for p in parts if p not in PARTS]
     if unknown:
@@ -218,3 +232,17 @@ def run(
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
         figures["peak_rss_mb"] = float(peak)
     return figures
+
+
+def render_text(figures: dict[str, Any]) -> str:
+    """The figures as text: the comparison's table with ``--peer``, else one per line."""
+    if "peer" in figures:
+        from planning import peer_bench
+
+        return peer_bench.render_text(figures)
+    width = max(len(k) for k in figures)
+    lines = []
+    for key, value in figures.items():
+        shown = f"{value:.6g}" if isinstance(value, float) else str(value)
+        lines.append(f"{key:<{width}}  {shown}")
+    return "\n".join(lines)
