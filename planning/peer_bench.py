@@ -1,19 +1,21 @@
 """The solver against C++ SARSOP (``clothsep bench solver --peer POMDPSOL``).
 
-Both tools solve the same ``.pomdp`` file with the same time limit and the
-same target precision, one after the other in the same run, each in a child
-process of its own (:mod:`planning.child_run`: wall time, peak resident
+Both tools solve the same ``.pomdp`` file with the same time limit — CPU
+seconds, as ``pomdpsol --timeout`` counts them — and the same target
+precision, one after the other in the same run, each in a child process of
+its own (:mod:`planning.child_run`: wall time, peak resident
 memory measured alike).  ``pomdpsol`` is built by the user from SARSOP's
 sources (``docs/planning.md``); the project neither ships nor links it.
 
 For each model and each budget ``T`` (default :data:`DEFAULT_BUDGETS`):
 
 - ``pomdpsol FILE --timeout T --precision P -o OUT``: the bounds at b0 of the
-  last row it prints (:mod:`planning.pomdpsol_output`); its limit counts its
-  initialisation (its own bounds), not the file's parsing;
+  last row it prints (:mod:`planning.pomdpsol_output`); its limit is CPU
+  time (``std::clock``) and counts its initialisation (its own bounds), not
+  the file's parsing;
 - ``python -m planning.solve_child FILE T P``: the project's solver, its
-  set-up (blind and fast informed bounds) counted inside ``T`` the same way
-  (:mod:`planning.solve_child`).
+  set-up (blind and fast informed bounds) counted inside ``T`` the same way,
+  in CPU time (:mod:`planning.solve_child`).
 
 Each figure is the median over ``repeats`` runs; ``ratio`` is our gap over
 SARSOP's (below 1: ours is ahead).  The models, by name (``--only``): the
@@ -37,6 +39,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import yaml
 
 from planning.cassandra import write_pomdp
 from planning.child_run import ChildRun, run_child
@@ -73,13 +77,17 @@ class BenchModel:
     Attributes:
         name: its short name (``--only``).
         label: what the table calls it (a file name, no machine path).
-        path: the ``.pomdp`` file both tools read.
+        path: the ``.pomdp`` file ``pomdpsol`` reads.
+        source: the file our solver reads: ``path``, or the statistics file
+            ``path`` was exported from (the same model, bit for bit: the
+            export's import has the same digest; its parsing is not timed).
         states: number of states.
     """
 
     name: str
     label: str
     path: Path
+    source: Path
     states: int
 
 
@@ -115,6 +123,10 @@ def _export(model: POMDP, label: str, workdir: Path) -> Path:
     return path
 
 
+def _states(path: Path) -> int:
+    return len(load_model(path).states)
+
+
 def resolve_models(names: Sequence[str], workdir: Path) -> tuple[list[BenchModel], list[str]]:
     """The models to solve, and a note for each named one not found.
 
@@ -133,12 +145,14 @@ def resolve_models(names: Sequence[str], workdir: Path) -> tuple[list[BenchModel
                     f"{name}: {EXAMPLES[name]} in neither models/benchmarks nor $CLOTHSEP_POMDP_DIR"
                 )
                 continue
-            found.append(BenchModel(name, EXAMPLES[name], path, len(load_model(path).states)))
+            found.append(BenchModel(name, EXAMPLES[name], path, path, _states(path)))
             continue
         if name == "k10":
             data = widen_statistics(_ROOT / K8_MODEL, 10)
             model = build_clothes_model(parse_statistics(data, f"{K8_MODEL} widened")).pomdp
             label = f"{K8_MODEL} widened to K = 10"
+            path = workdir / "k10.yaml"
+            path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
         else:
             file = {"paper": _ROOT / "models" / "paper.yaml", "k8": _ROOT / K8_MODEL}.get(name)
             path = file or Path(name)
@@ -149,37 +163,60 @@ def resolve_models(names: Sequence[str], workdir: Path) -> tuple[list[BenchModel
                 )
             label = f"models/{path.name}" if file is not None else path.name
             if path.suffix == ".pomdp":
-                found.append(BenchModel(name, label, path, len(load_model(path).states)))
+                found.append(BenchModel(name, label, path, path, _states(path)))
                 continue
             model = load_model(path)
-        found.append(BenchModel(name, label, _export(model, name, workdir), len(model.states)))
+        exported = _export(model, name, workdir)
+        found.append(BenchModel(name, label, exported, path, len(model.states)))
     return found, skipped
 
 
-def _failed(tool: str, model: BenchModel, budget: float, run: ChildRun) -> RuntimeError:
+def _failure(run: ChildRun) -> dict[str, Any]:
+    """A run that did not end well: what happened, its wall time and peak memory."""
     tail = (run.stderr.strip().splitlines() or run.stdout.strip().splitlines() or [""])[-1]
-    how = "killed" if run.killed else f"exit status {run.returncode}"
-    return RuntimeError(f"bench solver: {tool} on {model.label}, {budget:g} s: {how}: {tail}")
+    how = f"killed after {run.seconds:.0f} s" if run.killed else f"exit status {run.returncode}"
+    return {
+        "failed": f"{how}: {tail}" if tail else how,
+        "wall_s": run.seconds,
+        "peak_mb": run.peak_mb,
+    }
+
+
+def kill_after(budget: float) -> float:
+    """Wall seconds after which a run of ``budget`` CPU seconds is killed (counted as failed).
+
+    Generous: on a busy machine a CPU second can take many wall seconds.
+    """
+    return 20 * budget + 900
 
 
 def run_ours(model: BenchModel, budget: float) -> dict[str, Any]:
-    """Our solver on ``model`` within ``budget`` seconds, in a child process."""
-    argv = [sys.executable, "-m", "planning.solve_child", str(model.path), repr(budget)]
-    run = run_child([*argv, repr(PRECISION)], kill_after=3 * budget + 300, cwd=str(_ROOT))
-    if run.returncode != 0:
-        raise _failed("our solver", model, budget, run)
+    """Our solver on ``model`` within ``budget`` seconds, in a child process.
+
+    A run that fails or outlives :func:`kill_after` gives ``failed`` (what happened).
+    """
+    argv = [sys.executable, "-m", "planning.solve_child", str(model.source), repr(budget)]
+    run = run_child([*argv, repr(PRECISION)], kill_after(budget), cwd=str(_ROOT))
+    if run.returncode != 0 or run.killed:
+        return _failure(run)
     figures: dict[str, Any] = json.loads(run.stdout.strip().splitlines()[-1])
     return {**figures, "wall_s": run.seconds, "peak_mb": run.peak_mb}
 
 
 def run_peer(peer: str, model: BenchModel, budget: float, workdir: Path) -> dict[str, Any]:
-    """``pomdpsol`` on ``model`` within ``budget`` seconds; its last row's bounds."""
+    """``pomdpsol`` on ``model`` within ``budget`` seconds; its last row's bounds.
+
+    A run that fails, prints no table or outlives :func:`kill_after` gives ``failed``.
+    """
     argv = [peer, str(model.path), "--timeout", repr(budget), "--precision", repr(PRECISION)]
     out = workdir / f"{model.name}-{budget:g}.policy"
-    run = run_child([*argv, "-o", str(out)], kill_after=3 * budget + 300, cwd=str(workdir))
-    if run.returncode != 0:
-        raise _failed("pomdpsol", model, budget, run)
-    report = parse_pomdpsol_output(run.stdout, f"pomdpsol on {model.label}")
+    run = run_child([*argv, "-o", str(out)], kill_after(budget), cwd=str(workdir))
+    if run.returncode != 0 or run.killed:
+        return _failure(run)
+    try:
+        report = parse_pomdpsol_output(run.stdout, f"pomdpsol on {model.label}")
+    except PlanningInputError as error:
+        return {"failed": str(error), "wall_s": run.seconds, "peak_mb": run.peak_mb}
     final = report.final
     return {
         "lower": final.lower,
@@ -190,23 +227,39 @@ def run_peer(peer: str, model: BenchModel, budget: float, workdir: Path) -> dict
         "trials": final.trials,
         "backups": final.backups,
         "vectors": final.alphas,
+        "stopped": report.reason,
         "wall_s": run.seconds,
         "peak_mb": run.peak_mb,
     }
 
 
 def _median(runs: list[dict[str, Any]]) -> dict[str, Any]:
-    keys = [k for k, v in runs[0].items() if isinstance(v, int | float)]
-    medians: dict[str, Any] = {k: float(statistics.median(r[k] for r in runs)) for k in keys}
-    medians["peak_mb_max"] = max(r["peak_mb"] for r in runs)
+    """Medians over the runs that did not fail (None where none did); every run kept."""
+    good = [r for r in runs if "failed" not in r]
+    keys = [k for k, v in (good or [{}])[0].items() if isinstance(v, int | float)]
+    medians: dict[str, Any] = {k: float(statistics.median(r[k] for r in good)) for k in keys}
+    if not good:
+        medians = dict.fromkeys(("lower", "upper", "gap", "peak_mb"))
+    peaks = [r["peak_mb"] for r in runs if not math.isnan(r["peak_mb"])]
+    medians["peak_mb_max"] = max(peaks) if peaks else None
+    medians["failed"] = len(runs) - len(good)
     medians["runs"] = runs
     return medians
 
 
-def _ratio(ours: float, peer: float) -> float:
+def _ratio(ours: float | None, peer: float | None) -> float | None:
+    if ours is None or peer is None:
+        return None
     if peer > 0:
         return ours / peer
     return 1.0 if ours <= 0 else math.inf
+
+
+def _shown(run: dict[str, Any]) -> str:
+    if "failed" in run:
+        return f"failed ({run['failed']})"
+    bounds = f"lower {run['lower']:.5g} upper {run['upper']:.5g} gap {run['gap']:.4g}"
+    return f"{bounds}, {run['peak_mb']:.0f} MB"
 
 
 def run(
@@ -248,13 +301,14 @@ def run(
                     cell["peer"].append(theirs)
                     say(
                         f"bench solver: run {repeat + 1}/{repeats} {model.label} {budget:g} s: "
-                        f"gap ours {ours['gap']:.4g}, pomdpsol {theirs['gap']:.4g}"
+                        f"ours {_shown(ours)}; pomdpsol {_shown(theirs)}"
                     )
     rows = []
     for model in models:
         for budget in budgets:
             cell = raw[(model.name, budget)]
             ours, theirs = _median(cell["ours"]), _median(cell["peer"])
+            ratio = _ratio(ours["gap"], theirs["gap"])
             rows.append(
                 {
                     "model": model.label,
@@ -264,8 +318,8 @@ def run(
                     "load_1min": statistics.median(loads[model.name]),
                     "ours": ours,
                     "pomdpsol": theirs,
-                    "gap_ratio": _ratio(ours["gap"], theirs["gap"]),
-                    "ours_ahead": ours["gap"] <= theirs["gap"],
+                    "gap_ratio": ratio,
+                    "ours_ahead": None if ratio is None else ratio <= 1,
                 }
             )
     return {
@@ -278,6 +332,15 @@ def run(
     }
 
 
+def _cells(tool: dict[str, Any], first: int) -> str:
+    if tool["gap"] is None:
+        return f"{'failed':>{first}} {'':>9} {'':>8} {'':>6}"
+    return (
+        f"{tool['lower']:>{first}.4f} {tool['upper']:>9.4f} {tool['gap']:>8.4f} "
+        f"{tool['peak_mb']:>6.0f}"
+    )
+
+
 def render_text(figures: dict[str, Any]) -> str:
     """The figures of :func:`run` as a table, one line per model and budget."""
     head = (
@@ -287,12 +350,14 @@ def render_text(figures: dict[str, Any]) -> str:
     lines = [head, "-" * len(head)]
     for row in figures["rows"]:
         o, p = row["ours"], row["pomdpsol"]
+        ratio = "-" if row["gap_ratio"] is None else f"{row['gap_ratio']:.3g}"
         lines.append(
             f"{row['model']:<44} {row['budget_s']:>4g} {row['load_1min']:>5.1f} | "
-            f"{o['lower']:>10.4f} {o['upper']:>9.4f} {o['gap']:>8.4f} {o['peak_mb']:>6.0f} | "
-            f"{p['lower']:>12.4f} {p['upper']:>9.4f} {p['gap']:>8.4f} {p['peak_mb']:>6.0f} | "
-            f"{row['gap_ratio']:>6.3g}"
+            f"{_cells(o, 10)} | {_cells(p, 12)} | {ratio:>6}"
         )
+        for tool, runs in (("ours", o), ("pomdpsol", p)):
+            if runs["failed"]:
+                lines.append(f"    {tool}: {runs['failed']} of {len(runs['runs'])} runs failed")
     lines.append(
         f"medians of {figures['repeats']} runs per tool; precision {figures['precision']:g}; "
         "ratio = our gap / SARSOP's (below 1: ours ahead); MB = peak resident memory"

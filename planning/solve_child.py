@@ -2,12 +2,16 @@
 
 ``python -m planning.solve_child FILE SECONDS PRECISION`` loads ``FILE`` (any
 model file: ``.pomdp`` or statistics), then sets the solver up and searches
-within ``SECONDS`` *counted from the start of the set-up* — as ``pomdpsol
---timeout`` counts its initialisation (its own bounds) inside its limit and
-the file's parsing outside — and prints one JSON object on standard output:
+within ``SECONDS`` of **CPU time** counted from the start of the set-up, the
+way ``pomdpsol --timeout`` counts: its timer is ``std::clock()`` (the
+process's CPU time), started before its initialisation (its own bounds) and
+after the file's parsing.  CPU time, not wall time, so that on a busy
+machine each tool gets the same work done in its budget, whatever share of
+a core the other processes leave it.  It prints one JSON object on stdout:
 
 ``lower``, ``upper``, ``gap`` (at b0, reward units), ``setup_s`` (blind and
-fast informed bounds), ``search_s``, ``parse_s`` (not in the limit),
+fast informed bounds) and ``search_s`` (CPU seconds), ``setup_wall_s`` and
+``search_wall_s`` (wall seconds), ``parse_s`` (CPU, not in the limit),
 ``trials``, ``backups``, ``vectors``, ``upper_points``.
 
 It runs in its own process so that its peak memory is measured as the
@@ -29,16 +33,17 @@ from planning.solver.threads import single_threaded_blas
 
 
 def solve_within(path: str, seconds: float, precision: float) -> dict[str, Any]:
-    """Load ``path``, set up and search within ``seconds`` of the set-up's start.
+    """Load ``path``, set up and search within ``seconds`` of CPU time from the set-up's start.
 
     Returns the figures of the module docstring.
     """
-    began = time.perf_counter()
+    cpu = time.process_time
+    began = cpu()
     model = load_model(path)
-    start = time.perf_counter()
+    start, wall_start = cpu(), time.perf_counter()
     with single_threaded_blas():
-        solver = Solver(model)
-        set_up = time.perf_counter()
+        solver = Solver(model, clock=cpu)
+        set_up, wall_set_up = cpu(), time.perf_counter()
         remaining = max(0.0, seconds - (set_up - start))
         result = run(solver, SolverSettings(precision=precision, timeout=remaining))
     return {
@@ -48,6 +53,8 @@ def solve_within(path: str, seconds: float, precision: float) -> dict[str, Any]:
         "parse_s": start - began,
         "setup_s": set_up - start,
         "search_s": result.seconds,
+        "setup_wall_s": wall_set_up - wall_start,
+        "search_wall_s": time.perf_counter() - wall_set_up,
         "trials": result.trials,
         "backups": result.backups,
         "vectors": len(result.alphas),
