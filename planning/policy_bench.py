@@ -13,8 +13,11 @@ For each: ``load_s``, the median seconds of ``read_policy(path, model)`` (the
 file read and parsed, the model's digest checked) over ``repeats`` loads;
 ``lookup_us``, the median µs of one ``policy.action(b)`` over
 :data:`BELIEFS` random beliefs (uniform on the simplex), the median of
-``repeats`` passes; and its vectors and states.  Wall clock: the machine's
-load shows in them.
+``repeats`` passes; and its vectors and states.  Both are **CPU time** of
+this process (``time.process_time``), so that a busy machine, which hands
+this process a small share of a core, does not inflate them; ``load_wall_s``
+and ``lookup_wall_us`` are the same medians in wall time.  The TagAvoid
+solve's budget is CPU seconds too (the solver's clock).
 """
 
 from __future__ import annotations
@@ -48,8 +51,8 @@ BELIEFS = 1000
 COMPACT_EPISODES = 2000
 
 
-def lookup_us(policy: AlphaVectorPolicy, repeats: int, seed: int = 0) -> float:
-    """Median µs of one ``policy.action(b)`` over :data:`BELIEFS` random beliefs.
+def lookup_us(policy: AlphaVectorPolicy, repeats: int, seed: int = 0) -> tuple[float, float]:
+    """Median µs of one ``policy.action(b)`` over :data:`BELIEFS` random beliefs: (CPU, wall).
 
     Args:
         policy: the policy.
@@ -58,32 +61,38 @@ def lookup_us(policy: AlphaVectorPolicy, repeats: int, seed: int = 0) -> float:
     """
     n_states = len(policy.state_names)
     beliefs = np.random.default_rng(seed).dirichlet(np.ones(n_states), size=BELIEFS)
-    passes = []
+    cpu, wall = [], []
     for _ in range(max(repeats, 1)):
-        start = time.perf_counter()
+        start, wall_start = time.process_time(), time.perf_counter()
         for b in beliefs:
             policy.action(b)
-        passes.append((time.perf_counter() - start) / len(beliefs) * 1e6)
-    return float(statistics.median(passes))
+        cpu.append((time.process_time() - start) / len(beliefs) * 1e6)
+        wall.append((time.perf_counter() - wall_start) / len(beliefs) * 1e6)
+    return float(statistics.median(cpu)), float(statistics.median(wall))
 
 
-def load_s(path: Path, model: POMDP, repeats: int) -> float:
-    """Median seconds of ``read_policy(path, model)`` over ``repeats`` loads."""
-    times = []
+def load_s(path: Path, model: POMDP, repeats: int) -> tuple[float, float]:
+    """Median seconds of ``read_policy(path, model)`` over ``repeats`` loads: (CPU, wall)."""
+    cpu, wall = [], []
     for _ in range(max(repeats, 1)):
-        start = time.perf_counter()
+        start, wall_start = time.process_time(), time.perf_counter()
         read_policy(path, model)
-        times.append(time.perf_counter() - start)
-    return float(statistics.median(times))
+        cpu.append(time.process_time() - start)
+        wall.append(time.perf_counter() - wall_start)
+    return float(statistics.median(cpu)), float(statistics.median(wall))
 
 
 def _figures(path: Path, model: POMDP, repeats: int) -> dict[str, Any]:
     policy = read_policy(path, model)
+    load, load_wall = load_s(path, model, repeats)
+    lookup, lookup_wall = lookup_us(policy, repeats)
     return {
         "states": len(policy.state_names),
         "vectors": len(policy.alphas),
-        "load_s": load_s(path, model, repeats),
-        "lookup_us": lookup_us(policy, repeats),
+        "load_s": load,
+        "lookup_us": lookup,
+        "load_wall_s": load_wall,
+        "lookup_wall_us": lookup_wall,
     }
 
 
@@ -131,6 +140,7 @@ def run(repeats: int, budgets: Sequence[str] | None = None) -> dict[str, Any]:
             COMPACT_EPISODES,
             f"bench policy: TagAvoid.pomdp, --timeout {budget:g}",
             lambda policy: save_policy(policy, path),
+            clock=time.process_time,
         )
         figures["tagavoid"] = {
             "budget_s": budget,
@@ -153,5 +163,5 @@ def render_text(figures: dict[str, Any]) -> str:
             f"{name:<10} {row['states']:>6} {row['vectors']:>8} {row['load_s']:>8.3f} "
             f"{row['lookup_us']:>10.1f}"
         )
-    lines.append(f"medians of {figures['repeats']} loads and lookup passes")
+    lines.append(f"medians of {figures['repeats']} loads and lookup passes, CPU time")
     return "\n".join(lines)
