@@ -4,9 +4,10 @@ Both solvers of ``clothsep bench solver --peer`` run this way, so their peak
 memory is measured alike.  A process's ``ru_maxrss`` counts the memory of the
 process it was forked from as it stood at ``exec`` (all of this Python
 process's, with ``vfork``), so the program is not started from here: a
-small launcher (``python -I -S``, standard library only, about 9 MB) forks
-it and reports the ``rusage`` that ``wait4`` returns for it.  The peak is
-then the program's own, with the launcher's few MB as its floor.
+small launcher (``python -I -S``, standard library only) forks it and
+reports the ``rusage`` that ``wait4`` returns for it.  The peak is then the
+program's own, with the few MB a fork of the launcher starts with as its
+floor.
 """
 
 from __future__ import annotations
