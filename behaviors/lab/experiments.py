@@ -118,7 +118,7 @@ def episode_row(job: EpisodeJob, summary: Summary, log: Sequence[dict[str, Any]]
         "paper_row": scenario.paper_row,
         "seed": job.seed,
         "pile": scenario.pile_recipe(),
-        "log": job.log,
+        "log": Path(job.log).name,  # beside episodes.jsonl: no path of this machine
         "model_actions": len(model.actions),
         "discounted_return": sum(r * model.discount**t for t, r in enumerate(rewards)),
     }

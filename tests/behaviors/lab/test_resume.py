@@ -52,7 +52,7 @@ def test_a_complete_log_gives_its_row_and_a_torn_one_runs_again(tmp_path: Path) 
         "fake-three",
         "pomdp",
         5,
-        job.log,
+        "fake-three-seed5.jsonl",  # by name only: the log lies beside episodes.jsonl
     )
     assert (row["outcome"], row["actions"], row["separated"]) == ("goal", 3, True)
     assert row["model_actions"] == 22 and row["discounted_return"] == 0.0  # no step rewards
