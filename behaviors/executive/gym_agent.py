@@ -19,8 +19,8 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from behaviors.executive.planners import bayes_step
 from behaviors.executive.ports import BeliefStep, FloatArray
-from planning.belief import update_with_floor
 from planning.buckets import CountBuckets
 from planning.model import POMDP
 
@@ -64,13 +64,7 @@ class GymAgentPlanner:
     def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
         """Remember what was seen; Bayes' rule (the prior kept before the first action)."""
         self.seen = self.buckets.pair(observation)
-        if action is None:
-            return BeliefStep(np.array(belief, dtype=np.float64))
-        posterior, recovered = update_with_floor(
-            self.pomdp, belief, action, observation, floor=self.floor
-        )
-        note = f"zero-likelihood observation: floor {self.floor:g} recovery" if recovered else ""
-        return BeliefStep(posterior, note)
+        return bayes_step(self.pomdp, belief, action, observation, self.floor)
 
     def action(self, belief: FloatArray) -> int:
         """The agent's action for the last observation.

@@ -59,6 +59,19 @@ class PolicyLike(Protocol):
         ...
 
 
+def bayes_step(
+    pomdp: POMDP, belief: FloatArray, action: int | None, observation: int, floor: float
+) -> BeliefStep:
+    """The ``(S,)`` belief after ``action`` and ``observation`` by Bayes' rule with the
+    floor recovery (its note says when it was used); before the first action
+    (``action`` None) the prior is kept."""
+    if action is None:
+        return BeliefStep(np.array(belief, dtype=np.float64))
+    posterior, recovered = update_with_floor(pomdp, belief, action, observation, floor=floor)
+    note = f"zero-likelihood observation: floor {floor:g} recovery" if recovered else ""
+    return BeliefStep(posterior, note)
+
+
 class PomdpPlanner:
     """Belief update on the POMDP, action from an alpha-vector policy.
 
@@ -82,13 +95,7 @@ class PomdpPlanner:
 
     def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
         """Bayes' rule; before the first action the prior is kept."""
-        if action is None:
-            return BeliefStep(np.array(belief, dtype=np.float64))
-        posterior, recovered = update_with_floor(
-            self.pomdp, belief, action, observation, floor=self.floor
-        )
-        note = f"zero-likelihood observation: floor {self.floor:g} recovery" if recovered else ""
-        return BeliefStep(posterior, note)
+        return bayes_step(self.pomdp, belief, action, observation, self.floor)
 
     def action(self, belief: FloatArray) -> int:
         """The policy's action."""
