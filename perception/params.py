@@ -207,6 +207,13 @@ class CountParams:
             that no step keeps apart are one garment only if together they
             show at most this many colour classes (a garment has a base
             colour and at most one accent).
+        hidden_layers: (``project`` mode only) add to an area's count the garments
+            its visible cloth stands high enough to hide (:mod:`perception.hidden`).
+            Off by default: the heights below are the laundry world's (its Kinect's
+            depth levels, its cloth), and the episodes turn it on there.
+        hidden_quantile: the share of the area's cloth pixels whose height is read.
+        hidden_base_m: at most this high (metres), no garment is hidden.
+        hidden_layer_m: each further hidden garment adds this height (metres).
     """
 
     stride: int = 2
@@ -229,6 +236,10 @@ class CountParams:
     join_level: float = 0.8
     max_colours: int = 2
     histogram_value_cuts: tuple[int, ...] = (65, 155)
+    hidden_layers: bool = False
+    hidden_quantile: float = 0.4
+    hidden_base_m: float = 0.011
+    hidden_layer_m: float = 0.012
 
 
 #: How garments are counted per area (:attr:`PerceptionParams.mode`):
@@ -267,6 +278,12 @@ class PerceptionParams:
             raise PerceptionInputError(
                 "params: count.histogram_value_cuts: expected increasing values in 1..255, "
                 f"found {cuts}"
+            )
+        c = self.count
+        if not 0.0 < c.hidden_quantile < 1.0 or c.hidden_layer_m <= 0.0 or c.hidden_base_m < 0.0:
+            raise PerceptionInputError(
+                "params: count.hidden_*: expected a quantile in (0, 1), a base >= 0 m and a "
+                f"layer > 0 m, found {c.hidden_quantile}, {c.hidden_base_m}, {c.hidden_layer_m}"
             )
         if self.mode not in PERCEPTION_MODES:
             raise PerceptionInputError(

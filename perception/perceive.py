@@ -42,6 +42,7 @@ from perception.garments import (
     visible_area_m2,
 )
 from perception.grasp import GraspPoint, WrinkledPoint
+from perception.hidden import hidden_layers
 from perception.highest import highest_point, highest_points, robust_heights
 from perception.histogram import count_colour_histogram
 from perception.params import PerceptionParams
@@ -56,7 +57,7 @@ class AreaView:
     Attributes:
         area: :attr:`Area.LEFT` or :attr:`Area.RIGHT`.
         seen: garments seen, capped: 0, 1, 2, 3, or 4 meaning ">3".
-        raw_count: garments seen before capping.
+        raw_count: garments seen before capping (``hidden`` included).
         highest: the highest point of the garments counted here (``grasp_mask``),
             None if there is none.
         wrinkled: the most wrinkled point of those garments, None if none.
@@ -72,6 +73,8 @@ class AreaView:
             garment).  None: the same as ``mask``.
         cloth_centre: ``(x, y)`` world metres, the mean of the visible cloth in
             ``grasp_mask`` (where a garment grasped here lies around); None if none.
+        hidden: garments counted as lying under the visible cloth (not seen:
+            :mod:`perception.hidden`), part of ``raw_count``.
     """
 
     area: Area
@@ -85,6 +88,7 @@ class AreaView:
     other_highest: tuple[GraspPoint, ...] = ()
     other_wrinkled: tuple[WrinkledPoint, ...] = ()
     cloth_centre: tuple[float, float] | None = None
+    hidden: int = 0
 
     @property
     def seen_label(self) -> str:
@@ -218,7 +222,13 @@ def perceive(
         (left_seen, right_seen, *stray_near), home = count_regions_with_homes(
             classes, regions, min_px, p.count, heights=smoothed, nadir=frame_nadir(frame)
         )
-    raw_counts = (left_seen, right_seen)
+    hidden = [0, 0]
+    if p.mode == "project" and p.count.hidden_layers:
+        hidden = [
+            _hidden(heights, mask, seen, p)
+            for mask, seen in zip(masks, (left_seen, right_seen), strict=True)
+        ]
+    raw_counts = (left_seen + hidden[0], right_seen + hidden[1])
     # An area's grasp points lie on the garments it counts, not on cloth of a garment
     # counted in the other area that reaches over the border; an area counting none
     # offers the cloth it holds (the planner may believe a garment lies there).
@@ -235,8 +245,8 @@ def perceive(
             highest_point(stray_robust, sides[1], heights, pts),
         )
     views = [
-        _area_view(area, raw, mask, own, robust, heights, pts, wmap, p)
-        for area, mask, own, raw in zip(AREAS, masks, owned, raw_counts, strict=True)
+        _area_view(area, raw, mask, own, robust, heights, pts, wmap, p, under)
+        for area, mask, own, raw, under in zip(AREAS, masks, owned, raw_counts, hidden, strict=True)
     ]
     return Perception(
         left=views[0],
@@ -265,6 +275,7 @@ def _area_view(
     pts: OrganisedPoints,
     wmap: WrinkleMap,
     p: PerceptionParams,
+    hidden: int = 0,
 ) -> AreaView:
     """One area's count and grasp points (``own``: where its grasp points are looked for)."""
     n, spacing = p.other_points.count, p.other_points.spacing_m
@@ -282,7 +293,18 @@ def _area_view(
         other_highest=highest[1:],
         other_wrinkled=wrinkled[1:],
         cloth_centre=_cloth_centre(own, pts),
+        hidden=hidden,
     )
+
+
+def _hidden(
+    heights: NDArray[np.float32], mask: NDArray[np.bool_], seen: int, p: PerceptionParams
+) -> int:
+    """Garments hidden under an area's cloth (none where no garment is seen)."""
+    if seen < 1:
+        return 0
+    c = p.count
+    return hidden_layers(heights, mask, c.hidden_quantile, c.hidden_base_m, c.hidden_layer_m)
 
 
 def _cloth_centre(mask: NDArray[np.bool_], pts: OrganisedPoints) -> tuple[float, float] | None:

@@ -81,7 +81,14 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "--recount",
         action="store_true",
         help="run no trial: count the frames a finished calibration kept (--frames, --log) "
-        "again with today's perception, and write the statistics files from those counts",
+        "again with today's perception, and write the statistics files from those counts "
+        "(a trial whose frame was not kept gives its grasp outcome and no observation)",
+    )
+    p.add_argument(
+        "--recounted-log",
+        type=Path,
+        metavar="FILE",
+        help="with --recount: write the recounted trials to FILE, a trial log --add reads",
     )
     p.add_argument(
         "--histogram-out",
@@ -282,15 +289,32 @@ def _run_trials(
     return ordered
 
 
+def _write_trial_log(path: Path, header: dict[str, Any], trials: Sequence[TrialResult]) -> None:
+    """``trials`` as a trial log (header, trials, summary), written atomically."""
+    import io
+
+    from behaviors.episodes.episode_log import EpisodeLogWriter
+    from perception.files import write_text_atomic
+
+    text = io.StringIO()
+    log = EpisodeLogWriter(text)
+    log.write(header)
+    for trial in trials:
+        log.write({"type": "trial", **trial.to_dict()})
+    used = sum(1 for t in trials if t.taken is not None)
+    log.write({"type": "summary", "used": used, "discarded": len(trials) - used})
+    write_text_atomic(path, text.getvalue())
+
+
 def _recounted(
-    log_path: Path, header: dict[str, Any], frames: Path, planned: int
+    log_path: Path, header: dict[str, Any], frames: Path, planned: int, world: str
 ) -> list[TrialResult]:
     """The finished calibration's trials (``log_path``, written with ``header``), each
-    frame kept in ``frames`` counted again by every perception mode.
+    frame kept in ``frames`` counted again by every perception mode as in ``world``.
 
     Raises:
         ExecutiveInputError: the log is another calibration's or unfinished, or a frame
-            is missing.
+            file is no frame.
     """
     from behaviors.lab.calibration import recount
     from perception.errors import PerceptionInputError
@@ -303,7 +327,7 @@ def _recounted(
             f"{log_path}: trials: expected all {planned} of the calibration, found {len(trials)}"
         )
     try:
-        return [recount(t, frames) for t in trials]
+        return [recount(t, frames, world) for t in trials]
     except PerceptionInputError as bad:
         raise ExecutiveInputError(f"{bad} (--frames: the folder the calibration kept)") from None
 
@@ -337,6 +361,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         raise ExecutiveInputError(
             "calibrate: --recount: expected --world, --frames and --log of the calibration"
         )
+    if args.recounted_log and not args.recount:
+        raise ExecutiveInputError("calibrate: --recounted-log: expected --recount as well")
     scenario = load_scenario(args.garments)
     pool = () if args.world else scenario.garments
     cap = model.buckets.cap
@@ -375,7 +401,15 @@ def _calibrate(args: argparse.Namespace) -> int:
     if rows is not None:
         header["rows"] = rows
     if args.recount:
-        ordered = _recounted(log_path, header, args.frames, len(specs))
+        ordered = _recounted(log_path, header, args.frames, len(specs), args.world)
+        unseen = sum(1 for t in ordered if t.taken is not None and t.seen_left < 0)
+        if unseen:
+            print(
+                f"{unseen} trials of {log_path} had no kept frame: their grasp outcomes "
+                "count, their observations do not"
+            )
+        if args.recounted_log:
+            _write_trial_log(args.recounted_log, header, ordered)
     else:
         ordered = _run_trials(args, header, specs, log_path, kinds, model)
     earlier = [r for path in args.add for r in read_trial_log(path)]
@@ -414,6 +448,14 @@ def _calibrate(args: argparse.Namespace) -> int:
                 "calibration's log); found trials without it"
             ) from None
         seen_by = f", frames counted by {counted}" if counted else ""
+        if args.recount:
+            observed = sum(
+                1 for t in [*earlier, *ordered] if t.taken is not None and t.seen_left >= 0
+            )
+            seen_by += (
+                f" (recounted: the observation table from the {observed} trials whose frame "
+                "was kept)"
+            )
         provenance = (
             f"Measured in the twin (clothsep {package_version()}): {tables.used} trials used, "
             f"{tables.discarded} discarded, {args.trials} per cell, seed {args.seed}{added}, "

@@ -155,22 +155,27 @@ def frame_file(folder: Path, index: int) -> Path:
     return folder / f"trial-{index:04d}.npz"
 
 
-def recount(result: TrialResult, folder: Path) -> TrialResult:
+def recount(result: TrialResult, folder: Path, world: str) -> TrialResult:
     """``result`` with its frame (kept in ``folder``) counted again by every mode of
-    ``MODES`` with today's perception (RANSAC drawn from the trial's seed); a
-    discarded trial, which measured nothing, as it was.
+    ``MODES`` with today's perception as in ``world`` (RANSAC drawn from the trial's
+    seed); a discarded trial, which measured nothing, as it was; a trial whose frame
+    was not kept with no observation (seen −1 in every mode: its grasp outcome still
+    counts, :func:`behaviors.lab.calibration_tables.count`).
 
     Raises:
-        perception.errors.PerceptionInputError: the trial's frame is not in ``folder``
-            or is no frame file.
+        perception.errors.PerceptionInputError: the trial's frame file is no frame file.
     """
     from behaviors.episodes.wiring import perceive_in_modes
     from perception.frame import load_frame
 
     if result.taken is None:
         return result
-    frame = load_frame(frame_file(folder, result.index))
-    percepts = perceive_in_modes(frame, np.random.default_rng(result.seed), MODES)
+    path = frame_file(folder, result.index)
+    if not path.exists():
+        unseen: dict[str, list[int]] = {mode: [-1, -1] for mode in MODES}
+        return replace(result, seen_left=-1, seen_right=-1, seen_modes=unseen)
+    frame = load_frame(path)
+    percepts = perceive_in_modes(frame, np.random.default_rng(result.seed), MODES, world)
     seen_modes: dict[str, list[int]] = {m: [p.seen_left, p.seen_right] for m, p in percepts.items()}
     left, right = seen_modes[MODES[0]]
     return replace(result, seen_left=left, seen_right=right, seen_modes=seen_modes)
@@ -185,7 +190,8 @@ class TrialResult:
         present: garments in the grasped area at the frame (ground truth; the
             spec's count for a fresh pile).
         seen_left, seen_right: garments perception saw per area before the grasp
-            (-1 if the trial was discarded before the frame).
+            (-1 if the trial was discarded before the frame, or was recounted
+            without its frame: :func:`recount`).
         taken: garments carried at the end of the lift, ``None`` if discarded.
         note: what happened (the grasp's failure reason, "" if it succeeded) or
             why the trial was discarded.
@@ -357,7 +363,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     except PhysicsFault as fault:
         return result((-1, -1), None, f"discarded: pile: {fault}")
     try:
-        perception = PerceptionAdapter(perception_rng)
+        perception = PerceptionAdapter(perception_rng, world=spec.world)
         if spec.handled:
             carry_pile_left(adapter, perception)
             truth = adapter.ground_truth()
@@ -368,7 +374,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         if spec.frames:
             save_frame(frame_file(Path(spec.frames), spec.index), frame)
         if spec.world:  # MODES[0] last: the stream goes on from the mode grasped with
-            percepts = perceive_in_modes(frame, perception_rng, MODES[::-1])
+            percepts = perceive_in_modes(frame, perception_rng, MODES[::-1], spec.world)
             seen_modes.update({m: [p.seen_left, p.seen_right] for m, p in percepts.items()})
             percept = percepts[MODES[0]]
         else:

@@ -67,7 +67,8 @@ def count(
         used += 1
         grasp[r.kind][bucket(int(r.present)), bucket(int(r.taken))] += 1
         for present, seen in r.observation_samples(mode):
-            observe[bucket(int(present)), bucket(int(seen))] += 1
+            if seen >= 0:  # -1: recounted without its frame, no observation
+                observe[bucket(int(present)), bucket(int(seen))] += 1
     return CountTables(grasp, observe, used, discarded)
 
 
