@@ -16,9 +16,8 @@
 format: clothsep-statistics/1
 name: twin-laundry-seed13
 provenance: 'Measured in the twin (clothsep 0.1.0): 1317 trials used, 3 discarded, 20 per cell, seed 13;
-  plus the 440 trials of calibration-laundry-seed12-recounted.jsonl (sha256 240f4d1f6ec249a4), world laundry,
-  frames counted by the project''s perception (recounted: the observation table from the 783 trials whose
-  frame was kept); actions and settings from paper.yaml.'
+  plus the 440 trials of calibration-laundry-seed12.jsonl (sha256 e77e62e0ccae25e5), world laundry, frames
+  counted by the project''s perception; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -38,13 +37,13 @@ observe:
   left: &id001
     units: counts
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
-    trials: 1566
+    trials: 2634
     table:
-    - [781, 0, 0, 0, 1]
-    - [0, 204, 8, 0, 0]
-    - [0, 24, 155, 15, 0]
-    - [0, 3, 28, 110, 47]
-    - [0, 0, 1, 22, 167]
+    - [1315, 1, 0, 0, 0]
+    - [0, 332, 0, 0, 0]
+    - [0, 162, 164, 2, 0]
+    - [0, 77, 113, 135, 3]
+    - [0, 45, 79, 75, 131]
   right: *id001
 grasp:
   move R->L highest deep/config-1:

@@ -207,13 +207,14 @@ class CountParams:
             that no step keeps apart are one garment only if together they
             show at most this many colour classes (a garment has a base
             colour and at most one accent).
-        hidden_layers: (``project`` mode only) add to an area's count the garments
-            its visible cloth stands high enough to hide (:mod:`perception.hidden`).
+        hidden_layers: (``project`` mode only) add one to an area's count when its
+            visible cloth stands high enough to hide a garment (:mod:`perception.hidden`).
             Off by default: the heights below are the laundry world's (its Kinect's
             depth levels, its cloth), and the episodes turn it on there.
         hidden_quantile: the share of the area's cloth pixels whose height is read.
         hidden_base_m: at most this high (metres), no garment is hidden.
-        hidden_layer_m: each further hidden garment adds this height (metres).
+        hidden_max_seen: only where 1 .. this many garments are seen (more seen: the
+            pile is no longer told from a heap by its height).
     """
 
     stride: int = 2
@@ -239,7 +240,7 @@ class CountParams:
     hidden_layers: bool = False
     hidden_quantile: float = 0.4
     hidden_base_m: float = 0.011
-    hidden_layer_m: float = 0.012
+    hidden_max_seen: int = 2
 
 
 #: How garments are counted per area (:attr:`PerceptionParams.mode`):
@@ -280,10 +281,10 @@ class PerceptionParams:
                 f"found {cuts}"
             )
         c = self.count
-        if not 0.0 < c.hidden_quantile < 1.0 or c.hidden_layer_m <= 0.0 or c.hidden_base_m < 0.0:
+        if not 0.0 < c.hidden_quantile < 1.0 or c.hidden_base_m < 0.0 or c.hidden_max_seen < 1:
             raise PerceptionInputError(
                 "params: count.hidden_*: expected a quantile in (0, 1), a base >= 0 m and a "
-                f"layer > 0 m, found {c.hidden_quantile}, {c.hidden_base_m}, {c.hidden_layer_m}"
+                f"max seen >= 1, found {c.hidden_quantile}, {c.hidden_base_m}, {c.hidden_max_seen}"
             )
         if self.mode not in PERCEPTION_MODES:
             raise PerceptionInputError(

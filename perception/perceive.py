@@ -42,7 +42,7 @@ from perception.garments import (
     visible_area_m2,
 )
 from perception.grasp import GraspPoint, WrinkledPoint
-from perception.hidden import hidden_layers
+from perception.hidden import stands_on_hidden_cloth
 from perception.highest import highest_point, highest_points, robust_heights
 from perception.histogram import count_colour_histogram
 from perception.params import PerceptionParams
@@ -73,8 +73,8 @@ class AreaView:
             garment).  None: the same as ``mask``.
         cloth_centre: ``(x, y)`` world metres, the mean of the visible cloth in
             ``grasp_mask`` (where a garment grasped here lies around); None if none.
-        hidden: garments counted as lying under the visible cloth (not seen:
-            :mod:`perception.hidden`), part of ``raw_count``.
+        hidden: 1 if a garment is counted as lying under the visible cloth (not
+            seen: :mod:`perception.hidden`), else 0; part of ``raw_count``.
     """
 
     area: Area
@@ -300,11 +300,12 @@ def _area_view(
 def _hidden(
     heights: NDArray[np.float32], mask: NDArray[np.bool_], seen: int, p: PerceptionParams
 ) -> int:
-    """Garments hidden under an area's cloth (none where no garment is seen)."""
-    if seen < 1:
-        return 0
+    """1 if a garment lies hidden under an area's cloth (only where 1 .. ``hidden_max_seen``
+    are seen), else 0."""
     c = p.count
-    return hidden_layers(heights, mask, c.hidden_quantile, c.hidden_base_m, c.hidden_layer_m)
+    if not 1 <= seen <= c.hidden_max_seen:
+        return 0
+    return int(stands_on_hidden_cloth(heights, mask, c.hidden_quantile, c.hidden_base_m))
 
 
 def _cloth_centre(mask: NDArray[np.bool_], pts: OrganisedPoints) -> tuple[float, float] | None:

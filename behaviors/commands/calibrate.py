@@ -307,10 +307,10 @@ def _write_trial_log(path: Path, header: dict[str, Any], trials: Sequence[TrialR
 
 
 def _recounted(
-    log_path: Path, header: dict[str, Any], frames: Path, planned: int, world: str
+    log_path: Path, header: dict[str, Any], frames: Path, planned: int
 ) -> list[TrialResult]:
     """The finished calibration's trials (``log_path``, written with ``header``), each
-    frame kept in ``frames`` counted again by every perception mode as in ``world``.
+    frame kept in ``frames`` counted again by every perception mode.
 
     Raises:
         ExecutiveInputError: the log is another calibration's or unfinished, or a frame
@@ -327,7 +327,7 @@ def _recounted(
             f"{log_path}: trials: expected all {planned} of the calibration, found {len(trials)}"
         )
     try:
-        return [recount(t, frames, world) for t in trials]
+        return [recount(t, frames) for t in trials]
     except PerceptionInputError as bad:
         raise ExecutiveInputError(f"{bad} (--frames: the folder the calibration kept)") from None
 
@@ -401,7 +401,7 @@ def _calibrate(args: argparse.Namespace) -> int:
     if rows is not None:
         header["rows"] = rows
     if args.recount:
-        ordered = _recounted(log_path, header, args.frames, len(specs), args.world)
+        ordered = _recounted(log_path, header, args.frames, len(specs))
         unseen = sum(1 for t in ordered if t.taken is not None and t.seen_left < 0)
         if unseen:
             print(

@@ -56,7 +56,7 @@ from behaviors.executive.ports import (
 from behaviors.executive.task import TaskAction, TaskModel
 from perception.frame import Frame
 from perception.grasp import GraspPoint as PerceivedPoint
-from perception.params import CountParams, PerceptionMode, PerceptionParams
+from perception.params import PerceptionMode, PerceptionParams
 from perception.perceive import AreaView, perceive
 from planning.clothes import ClothesModel, load_clothes_model
 from planning.policy_files import read_policy
@@ -324,26 +324,16 @@ def world_pile(
 # -- perception ----------------------------------------------------------------------------
 
 
-def perception_params(mode: PerceptionMode, world: str) -> PerceptionParams:
-    """The perception of ``mode`` in ``world`` (a :data:`twin.world.WORLDS` name; "" is
-    the clean world).  Every world but the clean one counts with the hidden-garment cue
-    (:mod:`perception.hidden`), whose heights are the laundry world's Kinect depth levels;
-    the clean world's model was calibrated without it."""
-    clean = world in ("", "clean")
-    return PerceptionParams(mode=mode, count=CountParams(hidden_layers=not clean))
-
-
 def perceive_in_modes(
-    frame: Frame, rng: np.random.Generator, modes: Sequence[PerceptionMode], world: str
+    frame: Frame, rng: np.random.Generator, modes: Sequence[PerceptionMode]
 ) -> dict[PerceptionMode, Percept]:
-    """``frame`` perceived by each of ``modes`` in turn (as in ``world``), each with the same
-    RANSAC draws (``rng`` is set back to its state before each); ``rng`` ends as the last
-    mode left it."""
+    """``frame`` perceived by each of ``modes`` in turn, each with the same RANSAC draws
+    (``rng`` is set back to its state before each); ``rng`` ends as the last mode left it."""
     state = rng.bit_generator.state
     percepts: dict[PerceptionMode, Percept] = {}
     for mode in modes:
         rng.bit_generator.state = state
-        percepts[mode] = PerceptionAdapter(rng, mode=mode, world=world).perceive(frame)
+        percepts[mode] = PerceptionAdapter(rng, mode=mode).perceive(frame)
     return percepts
 
 
@@ -354,15 +344,12 @@ class PerceptionAdapter:
         rng: the perception stream (RANSAC draws).
         mode: how garments are counted (``perception.params.PerceptionMode``: the
             project's count, the default, or the paper's colour histogram).
-        world: the world the frames come from (:func:`perception_params`).
     """
 
-    def __init__(
-        self, rng: np.random.Generator, mode: PerceptionMode = "project", *, world: str
-    ) -> None:
+    def __init__(self, rng: np.random.Generator, mode: PerceptionMode = "project") -> None:
         self.rng = rng
         self.mode: PerceptionMode = mode
-        self.params = perception_params(mode, world)
+        self.params = PerceptionParams(mode=mode)
 
     def perceive(self, frame: object) -> Percept:
         assert isinstance(frame, Frame)
@@ -424,7 +411,7 @@ def build_real(
         raise
     return Components(
         twin=twin,
-        perception=PerceptionAdapter(seeds.perception, scenario.perception, world=scenario.world),
+        perception=PerceptionAdapter(seeds.perception, scenario.perception),
         planner=planner,
         model=model,
     )

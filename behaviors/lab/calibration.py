@@ -155,9 +155,9 @@ def frame_file(folder: Path, index: int) -> Path:
     return folder / f"trial-{index:04d}.npz"
 
 
-def recount(result: TrialResult, folder: Path, world: str) -> TrialResult:
+def recount(result: TrialResult, folder: Path) -> TrialResult:
     """``result`` with its frame (kept in ``folder``) counted again by every mode of
-    ``MODES`` with today's perception as in ``world`` (RANSAC drawn from the trial's
+    ``MODES`` with today's perception (RANSAC drawn from the trial's
     seed); a discarded trial, which measured nothing, as it was; a trial whose frame
     was not kept with no observation (seen −1 in every mode: its grasp outcome still
     counts, :func:`behaviors.lab.calibration_tables.count`).
@@ -175,7 +175,7 @@ def recount(result: TrialResult, folder: Path, world: str) -> TrialResult:
         unseen: dict[str, list[int]] = {mode: [-1, -1] for mode in MODES}
         return replace(result, seen_left=-1, seen_right=-1, seen_modes=unseen)
     frame = load_frame(path)
-    percepts = perceive_in_modes(frame, np.random.default_rng(result.seed), MODES, world)
+    percepts = perceive_in_modes(frame, np.random.default_rng(result.seed), MODES)
     seen_modes: dict[str, list[int]] = {m: [p.seen_left, p.seen_right] for m, p in percepts.items()}
     left, right = seen_modes[MODES[0]]
     return replace(result, seen_left=left, seen_right=right, seen_modes=seen_modes)
@@ -363,7 +363,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     except PhysicsFault as fault:
         return result((-1, -1), None, f"discarded: pile: {fault}")
     try:
-        perception = PerceptionAdapter(perception_rng, world=spec.world)
+        perception = PerceptionAdapter(perception_rng)
         if spec.handled:
             carry_pile_left(adapter, perception)
             truth = adapter.ground_truth()
@@ -374,7 +374,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         if spec.frames:
             save_frame(frame_file(Path(spec.frames), spec.index), frame)
         if spec.world:  # MODES[0] last: the stream goes on from the mode grasped with
-            percepts = perceive_in_modes(frame, perception_rng, MODES[::-1], spec.world)
+            percepts = perceive_in_modes(frame, perception_rng, MODES[::-1])
             seen_modes.update({m: [p.seen_left, p.seen_right] for m, p in percepts.items()})
             percept = percepts[MODES[0]]
         else:

@@ -296,11 +296,11 @@ def _streams(spec: PileSpec) -> tuple[TwinConfig, np.random.Generator]:
     )
 
 
-def _perceive(frame: Frame, rng: np.random.Generator, mode: PerceptionMode, world: str) -> Percept:
-    """The executive's perception call on a pile's frame, counting in ``mode`` as in ``world``."""
+def _perceive(frame: Frame, rng: np.random.Generator, mode: PerceptionMode = "project") -> Percept:
+    """The executive's perception call on a pile's frame, counting in ``mode``."""
     from behaviors.episodes.wiring import PerceptionAdapter
 
-    return PerceptionAdapter(rng, mode, world=world).perceive(frame)
+    return PerceptionAdapter(rng, mode).perceive(frame)
 
 
 def _seen(spec: PileSpec, frame: Frame) -> dict[str, Any]:
@@ -308,7 +308,7 @@ def _seen(spec: PileSpec, frame: Frame) -> dict[str, Any]:
     each mode perceives with a fresh copy of the pile's perception stream."""
     out: dict[str, Any] = dict.fromkeys(sorted(_ALL_SEEN), -1)
     for mode in spec.perception:
-        percept = _perceive(frame, _streams(spec)[1], mode, spec.world)
+        percept = _perceive(frame, _streams(spec)[1], mode)
         left, right = SEEN_FIELDS[mode]
         out[left], out[right] = percept.seen_left, percept.seen_right
     return out
@@ -333,7 +333,7 @@ def run_pile(spec: PileSpec) -> PileResult:
             from behaviors.episodes.wiring import PerceptionAdapter
             from behaviors.lab.calibration import carry_pile_left
 
-            carry_pile_left(adapter, PerceptionAdapter(_streams(spec)[1], world=spec.world))
+            carry_pile_left(adapter, PerceptionAdapter(_streams(spec)[1]))
         frame = adapter.capture()
         seen_by_mode = _seen(spec, frame)
         truth = adapter.twin.ground_truth()

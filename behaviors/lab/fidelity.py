@@ -269,7 +269,7 @@ def run_trial(spec: FidelitySpec) -> FidelityResult:
         return result({}, None, f"discarded: pile: {fault}")
     try:
         frame = adapter.capture()
-        percepts = perceive_in_modes(frame, perception_rng, MODES, spec.world)
+        percepts = perceive_in_modes(frame, perception_rng, MODES)
         seen: dict[str, list[int]] = {m: [p.seen_left, p.seen_right] for m, p in percepts.items()}
         if spec.kind == "look":
             return result(seen, 0, "")

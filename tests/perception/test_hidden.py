@@ -16,44 +16,58 @@ import pytest
 
 from perception.errors import PerceptionInputError
 from perception.frame import load_frame
-from perception.hidden import hidden_layers
+from perception.hidden import stands_on_hidden_cloth
 from perception.params import CountParams, PerceptionParams
 from perception.perceive import perceive
 
 DATA = Path(__file__).parent / "data"
-BASE_M, LAYER_M = 0.011, 0.012
+BASE_M = 0.011
 
 
-def _hidden(heights: np.ndarray) -> int:
+def _hides(heights: np.ndarray) -> bool:
     everywhere = np.ones(heights.shape, dtype=bool)
-    return hidden_layers(heights.astype(np.float32), everywhere, 0.4, BASE_M, LAYER_M)
+    return stands_on_hidden_cloth(heights.astype(np.float32), everywhere, 0.4, BASE_M)
 
 
 @pytest.mark.parametrize(
-    ("level_m", "hidden"),
-    [(0.006, 0), (0.011, 0), (0.0115, 1), (0.016, 1), (0.0229, 1), (0.0231, 2), (0.040, 3)],
+    ("level_m", "hides"), [(0.006, False), (0.011, False), (0.0115, True), (0.040, True)]
 )
-def test_cloth_standing_higher_hides_one_garment_per_layer(level_m: float, hidden: int) -> None:
+def test_cloth_standing_higher_than_one_layer_hides_a_garment(level_m: float, hides: bool) -> None:
     heights = np.full((10, 10), level_m)
     heights[:2] = 0.060  # a fold standing high over a fifth of the cloth changes nothing
-    assert _hidden(heights) == hidden
+    assert _hides(heights) is hides
 
 
 def test_a_low_quantile_reads_the_cloth_not_its_folds() -> None:
     heights = np.full((10, 10), 0.006)
     heights[:5] = 0.030  # half the cloth raised: the 40 % height is still one layer
-    assert _hidden(heights) == 0
+    assert not _hides(heights)
     heights[:7] = 0.030  # most of it raised: something lies under it
-    assert _hidden(heights) == 2
+    assert _hides(heights)
 
 
 def test_pixels_without_depth_and_empty_areas_hide_nothing() -> None:
     heights = np.full((4, 4), np.nan)
-    assert _hidden(heights) == 0
+    assert not _hides(heights)
     heights[0, 0] = 0.020
-    assert _hidden(heights) == 1  # the one return there is
+    assert _hides(heights)  # the one return there is
     none = np.zeros((4, 4), dtype=bool)
-    assert hidden_layers(heights.astype(np.float32), none, 0.4, BASE_M, LAYER_M) == 0
+    assert not stands_on_hidden_cloth(heights.astype(np.float32), none, 0.4, BASE_M)
+
+
+def test_the_cue_adds_one_garment_only_where_few_are_seen() -> None:
+    from perception.synthetic import PALETTE, add_layer, rectangle
+    from tests.perception.scenes import shoot, table
+
+    field = table()
+    for n, x in enumerate((0.16, 0.30, 0.44)):  # three garments side by side, 25 mm thick
+        field = add_layer(field, rectangle(field, (x, 0.0), (0.12, 0.20), 0.0, 0.025), PALETTE[n])
+    frame = shoot(field)
+    cue = {m: CountParams(hidden_layers=True, hidden_max_seen=m) for m in (2, 3)}
+    assert perceive(frame).observation == (0, 3)
+    assert perceive(frame, PerceptionParams(count=cue[2])).observation == (0, 3)
+    seen = perceive(frame, PerceptionParams(count=cue[3]))
+    assert seen.observation == (0, 4) and seen.right.hidden == 1  # at most one added
 
 
 def test_a_garment_wholly_under_another_is_counted_by_the_cue() -> None:
@@ -77,7 +91,7 @@ def test_a_lone_garment_stays_one_with_the_cue() -> None:
     [
         CountParams(hidden_quantile=0.0),
         CountParams(hidden_quantile=1.0),
-        CountParams(hidden_layer_m=0.0),
+        CountParams(hidden_max_seen=0),
         CountParams(hidden_base_m=-0.001),
     ],
 )

@@ -26,10 +26,8 @@ def _two_greens_apart() -> Frame:
 
 def test_the_adapter_counts_in_its_mode() -> None:
     frame = _two_greens_apart()
-    project = PerceptionAdapter(np.random.default_rng(0), world="clean").perceive(frame)
-    paper = PerceptionAdapter(np.random.default_rng(0), "colour-histogram", world="clean").perceive(
-        frame
-    )
+    project = PerceptionAdapter(np.random.default_rng(0)).perceive(frame)
+    paper = PerceptionAdapter(np.random.default_rng(0), "colour-histogram").perceive(frame)
     assert (project.seen_left, project.seen_right) == (0, 2)
     assert (paper.seen_left, paper.seen_right) == (0, 1)  # one colour: one garment
     assert project.grasp_points == paper.grasp_points  # the same grasp points
@@ -58,12 +56,3 @@ def test_build_real_gives_perception_the_scenario_mode(
     parts = build_real(scenario, seed_streams(scenario.seed))
     assert isinstance(parts.perception, PerceptionAdapter)
     assert parts.perception.mode == mode == parts.perception.params.mode
-
-
-def test_every_world_but_the_clean_one_counts_hidden_garments() -> None:
-    from behaviors.episodes.wiring import perception_params
-
-    assert perception_params("project", "laundry").count.hidden_layers
-    assert not perception_params("project", "clean").count.hidden_layers
-    assert not perception_params("project", "").count.hidden_layers  # the lab's clean piles
-    assert perception_params("colour-histogram", "laundry").mode == "colour-histogram"

@@ -91,7 +91,7 @@ def test_every_logged_step_records_what_perception_saw_outside_the_areas(
 
 def test_the_perception_adapter_carries_stray_cloth_into_the_percept() -> None:
     frame = shoot(strip(strip(table(), -0.03, 0.03, y=0.2), 0.15, 0.35, colour=2))
-    percept = PerceptionAdapter(np.random.default_rng(0), world="clean").perceive(frame)
+    percept = PerceptionAdapter(np.random.default_rng(0)).perceive(frame)
     assert (percept.seen_left, percept.seen_right, percept.stray_seen) == (0, 1, 1)
     assert abs(percept.stray_area_m2 - 0.0072) < 0.0008
 
@@ -99,7 +99,7 @@ def test_the_perception_adapter_carries_stray_cloth_into_the_percept() -> None:
 def test_the_adapter_says_which_area_stray_cloth_is_nearer_and_where_its_highest_point_is() -> None:
     # Synthetic table: the left area ends at x = -0.05, the right begins at +0.05.
     frame = shoot(strip(table(), -0.045, 0.015, y=0.2))
-    percept = PerceptionAdapter(np.random.default_rng(0), world="clean").perceive(frame)
+    percept = PerceptionAdapter(np.random.default_rng(0)).perceive(frame)
     assert (percept.seen_left, percept.seen_right) == (0, 0)
     assert percept.stray_seen == 1 and percept.stray_near == (1, 0)
     point = percept.stray_points[("left", "highest")]

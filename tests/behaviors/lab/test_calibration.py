@@ -190,15 +190,15 @@ def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_pat
     # the kept frame is the one counted: counted again, it gives the trial's counts
     kept = perceive(load_frame(frame_file(tmp_path, spec.index)))
     assert [kept.left.raw_count, kept.right.raw_count] == result.seen_modes["project"]
-    assert recount(result, tmp_path, "laundry") == result
+    assert recount(result, tmp_path) == result
     # a trial whose frame was not kept keeps its grasp outcome and gives no observation
-    unseen = recount(result, tmp_path / "elsewhere", "laundry")
+    unseen = recount(result, tmp_path / "elsewhere")
     assert unseen.taken == result.taken and unseen.seen_left == unseen.seen_right == -1
     assert count([unseen], [REMOVE_KIND]).observe.sum() == 0
     assert count([unseen], [REMOVE_KIND]).grasp[REMOVE_KIND].sum() == 1
     frame_file(tmp_path, spec.index).write_text("not a frame")
     with pytest.raises(PerceptionInputError):
-        recount(result, tmp_path, "laundry")
+        recount(result, tmp_path)
 
 
 @pytest.mark.parametrize(
