@@ -209,8 +209,10 @@ class CountParams:
             colour and at most one accent).
         hidden_layers: (``project`` mode only) add one to an area's count when its
             visible cloth stands high enough to hide a garment (:mod:`perception.hidden`).
-            Off by default: the heights below are the laundry world's (its Kinect's
-            depth levels, its cloth), and the episodes turn it on there.
+            Off, and no world turns it on: its heights are the laundry world's (its
+            Kinect's depth levels, its cloth), and there, in episodes, it counted heaps
+            the robot had dropped many times as more than they held
+            (docs/perception.md, *Hidden garments*).
         hidden_quantile: the share of the area's cloth pixels whose height is read.
         hidden_base_m: at most this high (metres), no garment is hidden.
         hidden_max_seen: only where 1 .. this many garments are seen (more seen: the
