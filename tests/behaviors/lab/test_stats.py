@@ -313,9 +313,13 @@ def test_the_committed_counting_benches_intervals_print_as_before() -> None:
                 for row in group["right_vs_present"] + group["right_vs_visible"]:
                     if not row["total"]:
                         continue
-                    assert old_wilson(row["right"], row["total"]) == pytest.approx(
-                        (row["low"], row["high"]), abs=1e-12
-                    )
+                    stored = pytest.approx((row["low"], row["high"]), abs=1e-12)
+                    # written by the hand-written formula (older files) or by scipy's
+                    written = [
+                        old_wilson(row["right"], row["total"]),
+                        wilson(row["right"], row["total"]),
+                    ]
+                    assert any(w == stored for w in written), (path.name, row)
                     printed = [f"{100 * x:3.0f}" for x in (row["low"], row["high"])]
                     new = wilson(row["right"], row["total"])
                     assert [f"{100 * x:3.0f}" for x in new] == printed, (path.name, row)
