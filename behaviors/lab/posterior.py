@@ -114,7 +114,7 @@ def provenance(
     for log in logs:
         t = log.tally
         lines.append(
-            f"- log sha256 {log.sha256} {log.path.as_posix()} ({log.kind}): "
+            f"- log sha256 {log.sha256} {log.path.name} ({log.kind}): "
             f"grasp +{t.grasp_samples}, observe +{t.observation_samples}, set apart "
             f"{sum(t.grasp_apart.values())} grasp / {sum(t.observe_apart.values())} observation"
         )

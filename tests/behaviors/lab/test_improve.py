@@ -102,7 +102,8 @@ def test_rounds_learn_from_all_earlier_logs_and_run_on_fresh_seeds(
         header = read_log(folder / f"fake-seed{round_seeds(5, 3, i)[0]}.jsonl")[0]
         assert header["scenario"]["name"] == f"fake-three-round{i}"
     provenance = yaml.safe_load((out / "round-2" / "model.yaml").read_text())["provenance"]
-    assert provenance.count("log sha256") == 6 and "round-1/fake-seed8.jsonl" in provenance
+    assert provenance.count("log sha256") == 6 and " fake-seed8.jsonl (episode)" in provenance
+    assert str(out) not in provenance  # logs named by file name: no machine's paths
 
 
 def test_a_resumed_improve_reruns_nothing_done_and_keeps_the_policies(

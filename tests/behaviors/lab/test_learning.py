@@ -148,7 +148,8 @@ def test_the_base_counts_are_the_prior_and_the_rest_of_the_base_is_kept(tmp_path
     assert learned["provenance"].startswith(base["provenance"])
     for path in paths:
         digest = learning.hashlib.sha256(path.read_bytes()).hexdigest()
-        assert f"log sha256 {digest} {path.as_posix()} (episode)" in learned["provenance"]
+        assert f"log sha256 {digest} {path.name} (episode)" in learned["provenance"]
+        assert str(path.parent) not in learned["provenance"]
     assert f"added grasp[{SHALLOW}]: {expected[SHALLOW].tolist()}" in learned["provenance"]
 
 
