@@ -313,10 +313,10 @@ def _recounted(
     frame kept in ``frames`` counted again by every perception mode.
 
     Raises:
-        ExecutiveInputError: the log is another calibration's or unfinished, or a frame
-            file is no frame.
+        ExecutiveInputError: the log is another calibration's or unfinished, ``frames``
+            holds none of its frames (a wrong folder), or a frame file is no frame.
     """
-    from behaviors.lab.calibration import recount
+    from behaviors.lab.calibration import frame_file, recount
     from perception.errors import PerceptionInputError
 
     if not log_path.is_file():
@@ -325,6 +325,11 @@ def _recounted(
     if len(trials) != planned:
         raise ExecutiveInputError(
             f"{log_path}: trials: expected all {planned} of the calibration, found {len(trials)}"
+        )
+    if not any(frame_file(frames, t.index).is_file() for t in trials if t.taken is not None):
+        raise ExecutiveInputError(
+            f"{frames}: expected the frames the calibration kept (trial-NNNN.npz), "
+            f"found none of its {len(trials)} trials'"
         )
     try:
         return [recount(t, frames) for t in trials]
