@@ -209,6 +209,7 @@ def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_pat
         (["--rows", "4"], "calibrate: --rows: expected present rows 1..3 or gt3"),
         (["--histogram-out", "h.yaml"], "calibrate: --histogram-out: expected --world as well"),
         (["--world", "laundry", "--recount"], "calibrate: --recount: expected --world, --frames"),
+        (["--recounted-log", "r.jsonl"], "calibrate: --recounted-log: expected --recount as well"),
     ],
 )
 def test_bad_calibrate_arguments_get_one_line(
@@ -240,6 +241,23 @@ def test_an_earlier_trial_log_reads_back_and_a_bad_one_gets_one_line(tmp_path: P
     bad.write_text(json.dumps({"type": "header", "format": "other"}) + "\n")
     with pytest.raises(ExecutiveInputError, match=r"bad\.jsonl: format: expected"):
         read_trial_log(bad)
+
+
+def test_a_recounted_trial_log_reads_back_with_its_unseen_trials(tmp_path: Path) -> None:
+    import json
+
+    from behaviors.commands.calibrate import LOG_FORMAT, _write_trial_log, read_trial_log
+
+    seen = TrialResult(0, REMOVE_KIND, 2, "partial", 5, 1, 1, 1, "", "left", 0, False)
+    unseen = TrialResult(1, REMOVE_KIND, 1, "total", 5, -1, -1, 1, "", "left", 0, False)
+    failed = TrialResult(2, REMOVE_KIND, 1, "total", 5, 0, 0, None, "grasp missed")
+    log = tmp_path / "recounted.jsonl"
+    _write_trial_log(log, {"type": "header", "format": LOG_FORMAT}, [seen, unseen, failed])
+    assert read_trial_log(log) == [seen, unseen, failed]
+    summary = json.loads(log.read_text().splitlines()[-1])
+    assert summary == {"type": "summary", "used": 2, "discarded": 1}
+    tables = count(read_trial_log(log), [REMOVE_KIND])
+    assert tables.grasp[REMOVE_KIND].sum() == 2 and tables.observe.sum() == 2
 
 
 def test_a_resumed_calibration_keeps_whole_trials_and_refuses_another_ones_log(
