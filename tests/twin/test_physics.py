@@ -31,6 +31,7 @@ def _carried(seed: int, depth: GraspDepth) -> int:
         return len(twin.ground_truth().carried)
 
 
+@pytest.mark.slow
 def test_deep_grasp_carries_more_than_shallow_on_average() -> None:
     seeds = (1, 2, 3)
     deep = [_carried(s, GraspDepth.DEEP) for s in seeds]

@@ -24,6 +24,7 @@ CI = SCENARIO_DIR / "ci-2-partial.yaml"
 SEED = 4
 
 
+@pytest.mark.slow
 @pytest.mark.physics
 def test_passes_gymnasiums_checker_without_a_warning() -> None:
     env = gymnasium.make("clothsep/Twin-v0", scenario=CI)
@@ -39,6 +40,7 @@ def _plain(value: Any) -> Any:
     return json.loads(json.dumps(value))
 
 
+@pytest.mark.slow
 @pytest.mark.physics
 def test_driven_by_the_scenarios_planner_it_is_clothsep_run(tmp_path: Path) -> None:
     """The same actions, observations, rewards and ground truth, and the same physics: every

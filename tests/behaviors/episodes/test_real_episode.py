@@ -34,6 +34,7 @@ def _clothsep(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(command, capture_output=True, text=True, timeout=1200, check=False)
 
 
+@pytest.mark.slow
 @pytest.mark.physics
 def test_real_episode_ends_by_a_rule_and_replays_exactly(tmp_path: Path) -> None:
     assert POLICY.is_file(), "models/paper.policy (the solved paper model) is part of the repo"

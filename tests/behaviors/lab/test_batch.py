@@ -46,6 +46,7 @@ def test_workers_must_be_positive() -> None:
         run_batch(fail_on_one, [0], workers=0)
 
 
+@pytest.mark.slow
 def test_a_batch_on_a_ray_cluster_runs_each_job_in_its_own_worker(ray_cluster: str) -> None:
     seen: list[int] = []
     results = run_batch(
@@ -90,6 +91,7 @@ def test_sigterm_stops_the_batch_and_its_workers(tmp_path: Path) -> None:
     _sigterm_stops_the_workers(tmp_path, cluster=None)
 
 
+@pytest.mark.slow
 def test_sigterm_stops_a_batch_on_a_ray_cluster_and_its_workers(
     tmp_path: Path, ray_cluster: str
 ) -> None:

@@ -217,6 +217,7 @@ def test_other_benches_refuse_the_counting_options(capsys: pytest.CaptureFixture
     assert "bench twin: --piles: only for bench counting" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 @pytest.mark.physics
 def test_two_piles_twice_give_the_same_figures_and_their_kept_frames_too(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]

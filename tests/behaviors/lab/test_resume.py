@@ -112,6 +112,7 @@ def _episode_rows(path: Path) -> list[dict[str, object]]:
     return [line for line in lines if line["type"] == "episode"]
 
 
+@pytest.mark.slow
 @pytest.mark.physics
 def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_path: Path) -> None:
     scenario = _one_garment_scenario(tmp_path)
@@ -163,6 +164,7 @@ def test_a_killed_batch_resumes_to_the_uninterrupted_batch_byte_for_byte(tmp_pat
     assert f"{row['goal_percent']:.0f}" == _table(reference.stdout)[1].split()[3]
 
 
+@pytest.mark.slow
 @pytest.mark.physics
 def test_a_batch_on_a_ray_cluster_resumes_like_one_on_the_pool(
     tmp_path: Path, ray_cluster: str
