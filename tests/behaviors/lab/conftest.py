@@ -32,10 +32,3 @@ def ray_cluster() -> Iterator[str]:
     finally:
         subprocess.run([ray, "stop", "--force"], capture_output=True, env=env, timeout=120)
 
-
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """Every test on the Ray cluster in one xdist worker: each worker would start its own
-    session's cluster, and ``ray stop --force`` stops every Ray on the machine."""
-    for item in items:
-        if "ray_cluster" in getattr(item, "fixturenames", ()):
-            item.add_marker(pytest.mark.xdist_group("ray-cluster"))
