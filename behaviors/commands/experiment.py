@@ -33,6 +33,28 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         action="store_true",
         help="keep the episodes whose complete log is already in --out; run the others",
     )
+    p.add_argument(
+        "--estimate",
+        action="store_true",
+        help="print the batch's expected wall time on --workers and run nothing (from "
+        "recorded walls.jsonl files, else a few probe episodes)",
+    )
+    p.add_argument(
+        "--walls",
+        type=Path,
+        action="append",
+        default=[],
+        metavar="PATH",
+        help="with --estimate: more walls.jsonl files or folders of them (besides --out's "
+        "and results/walls/)",
+    )
+    p.add_argument(
+        "--probes",
+        type=int,
+        metavar="N",
+        help="with --estimate: episodes to probe a scenario with no recorded wall times "
+        "(default: --workers)",
+    )
     p.add_argument("--json", action="store_true", help="print the table as JSON")
     p.add_argument("--quiet", action="store_true", help="no per-episode lines, no progress")
     p.set_defaults(func=_experiment)
@@ -47,14 +69,58 @@ def _experiment(args: argparse.Namespace) -> int:
         raise ExecutiveInputError(f"experiment: --episodes: expected >= 1, found {args.episodes}")
     if args.workers < 1:
         raise ExecutiveInputError(f"experiment: --workers: expected >= 1, found {args.workers}")
+    if (args.walls or args.probes is not None) and not args.estimate:
+        raise ExecutiveInputError("experiment: --walls, --probes: expected --estimate as well")
+    if args.estimate and args.cluster:
+        raise ExecutiveInputError(
+            "experiment: --estimate: expected the local pool, not --cluster (the estimate "
+            "is for this machine's workers)"
+        )
+    if args.probes is not None and args.probes < 1:
+        raise ExecutiveInputError(f"experiment: --probes: expected >= 1, found {args.probes}")
     names = [load_scenario(path).name for path in args.scenarios]  # bad files fail here, first
     jobs = [
         EpisodeJob(str(path), seed, str(args.out / f"{name}-seed{seed}.jsonl"), os.getcwd())
         for path, name in zip(args.scenarios, names, strict=True)
         for seed in range(args.first_seed, args.first_seed + args.episodes)
     ]
+    if args.estimate:
+        return _estimate(args, jobs, names)
     with hold_folder(args.out):
         return _run_jobs(args, jobs)
+
+
+def _estimate(args: argparse.Namespace, jobs: list[EpisodeJob], names: list[str]) -> int:
+    import json
+
+    from behaviors.lab.episode_batch import WALLS_FILE
+    from behaviors.lab.estimate import (
+        COMMITTED_WALLS,
+        as_json,
+        estimate_scenario,
+        probe_episodes,
+        read_walls,
+        render,
+    )
+    from behaviors.lab.resume import finished_row
+
+    walls = read_walls([args.out / WALLS_FILE, COMMITTED_WALLS, *args.walls])
+    probes = args.probes if args.probes is not None else args.workers
+    estimates = []
+    for path, name in zip(args.scenarios, names, strict=True):
+        own = [job for job in jobs if job.scenario == str(path)]
+        done = [job for job in own if args.resume and finished_row(job) is not None]
+        to_run = [job.seed for job in own if job not in done]
+        estimates.append(
+            estimate_scenario(
+                name, str(path), to_run, len(done), walls, args.workers, probes, probe_episodes
+            )
+        )
+    if args.json:
+        print(json.dumps(as_json(estimates, args.workers), indent=2, sort_keys=True))
+    else:
+        print(render(estimates, args.workers))
+    return 0
 
 
 def _run_jobs(args: argparse.Namespace, jobs: list[EpisodeJob]) -> int:

@@ -1,0 +1,213 @@
+"""What a batch will cost before it runs: its expected wall time on this machine.
+
+``clothsep experiment ... --estimate`` prints, per scenario, the episodes still
+to run (with ``--resume``, those whose complete log is in ``--out`` are not),
+the wall seconds one of its episodes takes, and the batch's expected wall time
+on its workers: the mean wall time per episode × episodes to run ÷ workers.
+
+The wall times come from the ``walls.jsonl`` files earlier batches of the same
+scenario wrote (``--out``'s own, the committed ones under ``results/walls/``,
+any given with ``--walls``), those measured with the same number of workers
+side by side first (else the nearest count: contention changes an episode's
+wall time, so the estimate says which it used).  A scenario with none is
+probed: a few of its episodes run in a scratch folder, are timed and thrown
+away.  Nothing is written to ``--out``.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+#: The committed wall-time files (``results/walls/*.jsonl``) of this checkout.
+COMMITTED_WALLS = Path(__file__).resolve().parents[2] / "results" / "walls"
+
+#: Wall seconds per episode, per worker count they were measured at.
+WallsByWorkers = dict[int, list[float]]
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """One scenario's share of a batch.
+
+    Attributes:
+        scenario: the scenario's name.
+        to_run: episodes the batch would run.
+        done: episodes already finished in ``--out`` (resumed, not run again).
+        mean_s, median_s: wall seconds per episode over the samples.
+        samples: episodes the wall times come from.
+        measured_workers: workers side by side when they were measured.
+        source: where they come from (file names, or the probes).
+    """
+
+    scenario: str
+    to_run: int
+    done: int
+    mean_s: float
+    median_s: float
+    samples: int
+    measured_workers: int
+    source: str
+
+    def seconds(self, workers: int) -> float:
+        """Expected wall seconds of the episodes to run on ``workers`` side by side."""
+        return self.mean_s * self.to_run / max(workers, 1)
+
+
+def read_walls(paths: Iterable[Path]) -> dict[str, tuple[WallsByWorkers, list[str]]]:
+    """Per scenario name, its wall seconds per worker count and the files holding them.
+
+    ``paths`` are ``walls.jsonl`` files or folders of them (``*.jsonl``); a missing
+    path is skipped.  Within a file the latest line of each (scenario, seed,
+    workers) counts (a resumed batch appends); unreadable lines are skipped.
+    """
+    walls: dict[str, tuple[WallsByWorkers, list[str]]] = {}
+    for path in _files(paths):
+        latest: dict[tuple[str, int, int], float] = {}
+        for line in path.read_text(encoding="utf-8").splitlines():
+            try:
+                obj = json.loads(line)
+                key = (str(obj["scenario"]), int(obj["seed"]), int(obj["workers"]))
+                latest[key] = float(obj["wall_s"])
+            except (ValueError, KeyError, TypeError):
+                continue
+        for (name, _, workers), seconds in latest.items():
+            by_workers, files = walls.setdefault(name, ({}, []))
+            by_workers.setdefault(workers, []).append(seconds)
+            if path.name not in files:
+                files.append(path.name)
+    return walls
+
+
+def _files(paths: Iterable[Path]) -> list[Path]:
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files.extend(sorted(path.glob("*.jsonl")))
+        elif path.is_file():
+            files.append(path)
+    return files
+
+
+def nearest_workers(by_workers: WallsByWorkers, workers: int) -> int:
+    """The worker count of ``by_workers`` closest to ``workers`` (the fewer on a tie)."""
+    return min(by_workers, key=lambda w: (abs(w - workers), w))
+
+
+def estimate_from(
+    scenario: str, to_run: int, done: int, seconds: Sequence[float], workers: int, source: str
+) -> Estimate:
+    """An :class:`Estimate` from wall ``seconds`` measured at ``workers`` side by side."""
+    return Estimate(
+        scenario=scenario,
+        to_run=to_run,
+        done=done,
+        mean_s=statistics.fmean(seconds),
+        median_s=statistics.median(seconds),
+        samples=len(seconds),
+        measured_workers=workers,
+        source=source,
+    )
+
+
+#: Runs a scenario's probe episodes (scenario file, seeds, workers) and returns
+#: their wall seconds.
+Probe = Callable[[str, Sequence[int], int], list[float]]
+
+
+def estimate_scenario(
+    scenario: str,
+    path: str,
+    seeds_to_run: Sequence[int],
+    done: int,
+    walls: dict[str, tuple[WallsByWorkers, list[str]]],
+    workers: int,
+    probes: int,
+    probe: Probe,
+) -> Estimate:
+    """One scenario's estimate: from ``walls`` if they hold it, else from ``probes``
+    episodes (the first seeds to run) that ``probe`` runs on ``workers``."""
+    if scenario in walls:
+        by_workers, files = walls[scenario]
+        measured = nearest_workers(by_workers, workers)
+        source = ", ".join(files)
+        return estimate_from(
+            scenario, len(seeds_to_run), done, by_workers[measured], measured, source
+        )
+    if not seeds_to_run:
+        return Estimate(scenario, 0, done, 0.0, 0.0, 0, workers, "nothing to run")
+    count = min(probes, len(seeds_to_run))
+    seconds = probe(path, list(seeds_to_run[:count]), workers)
+    source = f"{count} probe episode{'s' if count != 1 else ''} just now"
+    return estimate_from(scenario, len(seeds_to_run), done, seconds, workers, source)
+
+
+def duration(seconds: float) -> str:
+    """``seconds`` for a reader: ``45 s``, ``12 min``, ``3.4 h``."""
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 90 * 60:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
+def render(estimates: Sequence[Estimate], workers: int) -> str:
+    """The estimate as the command prints it: a line per scenario and the total."""
+    lines = [f"estimate on this machine, {workers} worker{'s' if workers != 1 else ''}:"]
+    for e in estimates:
+        resumed = f" ({e.done} already in the folder)" if e.done else ""
+        if e.samples == 0:
+            lines.append(f"  {e.scenario}: nothing to run{resumed}")
+            continue
+        at = f"{e.measured_workers} side by side"
+        lines.append(
+            f"  {e.scenario}: {e.to_run} episodes to run{resumed}, {e.mean_s:.1f} s per "
+            f"episode (mean; median {e.median_s:.1f} s; {e.samples} episodes at {at}: "
+            f"{e.source}): {duration(e.seconds(workers))}"
+        )
+    total = sum(e.seconds(workers) for e in estimates)
+    lines.append(f"  total: {duration(total)} of wall time")
+    return "\n".join(lines)
+
+
+def as_json(estimates: Sequence[Estimate], workers: int) -> dict[str, object]:
+    """The estimate as ``--json`` prints it (seconds)."""
+    return {
+        "workers": workers,
+        "total_wall_s": sum(e.seconds(workers) for e in estimates),
+        "scenarios": [
+            {
+                "scenario": e.scenario,
+                "episodes_to_run": e.to_run,
+                "episodes_done": e.done,
+                "wall_s_per_episode_mean": e.mean_s,
+                "wall_s_per_episode_median": e.median_s,
+                "samples": e.samples,
+                "measured_workers": e.measured_workers,
+                "source": e.source,
+                "wall_s": e.seconds(workers),
+            }
+            for e in estimates
+        ],
+    }
+
+
+def probe_episodes(path: str, seeds: Sequence[int], workers: int) -> list[float]:
+    """Run the scenario file ``path``'s episodes of ``seeds`` on ``workers`` in a scratch
+    folder (removed after) and return their wall seconds (:data:`Probe`)."""
+    import os
+    import tempfile
+
+    from behaviors.lab.batch import run_batch
+    from behaviors.lab.experiments import WALL_KEY, EpisodeJob, run_episode_job
+
+    with tempfile.TemporaryDirectory(prefix="clothsep-probe-") as scratch:
+        jobs = [
+            EpisodeJob(path, seed, str(Path(scratch) / f"probe-seed{seed}.jsonl"), os.getcwd())
+            for seed in seeds
+        ]
+        rows = run_batch(run_episode_job, jobs, workers=workers)
+    return [float(row[WALL_KEY]) for row in rows]
