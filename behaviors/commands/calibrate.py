@@ -121,6 +121,19 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         action="store_true",
         help="keep the trials already in --log (same seed and settings) and run the rest",
     )
+    p.add_argument(
+        "--estimate",
+        action="store_true",
+        help="print the calibration's expected wall time on --workers from a few probe "
+        "trials across its plan, and run nothing else",
+    )
+    p.add_argument(
+        "--probes",
+        type=int,
+        metavar="N",
+        help="with --estimate: probe trials (default: 2 per worker)",
+    )
+    p.add_argument("--json", action="store_true", help="with --estimate: print it as JSON")
     p.add_argument("--quiet", action="store_true", help="no line per trial, no progress")
     p.set_defaults(func=_calibrate)
 
@@ -289,6 +302,23 @@ def _run_trials(
     return ordered
 
 
+def _estimate(
+    args: argparse.Namespace, header: dict[str, Any], specs: list[Any], log_path: Path
+) -> int:
+    import json
+
+    from behaviors.lab.estimate import as_json, estimate_trials, render
+
+    kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
+    probes = args.probes if args.probes is not None else 2 * args.workers
+    estimate = estimate_trials(specs[len(kept) :], len(kept), args.workers, probes)
+    if args.json:
+        print(json.dumps(as_json([estimate], args.workers), indent=2, sort_keys=True))
+    else:
+        print(render([estimate], args.workers))
+    return 0
+
+
 def _write_trial_log(path: Path, header: dict[str, Any], trials: Sequence[TrialResult]) -> None:
     """``trials`` as a trial log (header, trials, summary), written atomically."""
     import io
@@ -366,6 +396,15 @@ def _calibrate(args: argparse.Namespace) -> int:
         raise ExecutiveInputError(
             "calibrate: --recount: expected --world, --frames and --log of the calibration"
         )
+    if (args.probes is not None or args.json) and not args.estimate:
+        raise ExecutiveInputError("calibrate: --probes, --json: expected --estimate as well")
+    if args.estimate and (args.cluster or args.recount):
+        raise ExecutiveInputError(
+            "calibrate: --estimate: expected trials on the local pool (not --cluster, "
+            "not --recount)"
+        )
+    if args.probes is not None and args.probes < 1:
+        raise ExecutiveInputError(f"calibrate: --probes: expected >= 1, found {args.probes}")
     if args.recounted_log and not args.recount:
         raise ExecutiveInputError("calibrate: --recounted-log: expected --recount as well")
     scenario = load_scenario(args.garments)
@@ -405,6 +444,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         header["world"] = args.world
     if rows is not None:
         header["rows"] = rows
+    if args.estimate:
+        return _estimate(args, header, specs, log_path)
     if args.recount:
         ordered = _recounted(log_path, header, args.frames, len(specs))
         unseen = sum(1 for t in ordered if t.taken is not None and t.seen_left < 0)

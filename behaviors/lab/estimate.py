@@ -16,11 +16,16 @@ away.  Nothing is written to ``--out``.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import statistics
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from behaviors.lab.calibration import TrialSpec
 
 #: The committed wall-time files (``results/walls/*.jsonl``) of this checkout.
 COMMITTED_WALLS = Path(__file__).resolve().parents[2] / "results" / "walls"
@@ -41,6 +46,7 @@ class Estimate:
         samples: episodes the wall times come from.
         measured_workers: workers side by side when they were measured.
         source: where they come from (file names, or the probes).
+        unit: what is run (``episodes``; ``trials`` for a calibration).
     """
 
     scenario: str
@@ -51,6 +57,7 @@ class Estimate:
     samples: int
     measured_workers: int
     source: str
+    unit: str = "episodes"
 
     def seconds(self, workers: int) -> float:
         """Expected wall seconds of the episodes to run on ``workers`` side by side."""
@@ -163,9 +170,10 @@ def render(estimates: Sequence[Estimate], workers: int) -> str:
             lines.append(f"  {e.scenario}: nothing to run{resumed}")
             continue
         at = f"{e.measured_workers} side by side"
+        one = e.unit.removesuffix("s")
         lines.append(
-            f"  {e.scenario}: {e.to_run} episodes to run{resumed}, {e.mean_s:.1f} s per "
-            f"episode (mean; median {e.median_s:.1f} s; {e.samples} episodes at {at}: "
+            f"  {e.scenario}: {e.to_run} {e.unit} to run{resumed}, {e.mean_s:.1f} s per "
+            f"{one} (mean; median {e.median_s:.1f} s; {e.samples} {e.unit} at {at}: "
             f"{e.source}): {duration(e.seconds(workers))}"
         )
     total = sum(e.seconds(workers) for e in estimates)
@@ -181,10 +189,10 @@ def as_json(estimates: Sequence[Estimate], workers: int) -> dict[str, object]:
         "scenarios": [
             {
                 "scenario": e.scenario,
-                "episodes_to_run": e.to_run,
-                "episodes_done": e.done,
-                "wall_s_per_episode_mean": e.mean_s,
-                "wall_s_per_episode_median": e.median_s,
+                f"{e.unit}_to_run": e.to_run,
+                f"{e.unit}_done": e.done,
+                f"wall_s_per_{e.unit.removesuffix('s')}_mean": e.mean_s,
+                f"wall_s_per_{e.unit.removesuffix('s')}_median": e.median_s,
                 "samples": e.samples,
                 "measured_workers": e.measured_workers,
                 "source": e.source,
@@ -211,3 +219,41 @@ def probe_episodes(path: str, seeds: Sequence[int], workers: int) -> list[float]
         ]
         rows = run_batch(run_episode_job, jobs, workers=workers)
     return [float(row[WALL_KEY]) for row in rows]
+
+
+def spread(count: int, total: int) -> list[int]:
+    """``count`` positions spread evenly over ``range(total)``, first and last included
+    (a calibration's plan runs kind by kind, so its first trials are one kind only)."""
+    if total <= 0 or count <= 0:
+        return []
+    if count == 1 or total == 1:
+        return [0]
+    count = min(count, total)
+    return sorted({round(i * (total - 1) / (count - 1)) for i in range(count)})
+
+
+def timed_trial(spec: TrialSpec) -> float:
+    """Run one calibration trial (its frame not kept) and return its wall seconds."""
+    import time
+
+    from behaviors.lab.calibration import run_trial
+
+    start = time.perf_counter()
+    run_trial(dataclasses.replace(spec, frames=""))
+    return time.perf_counter() - start
+
+
+def estimate_trials(
+    specs_to_run: Sequence[TrialSpec], done: int, workers: int, probes: int
+) -> Estimate:
+    """A calibration's estimate: ``probes`` of its trials to run, spread over the plan,
+    run on ``workers`` and timed (a calibration records no wall times)."""
+    from behaviors.lab.batch import run_batch
+
+    if not specs_to_run:
+        return Estimate("calibration", 0, done, 0.0, 0.0, 0, workers, "nothing to run", "trials")
+    chosen = [specs_to_run[i] for i in spread(probes, len(specs_to_run))]
+    seconds = run_batch(timed_trial, chosen, workers=workers)
+    source = f"{len(chosen)} probe trial{'s' if len(chosen) != 1 else ''} just now, across the plan"
+    estimate = estimate_from("calibration", len(specs_to_run), done, seconds, workers, source)
+    return dataclasses.replace(estimate, unit="trials")

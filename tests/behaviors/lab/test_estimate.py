@@ -122,3 +122,43 @@ def test_bad_estimate_arguments_get_one_line(
     assert main(["experiment", str(scenario), "--out", str(tmp_path / "o"), *extra]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]
+
+
+def test_probe_trials_are_spread_across_the_plan() -> None:
+    from behaviors.lab.estimate import spread
+
+    assert spread(4, 100) == [0, 33, 66, 99]
+    assert spread(1, 10) == [0] and spread(5, 3) == [0, 1, 2] and spread(2, 0) == []
+
+
+@pytest.mark.physics
+def test_a_calibration_estimate_times_a_real_probe_trial_and_writes_no_log(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    log = tmp_path / "calibration.jsonl"
+    argv = ["calibrate", "--trials", "1", "--kinds", "remove", "--workers", "1"]
+    assert main([*argv, "--log", str(log), "--estimate", "--probes", "1", "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    (row,) = figures["scenarios"]
+    assert row["samples"] == 1 and row["trials_to_run"] >= 4, row  # a trial per present row
+    assert row["wall_s_per_trial_mean"] > 0 and row["source"].startswith("1 probe trial")
+    assert figures["total_wall_s"] == pytest.approx(
+        row["wall_s_per_trial_mean"] * row["trials_to_run"]
+    )
+    assert not log.exists()
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--probes", "2"], "calibrate: --probes, --json: expected --estimate as well"),
+        (["--estimate", "--cluster", "auto"], "calibrate: --estimate: expected trials on the"),
+        (["--estimate", "--probes", "0"], "calibrate: --probes: expected >= 1, found 0"),
+    ],
+)
+def test_bad_calibration_estimate_arguments_get_one_line(
+    extra: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["calibrate", "--log", str(tmp_path / "c.jsonl"), *extra]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]
