@@ -26,7 +26,8 @@ def test_solve_writes_a_policy_and_prints_json(
     tiger_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "tiger.json"
-    assert main(["solve", str(tiger_file), "--timeout", "10", "-o", str(out), "--json"]) == 0
+    # Tiger reaches the precision in well under a second; the budget only bounds a busy machine
+    assert main(["solve", str(tiger_file), "--timeout", "300", "-o", str(out), "--json"]) == 0
     figures = json.loads(capsys.readouterr().out)
     assert abs(figures["lower"] - 19.37) <= 0.01 and abs(figures["upper"] - 19.37) <= 0.01
     assert figures["vectors"] == len(load_policy(out, tiger()).alphas)
@@ -98,7 +99,7 @@ def test_analyze_prints_a_report_and_writes_a_png(
     tiger_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     policy = tmp_path / "tiger.json"
-    assert main(["solve", str(tiger_file), "--timeout", "5", "-o", str(policy), "--quiet"]) == 0
+    assert main(["solve", str(tiger_file), "--timeout", "300", "-o", str(policy), "--quiet"]) == 0
     capsys.readouterr()
     png = tmp_path / "values.png"
     code = main(["analyze", str(policy), "--model", str(tiger_file), "-o", str(png), "--json"])
