@@ -305,17 +305,12 @@ def _run_trials(
 def _estimate(
     args: argparse.Namespace, header: dict[str, Any], specs: list[Any], log_path: Path
 ) -> int:
-    import json
-
-    from behaviors.lab.estimate import as_json, estimate_trials, render
+    from behaviors.lab.estimate import estimate_trials, printed
 
     kept = _resumable(log_path, header) if args.resume and log_path.is_file() else []
     probes = args.probes if args.probes is not None else 2 * args.workers
     estimate = estimate_trials(specs[len(kept) :], len(kept), args.workers, probes)
-    if args.json:
-        print(json.dumps(as_json([estimate], args.workers), indent=2, sort_keys=True))
-    else:
-        print(render([estimate], args.workers))
+    print(printed([estimate], args.workers, args.json))
     return 0
 
 

@@ -91,16 +91,13 @@ def _experiment(args: argparse.Namespace) -> int:
 
 
 def _estimate(args: argparse.Namespace, jobs: list[EpisodeJob], names: list[str]) -> int:
-    import json
-
     from behaviors.lab.episode_batch import WALLS_FILE
     from behaviors.lab.estimate import (
         COMMITTED_WALLS,
-        as_json,
         estimate_scenario,
+        printed,
         probe_episodes,
         read_walls,
-        render,
     )
     from behaviors.lab.resume import finished_row
 
@@ -116,10 +113,7 @@ def _estimate(args: argparse.Namespace, jobs: list[EpisodeJob], names: list[str]
                 name, str(path), to_run, len(done), walls, args.workers, probes, probe_episodes
             )
         )
-    if args.json:
-        print(json.dumps(as_json(estimates, args.workers), indent=2, sort_keys=True))
-    else:
-        print(render(estimates, args.workers))
+    print(printed(estimates, args.workers, args.json))
     return 0
 
 

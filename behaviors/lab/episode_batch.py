@@ -139,21 +139,30 @@ def run_episode_batch(
 WALLS_FILE = "walls.jsonl"
 
 
-def wall_times(out: Path, rows: Sequence[dict[str, Any]]) -> dict[str, list[float]]:
-    """Per scenario, the wall seconds of the episodes of ``rows`` recorded in
-    ``out/walls.jsonl`` (the latest line of each; unreadable lines are skipped: a
-    batch killed mid-line leaves one)."""
+def wall_records(path: Path) -> list[tuple[str, int, int, float]]:
+    """The lines of a ``walls.jsonl`` as (scenario, seed, workers, wall seconds), in file
+    order; unreadable lines are skipped (a batch killed mid-line leaves one), and so is a
+    missing file."""
     import json
 
-    latest: dict[tuple[str, int], float] = {}
-    path = out / WALLS_FILE
-    if path.is_file():
-        for line in path.read_text(encoding="utf-8").splitlines():
-            try:
-                obj = json.loads(line)
-                latest[(str(obj["scenario"]), int(obj["seed"]))] = float(obj["wall_s"])
-            except (ValueError, KeyError, TypeError):
-                continue
+    records: list[tuple[str, int, int, float]] = []
+    if not path.is_file():
+        return records
+    for line in path.read_text(encoding="utf-8").splitlines():
+        try:
+            obj = json.loads(line)
+            records.append(
+                (str(obj["scenario"]), int(obj["seed"]), int(obj["workers"]), float(obj["wall_s"]))
+            )
+        except (ValueError, KeyError, TypeError):
+            continue
+    return records
+
+
+def wall_times(out: Path, rows: Sequence[dict[str, Any]]) -> dict[str, list[float]]:
+    """Per scenario, the wall seconds of the episodes of ``rows`` recorded in
+    ``out/walls.jsonl`` (the latest line of each; :func:`wall_records`)."""
+    latest = {(name, seed): wall_s for name, seed, _, wall_s in wall_records(out / WALLS_FILE)}
     walls: dict[str, list[float]] = {}
     for row in rows:
         key = (str(row["scenario"]), int(row["seed"]))

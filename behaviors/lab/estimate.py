@@ -71,16 +71,11 @@ def read_walls(paths: Iterable[Path]) -> dict[str, tuple[WallsByWorkers, list[st
     path is skipped.  Within a file the latest line of each (scenario, seed,
     workers) counts (a resumed batch appends); unreadable lines are skipped.
     """
+    from behaviors.lab.episode_batch import wall_records
+
     walls: dict[str, tuple[WallsByWorkers, list[str]]] = {}
     for path in _files(paths):
-        latest: dict[tuple[str, int, int], float] = {}
-        for line in path.read_text(encoding="utf-8").splitlines():
-            try:
-                obj = json.loads(line)
-                key = (str(obj["scenario"]), int(obj["seed"]), int(obj["workers"]))
-                latest[key] = float(obj["wall_s"])
-            except (ValueError, KeyError, TypeError):
-                continue
+        latest = {(name, seed, n): wall_s for name, seed, n, wall_s in wall_records(path)}
         for (name, _, workers), seconds in latest.items():
             by_workers, files = walls.setdefault(name, ({}, []))
             by_workers.setdefault(workers, []).append(seconds)
@@ -179,6 +174,13 @@ def render(estimates: Sequence[Estimate], workers: int) -> str:
     total = sum(e.seconds(workers) for e in estimates)
     lines.append(f"  total: {duration(total)} of wall time")
     return "\n".join(lines)
+
+
+def printed(estimates: Sequence[Estimate], workers: int, as_json_text: bool) -> str:
+    """What ``--estimate`` prints: :func:`render`, or :func:`as_json` as indented JSON."""
+    if as_json_text:
+        return json.dumps(as_json(estimates, workers), indent=2, sort_keys=True)
+    return render(estimates, workers)
 
 
 def as_json(estimates: Sequence[Estimate], workers: int) -> dict[str, object]:

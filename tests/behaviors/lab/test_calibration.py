@@ -210,6 +210,9 @@ def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_pat
         (["--histogram-out", "h.yaml"], "calibrate: --histogram-out: expected --world as well"),
         (["--world", "laundry", "--recount"], "calibrate: --recount: expected --world, --frames"),
         (["--recounted-log", "r.jsonl"], "calibrate: --recounted-log: expected --recount as well"),
+        (["--probes", "2"], "calibrate: --probes, --json: expected --estimate as well"),
+        (["--estimate", "--cluster", "auto"], "calibrate: --estimate: expected trials on the"),
+        (["--estimate", "--probes", "0"], "calibrate: --probes: expected >= 1, found 0"),
     ],
 )
 def test_bad_calibrate_arguments_get_one_line(

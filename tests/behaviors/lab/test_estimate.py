@@ -107,23 +107,6 @@ def test_the_command_estimates_from_given_walls_and_runs_nothing(
     assert not out.exists()
 
 
-@pytest.mark.parametrize(
-    ("extra", "message"),
-    [
-        (["--walls", "w.jsonl"], "experiment: --walls, --probes: expected --estimate as well"),
-        (["--estimate", "--cluster", "auto"], "experiment: --estimate: expected the local pool"),
-        (["--estimate", "--probes", "0"], "experiment: --probes: expected >= 1, found 0"),
-    ],
-)
-def test_bad_estimate_arguments_get_one_line(
-    extra: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
-    scenario = write_scenario(tmp_path)
-    assert main(["experiment", str(scenario), "--out", str(tmp_path / "o"), *extra]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]
-
-
 def test_probe_trials_are_spread_across_the_plan() -> None:
     from behaviors.lab.estimate import spread
 
@@ -146,19 +129,3 @@ def test_a_calibration_estimate_times_a_real_probe_trial_and_writes_no_log(
         row["wall_s_per_trial_mean"] * row["trials_to_run"]
     )
     assert not log.exists()
-
-
-@pytest.mark.parametrize(
-    ("extra", "message"),
-    [
-        (["--probes", "2"], "calibrate: --probes, --json: expected --estimate as well"),
-        (["--estimate", "--cluster", "auto"], "calibrate: --estimate: expected trials on the"),
-        (["--estimate", "--probes", "0"], "calibrate: --probes: expected >= 1, found 0"),
-    ],
-)
-def test_bad_calibration_estimate_arguments_get_one_line(
-    extra: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
-    assert main(["calibrate", "--log", str(tmp_path / "c.jsonl"), *extra]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("clothsep: error: ") and message in err[0]

@@ -91,6 +91,13 @@ def test_the_other_diagnostic_planners_rows_are_labelled_too(planner: str) -> No
     [
         (["--episodes", "0"], "experiment: --episodes: expected >= 1, found 0"),
         (["--workers", "0"], "experiment: --workers: expected >= 1, found 0"),
+        (["--walls", "w.jsonl"], "experiment: --walls, --probes: expected --estimate as well"),
+        (
+            ["--estimate", "--cluster", "auto"],
+            "experiment: --estimate: expected the local pool, not --cluster (the estimate "
+            "is for this machine's workers)",
+        ),
+        (["--estimate", "--probes", "0"], "experiment: --probes: expected >= 1, found 0"),
     ],
 )
 def test_bad_experiment_arguments_get_one_line(
