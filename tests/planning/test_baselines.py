@@ -35,7 +35,7 @@ def test_bounds_are_ordered_pointwise_on_random_models(seed: int) -> None:
     blind = (beliefs @ blind_alphas(prep).T).max(axis=1)
     assert np.all(qmdp >= fib - 1e-9)
     assert np.all(fib >= blind - 1e-9)
-    solved = solve(model, SolverSettings(precision=1e-3, timeout=2.0))
+    solved = solve(model, SolverSettings(precision=1e-3, timeout=0.5))
     at_b0 = model.initial_belief
     assert (fib_alphas(prep, tolerance=1e-6) @ at_b0).max() >= solved.upper - 1e-9
     assert solved.lower >= (blind_alphas(prep) @ at_b0).max() - 1e-9

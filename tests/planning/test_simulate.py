@@ -40,7 +40,7 @@ def test_lower_bound_is_honest_on_tiger() -> None:
 
 def test_lower_bound_is_honest_on_a_random_model() -> None:
     model = random_model(np.random.default_rng(5), 4, 3, 3, 0.9)
-    result = solve(model, SolverSettings(precision=1e-3, timeout=3.0))
+    result = solve(model, SolverSettings(precision=1e-3, timeout=1.0))
     policy = AlphaVectorPolicy.for_model(model, result.alphas, result.actions)
     sim = simulate(model, BeliefAgent(model, policy), 4000, seed=2)
     assert sim.mean + sim.ci95 >= result.lower

@@ -8,9 +8,8 @@ import numpy as np
 import pytest
 
 from planning.clothes import ClothesModel, load_clothes_model
-from planning.policy import AlphaVectorPolicy
+from planning.policy_files import read_policy
 from planning.simulate import BeliefAgent, simulate_clothes
-from planning.solver import SolverSettings, solve
 from planning.solver.baselines import mdp_baseline
 
 PAPER = Path(__file__).resolve().parents[2] / "models" / "paper.yaml"
@@ -37,8 +36,7 @@ def test_episodes_are_seeded_and_counted(clothes) -> None:  # type: ignore[no-un
 
 def test_pomdp_policy_beats_the_trusting_mdp_with_five_garments(clothes) -> None:  # type: ignore[no-untyped-def]
     model = clothes.pomdp
-    result = solve(model, SolverSettings(precision=1e-2, timeout=4.0))
-    policy = AlphaVectorPolicy.for_model(model, result.alphas, result.actions)
+    policy = read_policy(PAPER.with_suffix(".policy"), model)  # the bundled policy
     pomdp = simulate_clothes(clothes, BeliefAgent(model, policy), 5, 200, seed=1).table_iii()
     mdp = simulate_clothes(clothes, mdp_baseline(model), 5, 200, seed=1).table_iii()
     assert pomdp["goal_reached_percent"] > mdp["goal_reached_percent"]

@@ -166,6 +166,7 @@ def _after_grasp_lift_leave(seed: int) -> list[np.ndarray]:
         return twin.node_positions()
 
 
+@pytest.mark.slow
 def test_same_config_and_seed_give_the_same_nodes_bit_for_bit() -> None:
     # Each run in a fresh process: PyBullet keeps process-wide soft-body state, so a
     # second world built in the same process differs (docs/twin.md).

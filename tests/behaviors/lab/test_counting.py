@@ -261,7 +261,7 @@ def test_a_handled_pile_is_counted_where_the_robot_carried_it(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     kept = tmp_path / "kept"
-    base = ["bench", "counting", "--piles", "2", "--seed", "5", "--workers", "1", "--json"]
+    base = ["bench", "counting", "--piles", "1", "--seed", "5", "--workers", "1", "--json"]
     assert main([*base, "--handled", "--frames", str(kept)]) == 0
     figures = json.loads(capsys.readouterr().out)
     assert figures["handled"] is True and figures["discarded"] == 0

@@ -27,7 +27,8 @@ def _row(seed: int, outcome: str, separated: bool, removed: int) -> dict[str, ob
     }  # fmt: skip
 
 
-#: The twin's model and policy: Fig. 5 is drawn for them (the fakes' planner ignores them).
+#: The twin's model: Fig. 5 is drawn for it and the policy given (the fakes' planner
+#: ignores both).
 MODELS = Path(__file__).resolve().parents[3] / "models"
 
 
@@ -37,13 +38,14 @@ def _results(
     scenario: str = "twin-3",
     seeds: tuple[int, ...] = (1, 2, 3),
     planner: str = "pomdp",
+    policy: Path = MODELS / "twin.policy",
 ) -> Path:
     """A batch folder: rows with chosen outcomes, each with an episode log the fakes wrote."""
     results = tmp_path / name
     results.mkdir()
     source = write_scenario(
         tmp_path, name=scenario, planner=planner,
-        model=str(MODELS / "twin.yaml"), policy=str(MODELS / "twin.policy"),
+        model=str(MODELS / "twin.yaml"), policy=str(policy),
     )  # fmt: skip
     kinds = [("goal", True, 3), ("goal", False, 2), ("truncated", False, 0)]
     rows = [
@@ -58,8 +60,11 @@ def _results(
     return results
 
 
-def test_report_writes_the_table_beside_the_paper_and_fig4(tmp_path: Path) -> None:
-    written = write_report(_results(tmp_path), tmp_path / "report", workers=1, sheets=False)
+def test_report_writes_the_table_beside_the_paper_and_fig4(
+    tmp_path: Path, coarse_twin_policy: Path
+) -> None:
+    results = _results(tmp_path, policy=coarse_twin_policy)
+    written = write_report(results, tmp_path / "report", workers=1, sheets=False)
     names = [p.name for p in written]
     assert names == [
         "table-iii.md", "fig4-twin-3.png", "fig5-twin-3.png",
@@ -80,8 +85,10 @@ def test_report_writes_the_table_beside_the_paper_and_fig4(tmp_path: Path) -> No
         assert f"![{picture.stem}]({picture.name})" in index
 
 
-def test_several_folders_make_one_table_with_a_row_each(tmp_path: Path) -> None:
-    first = _results(tmp_path, "row-a", "twin-3", (1, 2, 3))
+def test_several_folders_make_one_table_with_a_row_each(
+    tmp_path: Path, coarse_twin_policy: Path
+) -> None:
+    first = _results(tmp_path, "row-a", "twin-3", (1, 2, 3), policy=coarse_twin_policy)
     second = _results(tmp_path, "row-b", "twin-5", (1, 2), planner="mdp")  # no policy: no Fig. 5
     written = write_report([first, second], tmp_path / "report", workers=1, sheets=False)
     assert [p.name for p in written if not p.name.startswith("fig6")] == [

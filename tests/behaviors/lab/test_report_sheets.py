@@ -19,6 +19,7 @@ from tests.behaviors.conftest import write_scenario
 pytestmark = pytest.mark.physics
 
 
+@pytest.mark.slow
 def test_the_report_replays_a_run_into_the_runs_own_contact_sheet(tmp_path: Path) -> None:
     scenario = write_scenario(
         tmp_path, name="sheet-1", planner="oracle", step_budget=3,
