@@ -91,15 +91,8 @@ class Twin(Protocol):
         ...
 
 
+#: The loaded transit's top speed, m/s (its ramps: ``GraspPhysics.transit_accel_m_s2``).
 TRANSIT_SPEED_M_S = 1.6
-#: The loaded transit speeds up and slows down at most this much, m/s².  Starting and
-#: stopping at full speed within a step flung cloth that lay on the gripped garment
-#: without being held: at the stop over the left area it flew on at 1.7 m/s and
-#: landed beyond the table (5-garment POMDP batch, seed 1019: 5 of 72 episodes lost a
-#: garment off the table, all during a move or remove carrying two).  Below the
-#: friction between cloths (0.6 g ≈ 5.9 m/s²) a garment lying on the carried one
-#: rides along and lands with it.
-TRANSIT_ACCEL_M_S2 = 4.0
 #: Transit speed with nothing in the hand (to a grasp, back home), metres per second.
 EMPTY_SPEED_M_S = 2.4
 APPROACH_SPEED_M_S = 0.5
@@ -465,7 +458,8 @@ def _leave_body(twin: Twin, target: Target, offset_m: Sequence[float]) -> Body:
         twin.arm.set_fingers(config, config.preshape_flex_rad)
         yield from _phase(twin, "return home", _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S))
         return True, f"left at the {target.value} (empty hand)"
-    yield from _phase(twin, "carry", _move(twin, over, TRANSIT_SPEED_M_S, TRANSIT_ACCEL_M_S2))
+    accel = twin.config.grasps.transit_accel_m_s2
+    yield from _phase(twin, "carry", _move(twin, over, TRANSIT_SPEED_M_S, accel))
     if target is Target.BASKET:
         # a garment still swinging from the transit catches on the rim on the way down
         yield from _phase(twin, "hold over basket", _hold(twin, over, HOLD_OVER_BASKET_STEPS))

@@ -69,3 +69,13 @@ def test_cloth_friction_keeps_cloth_on_rigid_bodies_as_it_was() -> None:
                 assert rigid * grasps.cloth_friction == pytest.approx(0.30)
     with pytest.raises(TwinInputError, match=r"s.yaml: grasps.cloth_friction: expected a number"):
         grasp_physics_from_mapping({"cloth_friction": 0.05}, "s.yaml")
+
+
+def test_the_transit_ramp_is_a_grasps_field_read_from_a_scenario() -> None:
+    assert LAUNDRY.transit_accel_m_s2 == CLEAN.transit_accel_m_s2 == 4.0
+    assert (
+        grasp_physics_from_mapping({"transit_accel_m_s2": 1.5}, "s.yaml").transit_accel_m_s2 == 1.5
+    )
+    for bad in (0.1, "fast", True):
+        with pytest.raises(TwinInputError, match=r"s.yaml: grasps.transit_accel_m_s2: expected a"):
+            grasp_physics_from_mapping({"transit_accel_m_s2": bad}, "s.yaml")

@@ -12,6 +12,7 @@ from twin import layout, pile
 from twin._pybullet import pb
 from twin.config import Occlusion, make_config
 from twin.errors import HandStuckFault, PileFault, ThroughTableFault
+from twin.grasp_physics import CLEAN
 from twin.motions import GraspDepth, Status, Target
 from twin.scene import Twin
 
@@ -107,6 +108,27 @@ def test_remove_grasp_puts_a_lone_garment_in_the_basket() -> None:
         }  # fmt: skip
         assert built.get("pile settle", 0) > 0 and twin.ledger.phase == "idle"
         assert 0.0 < twin.ledger.at_rest_percent() < 100.0
+
+
+def _carry_steps(transit_accel_m_s2: float) -> int:
+    config = make_config(1, 3)
+    grasps = dataclasses.replace(config.grasps, transit_accel_m_s2=transit_accel_m_s2)
+    with Twin(dataclasses.replace(config, grasps=grasps)) as twin:
+        twin.make_pile()
+        nodes = twin.node_positions()[0]
+        for motion in (
+            twin.remove_grasp(nodes[int(np.argmax(nodes[:, 2]))]), twin.lift(),
+            twin.leave(Target.LEFT),
+        ):  # fmt: skip
+            assert twin.run(motion), motion.status
+        assert twin.ground_truth().carried == (0,)
+        return twin.ledger.steps["carry"]
+
+
+def test_a_gentler_transit_ramp_makes_the_loaded_carry_longer() -> None:
+    default, gentle = _carry_steps(CLEAN.transit_accel_m_s2), _carry_steps(1.0)
+    # 0.42 m across: at 4 m/s² the ramps take ~0.65 s, at 1 m/s² ~1.3 s (240 steps per s)
+    assert 100 < default < gentle < 2 * default + 40
 
 
 def test_a_garment_at_rest_in_the_basket_leaves_the_simulation_when_asked() -> None:
