@@ -118,16 +118,18 @@ class GraspPhysics:
     source: str = field(default="options", compare=False)
 
     def __post_init__(self) -> None:
-        for name, value, low, high in (
-            ("shallow_below_m", self.shallow_below_m, 0.0, 0.05),
-            ("remove_below_m", self.remove_below_m, 0.0, 0.05),
-            ("deep_clearance_m", self.deep_clearance_m, 0.0, 0.03),
-            ("pad_reach_m", self.pad_reach_m, 0.0, 0.02),
-            ("grip_height_m", self.grip_height_m, 0.002, 0.05),
-            ("deep_grip_height_m", self.deep_grip_height_m, 0.002, 0.09),
-            ("min_pinch_m2", self.min_pinch_m2, 0.0, 0.02),
-            ("shallow_grip_height_m", self.shallow_grip_height_m, 0.002, 0.05),
-            ("shallow_min_pinch_m2", self.shallow_min_pinch_m2, 0.0, 0.02),
+        for name, value, low, high, unit in (
+            ("shallow_below_m", self.shallow_below_m, 0.0, 0.05, " m"),
+            ("remove_below_m", self.remove_below_m, 0.0, 0.05, " m"),
+            ("deep_clearance_m", self.deep_clearance_m, 0.0, 0.03, " m"),
+            ("pad_reach_m", self.pad_reach_m, 0.0, 0.02, " m"),
+            ("grip_height_m", self.grip_height_m, 0.002, 0.05, " m"),
+            ("deep_grip_height_m", self.deep_grip_height_m, 0.002, 0.09, " m"),
+            ("min_pinch_m2", self.min_pinch_m2, 0.0, 0.02, " m"),
+            ("shallow_grip_height_m", self.shallow_grip_height_m, 0.002, 0.05, " m"),
+            ("shallow_min_pinch_m2", self.shallow_min_pinch_m2, 0.0, 0.02, " m"),
+            ("cloth_friction", self.cloth_friction, 0.2, 1.0, ""),
+            ("transit_accel_m_s2", self.transit_accel_m_s2, 0.5, 8.0, " m/s²"),
         ):
             if (
                 isinstance(value, bool)
@@ -135,25 +137,9 @@ class GraspPhysics:
                 or not (low <= value <= high)
             ):
                 raise TwinInputError(
-                    f"{self.source}: grasps.{name}: expected a number in {low}..{high} m, "
+                    f"{self.source}: grasps.{name}: expected a number in {low}..{high}{unit}, "
                     f"found {value!r}"
                 )
-        friction = self.cloth_friction
-        if (
-            isinstance(friction, bool)
-            or not isinstance(friction, int | float)
-            or not (0.2 <= friction <= 1.0)
-        ):
-            raise TwinInputError(
-                f"{self.source}: grasps.cloth_friction: expected a number in 0.2..1.0, "
-                f"found {friction!r}"
-            )
-        accel = self.transit_accel_m_s2
-        if isinstance(accel, bool) or not isinstance(accel, int | float) or not 0.5 <= accel <= 8.0:
-            raise TwinInputError(
-                f"{self.source}: grasps.transit_accel_m_s2: expected a number in 0.5..8.0 "
-                f"m/s², found {accel!r}"
-            )
         if self.top_layer_m is not None and not (0.0 <= self.top_layer_m <= 0.05):
             raise TwinInputError(
                 f"{self.source}: grasps.top_layer_m: expected 0..0.05 m or none, "

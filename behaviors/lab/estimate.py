@@ -100,9 +100,16 @@ def nearest_workers(by_workers: WallsByWorkers, workers: int) -> int:
 
 
 def estimate_from(
-    scenario: str, to_run: int, done: int, seconds: Sequence[float], workers: int, source: str
+    scenario: str,
+    to_run: int,
+    done: int,
+    seconds: Sequence[float],
+    workers: int,
+    source: str,
+    unit: str = "episodes",
 ) -> Estimate:
-    """An :class:`Estimate` from wall ``seconds`` measured at ``workers`` side by side."""
+    """An :class:`Estimate` of ``unit`` from wall ``seconds`` measured at ``workers``
+    side by side."""
     return Estimate(
         scenario=scenario,
         to_run=to_run,
@@ -112,6 +119,7 @@ def estimate_from(
         samples=len(seconds),
         measured_workers=workers,
         source=source,
+        unit=unit,
     )
 
 
@@ -257,5 +265,6 @@ def estimate_trials(
     chosen = [specs_to_run[i] for i in spread(probes, len(specs_to_run))]
     seconds = run_batch(timed_trial, chosen, workers=workers)
     source = f"{len(chosen)} probe trial{'s' if len(chosen) != 1 else ''} just now, across the plan"
-    estimate = estimate_from("calibration", len(specs_to_run), done, seconds, workers, source)
-    return dataclasses.replace(estimate, unit="trials")
+    return estimate_from(
+        "calibration", len(specs_to_run), done, seconds, workers, source, unit="trials"
+    )
