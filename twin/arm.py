@@ -271,7 +271,7 @@ class Arm:
         for name, target in self.finger_targets.items():
             j = self._finger_joints[name]
             q = pb.getJointState(self.hand, j, physicsClientId=self.client)[0]
-            q_new = q + float(np.clip(target - q, -max_move, max_move))
+            q_new = q + min(max(target - q, -max_move), max_move)
             pb.resetJointState(self.hand, j, q_new, physicsClientId=self.client)
 
     def close(self) -> None:

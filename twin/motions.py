@@ -492,8 +492,9 @@ def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float, phase: str)
         twin.step()
         yield
         dog = twin.watchdog
-        still = dog.p95_speed_m_s < pile.REST_SPEED_M_S
-        calm = calm + 1 if still and dog.centroid_speed_m_s < centroid_speed_m_s else 0
+        # the centres first: the nodes' percentile is computed only when asked for
+        slow = dog.centroid_speed_m_s < centroid_speed_m_s
+        calm = calm + 1 if slow and dog.p95_speed_m_s < pile.REST_SPEED_M_S else 0
         if calm >= pile.REST_STEPS:
             twin.retire_resting_in_basket()
             return True, "at rest"

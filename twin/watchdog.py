@@ -50,7 +50,8 @@ class Watchdog:
         self._sunk_steps = 0
         self._sunk_limit = round(SUNK_FOR_S / time_step_s)
         self.max_speed_m_s = 0.0
-        self.p95_speed_m_s = 0.0
+        self._node_speed: NDArray[np.float64] | None = None
+        self._p95: float | None = 0.0
         self.centroid_speed_m_s = 0.0
         #: garments whose fastest node moved slower than ``at_rest_speed_m_s`` this step
         self.garments_at_rest = 0
@@ -65,9 +66,20 @@ class Watchdog:
         self._previous_sizes = ()
         self._sunk_steps = 0
         self.max_speed_m_s = 0.0
-        self.p95_speed_m_s = 0.0
+        self._node_speed = None
+        self._p95 = 0.0
         self.centroid_speed_m_s = 0.0
         self.garments_at_rest = 0
+
+    @property
+    def p95_speed_m_s(self) -> float:
+        """95th percentile of all nodes' speeds over the last step, m/s (0 on a step
+        with no previous one); computed when first asked for, since most steps never
+        need it."""
+        if self._p95 is None:
+            assert self._node_speed is not None
+            self._p95 = float(np.percentile(self._node_speed, 95))
+        return self._p95
 
     def check(self, step: int, bodies: Sequence[int], nodes: Sequence[NDArray[np.float64]]) -> None:
         """Raise a TwinFault if any garment's nodes are broken.
@@ -89,18 +101,23 @@ class Watchdog:
             first = int(np.argmax(flags))
             return bodies[int(np.searchsorted(starts, first, side="right")) - 1]
 
-        finite = np.asarray(np.isfinite(pts).all(axis=1))
-        if not finite.all():
-            raise ExplodingNodesFault(step, owner(~finite), "node position is NaN or infinite")
-        far = np.abs(pts).max(axis=1)
-        if far.max() > MAX_COORD_M:
+        # one reduction answers "all finite and near" (a NaN makes the max NaN)
+        if not float(np.abs(pts).max()) <= MAX_COORD_M:
+            finite = np.asarray(np.isfinite(pts).all(axis=1))
+            if not finite.all():
+                raise ExplodingNodesFault(step, owner(~finite), "node position is NaN or infinite")
+            far = np.abs(pts).max(axis=1)
             body = owner(far > MAX_COORD_M)
             raise ExplodingNodesFault(step, body, f"a node is {far.max():.2f} m from the origin")
-        x0, x1, y0, y1 = layout.TABLE_EXTENT
-        x, y, z = pts[:, 0], pts[:, 1], pts[:, 2]
-        over = (x > x0) & (x < x1) & (y > y0) & (y < y1)
-        sunk = over & (z < layout.TABLE_TOP_Z - THROUGH_TABLE_M)
-        if sunk.any():
+        z = pts[:, 2]
+        deep_z = layout.TABLE_TOP_Z - THROUGH_TABLE_M
+        if float(z.min()) < deep_z:
+            x0, x1, y0, y1 = layout.TABLE_EXTENT
+            x, y = pts[:, 0], pts[:, 1]
+            sunk = (x > x0) & (x < x1) & (y > y0) & (y < y1) & (z < deep_z)
+        else:
+            sunk = None
+        if sunk is not None and sunk.any():
             self._sunk_steps += 1
             depth = layout.TABLE_TOP_Z - float(z[sunk].min())
             self.deepest_sink_m = max(self.deepest_sink_m, depth)
@@ -119,7 +136,8 @@ class Watchdog:
         elif self._sunk_steps:
             self.dips += 1
             self._sunk_steps = 0
-        fastest = centroid = p95 = 0.0
+        fastest = centroid = 0.0
+        node_speed = None
         at_rest = 0
         previous = self._previous
         if previous is not None and sizes == self._previous_sizes:
@@ -130,14 +148,14 @@ class Watchdog:
                 raise ExplodingNodesFault(step, body, f"a node moved at {fastest:.1f} m/s")
             moved = np.add.reduceat(pts - previous, starts, axis=0) / np.array(sizes)[:, None]
             centroid = float(np.sqrt((moved**2).sum(axis=1)).max()) / self.dt
-            p95 = float(np.percentile(node_speed, 95))
             garment_fastest = np.maximum.reduceat(node_speed, starts)
             at_rest = int((garment_fastest < self.at_rest_speed_m_s).sum())
         self._previous = pts
         self._previous_sizes = sizes
         self.max_speed_m_s = fastest
         self.centroid_speed_m_s = centroid
-        self.p95_speed_m_s = p95
+        self._node_speed = node_speed
+        self._p95 = None if node_speed is not None else 0.0
         self.garments_at_rest = at_rest
 
 
