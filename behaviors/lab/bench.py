@@ -130,7 +130,8 @@ class _TimedPlanner:
 
 
 def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
-    """One episode's wall time (s) and per-part times (µs per tick, perception also ms per step)."""
+    """One episode's wall and CPU time (s; CPU time is this process's, a fairer figure on
+    a busy machine) and per-part times (µs per tick, perception also ms per step)."""
     from behaviors.episodes.wiring import TwinAdapter
 
     watch = _Stopwatch()
@@ -148,13 +149,15 @@ def measure_episode(scenario: Scenario, build: Builder) -> dict[str, float]:
     def prebuilt(s: Scenario, seeds: SeedStreams) -> Components:
         return timed
 
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     summary = run_scenario(scenario, prebuilt)
     wall = time.perf_counter() - start
+    cpu = time.process_time() - cpu_start
     ticks = max(summary.sim_steps, 1)
     tree = wall - sum(watch.seconds.values())
     return {
         "episode_wall_s": wall,
+        "episode_cpu_s": cpu,
         "real_time_factor": summary.sim_time_s / wall,
         **_phase_figures(before, _ledger_totals(ledger)),
         "ticks": float(summary.sim_steps),

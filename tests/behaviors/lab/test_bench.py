@@ -14,6 +14,7 @@ def test_bench_reports_medians_per_part(scenario_file: Path) -> None:
     assert figures["repeats"] == 3 and figures["scenario"] == "fake-three"
     for key in (
         "episode_wall_s_median",
+        "episode_cpu_s_median",
         "tree_us_per_tick_median",
         "planner_us_per_tick_median",
         "perception_us_per_tick_median",
