@@ -1,0 +1,20 @@
+# 3 garments like laundry, total occlusion, hard world, planned online by pomdp-py's POMCP
+name: laundry-3-total-pomcp
+description: "3 garments like laundry, total occlusion, hard world, planned online by pomdp-py's POMCP (1000 simulations per decision) on the model calibrated in the twin"
+seed: 203
+world: laundry                 # the hard world (twin/world.py)
+garments: {draw: 3}            # 3 garments drawn like laundry from each episode's seed
+occlusion: total
+model: ../models/twin.yaml     # the clothes model calibrated in the twin (clothsep calibrate)
+policy: ../models/twin.policy  # not read by POMCP
+planner: pomcp                 # pomdp-py's POMCP, a tree search per decision
+planning_budget:               # per decision (behaviors/episodes/scenario_budget.py)
+  simulations: 1000            # reproducible (seconds: T is not)
+  max_depth: 20                # steps a simulation looks ahead
+  particles: 1000              # POMCP's belief
+  rollout: mdp                 # the MDP policy past the tree
+step_budget: 40                # actions before the episode is truncated
+goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
+camera_noise: {depth_std_m: 0.002}  # the Kinect model's depth noise at 1 m
+motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
+paper_row: pomdp-3-total     # the paper's Table III row it compares with
