@@ -41,6 +41,7 @@ import yaml
 
 from behaviors.episodes.paper import PAPER_TABLE_III
 from behaviors.episodes.scenario_budget import planning_budget
+from behaviors.episodes.scenario_deadline import Deadline, deadline
 from behaviors.episodes.scenario_world import (
     DEFAULT_WORLD,
     Items,
@@ -87,6 +88,7 @@ FIELDS = (
     "grasps",
     "camera",
     "planning_budget",
+    "deadline",
 )
 REQUIRED = ("seed", "garments", "occlusion", "model", "policy", "planner", "step_budget")
 
@@ -171,6 +173,9 @@ class Scenario:
         planning_budget: the online planners' search per decision
             (behaviors/episodes/scenario_budget.py); None for the other planners (and
             then not in a log header).
+        deadline: the POMDP planner counts the actions it has left
+            (behaviors/episodes/scenario_deadline.py); None: the policy alone (and then
+            not in a log header).
     """
 
     name: str
@@ -194,6 +199,7 @@ class Scenario:
     grasps: Items = ()
     camera: Items = ()
     planning_budget: SearchSettings | None = None
+    deadline: Deadline | None = None
 
     @property
     def garment_count(self) -> int:
@@ -257,6 +263,8 @@ class Scenario:
             data["camera"] = plain(self.camera)
         if self.planning_budget is not None:
             data["planning_budget"] = self.planning_budget.to_dict()
+        if self.deadline is not None:
+            data["deadline"] = self.deadline.to_dict()
         return data
 
 
@@ -381,6 +389,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         raise check.fail("name", "a non-empty text", name)
     if not isinstance(description, str):
         raise check.fail("description", "text", description)
+    step_budget = check.integer(data, "step_budget", 1, 10_000)
     return Scenario(
         name=name,
         description=description,
@@ -391,7 +400,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         model=check.path(data, "model", base, must_exist=True),
         policy=check.path(data, "policy", base, must_exist=planner == "pomdp"),
         planner=planner,
-        step_budget=check.integer(data, "step_budget", 1, 10_000),
+        step_budget=step_budget,
         goal_threshold=check.number(
             data.get("goal_threshold", 0.95), "goal_threshold", 0.0, 1.0, low_open=True
         ),
@@ -406,6 +415,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         retire_in_basket=check.flag(data, "retire_in_basket"),
         perception=_perception(check, data),
         planning_budget=planning_budget(data, planner, source),
+        deadline=deadline(data, planner, step_budget, source),
         **_world(data, source, noise.get("depth_std_m", 0.0)),
     )
 

@@ -34,6 +34,7 @@ from behaviors.episodes.scenario import Garment, Scenario
 from behaviors.episodes.scenario_world import camera_for, grasps_for, pattern_of
 from behaviors.episodes.session import Components, SeedStreams
 from behaviors.executive.planners import (
+    DeadlinePlanner,
     GreedyPlanner,
     MdpPlanner,
     OraclePlanner,
@@ -143,6 +144,19 @@ def load_planner(
     if scenario.planner == "mdp":
         return model, _Planner(MdpPlanner(clothes.pomdp, mdp_baseline(clothes.pomdp).q))
     policy = read_policy(scenario.policy, clothes.pomdp)
+    if scenario.deadline is not None:
+        if rng is None:
+            raise ValueError("the deadline planner needs the episode's planner stream")
+        planner = DeadlinePlanner(
+            clothes,
+            policy,
+            scenario.step_budget,
+            scenario.goal_threshold,
+            scenario.deadline.actions_left,
+            scenario.deadline.rollouts,
+            rng,
+        )
+        return model, _Planner(planner)
     return model, _Planner(PomdpPlanner(clothes.pomdp, policy))
 
 

@@ -7,6 +7,9 @@ they differ in how they treat perception:
   (``planning.belief.update_with_floor``: an observation the model deems
   impossible is handled by the planning package's documented floor recovery,
   and the step's ``belief_note`` says so), and asks an alpha-vector policy.
+- :class:`DeadlinePlanner` is the POMDP planner that counts its actions: in
+  the episode's last few it takes the action most likely, by rollouts on the
+  model, to separate every garment before the step budget runs out.
 - :class:`MdpPlanner` takes each perception as the truth (the paper's
   baseline, section IV-A): the belief is one-hot on the observed state and
   the action is the MDP policy's action for that state.
@@ -47,6 +50,8 @@ from behaviors.executive.ports import BeliefStep, FloatArray, GroundTruth
 from behaviors.executive.task import TaskAction
 from planning.belief import update_with_floor
 from planning.buckets import CountBuckets
+from planning.clothes import ClothesModel
+from planning.deadline import BatchPolicy, DeadlineChoice, RolloutTables, best_within
 from planning.model import POMDP
 from planning.simulate import observed_states
 
@@ -100,6 +105,75 @@ class PomdpPlanner:
     def action(self, belief: FloatArray) -> int:
         """The policy's action."""
         return int(self.policy.action(belief))
+
+
+class DeadlinePlanner(PomdpPlanner):
+    """The POMDP planner that counts the actions it has left.
+
+    It takes the policy's action until ``actions_left`` actions remain of the
+    episode's ``step_budget``; from then on the action most likely, by rollouts on
+    the model (:func:`planning.deadline.best_within`), to separate every garment
+    before the budget runs out.  The actions taken are counted by :meth:`update`
+    (one per action the executive reports).  Before the last ``actions_left``
+    actions it draws nothing from ``rng``, so an episode that ends earlier is the
+    POMDP planner's own, step for step.
+
+    Args:
+        clothes: the clothes model (its POMDP is the planner's).
+        policy: the solved policy.
+        step_budget: the episode's actions before truncation.
+        goal_threshold: the P(table empty) that ends an episode as goal.
+        actions_left: from how many actions left on the rollouts decide.
+        rollouts: rollouts per action compared.
+        rng: the rollouts' draws (the episode's planner stream).
+    """
+
+    name = "pomdp"
+
+    def __init__(
+        self,
+        clothes: ClothesModel,
+        policy: BatchPolicy,
+        step_budget: int,
+        goal_threshold: float,
+        actions_left: int,
+        rollouts: int,
+        rng: np.random.Generator,
+    ) -> None:
+        super().__init__(clothes.pomdp, policy)
+        self.batch_policy = policy
+        self.tables = RolloutTables.of(clothes)
+        self.step_budget = step_budget
+        self.goal_threshold = goal_threshold
+        self.actions_left = actions_left
+        self.rollouts = rollouts
+        self.rng = rng
+        self.taken = 0
+        #: the last decision made on the rollouts (None before the last actions)
+        self.last_choice: DeadlineChoice | None = None
+
+    def update(self, belief: FloatArray, action: int | None, observation: int) -> BeliefStep:
+        """Bayes' rule (the POMDP planner's), counting ``action`` as taken."""
+        if action is not None:
+            self.taken += 1
+        return super().update(belief, action, observation)
+
+    def action(self, belief: FloatArray) -> int:
+        """The policy's action, or in the last ``actions_left`` actions the one most
+        likely to separate every garment in time."""
+        left = self.step_budget - self.taken
+        if left > self.actions_left or left < 1:
+            return super().action(belief)
+        self.last_choice = best_within(
+            self.tables,
+            self.batch_policy,
+            np.asarray(belief, dtype=np.float64),
+            left,
+            self.rollouts,
+            self.goal_threshold,
+            self.rng,
+        )
+        return self.last_choice.action
 
 
 class MdpPlanner:
