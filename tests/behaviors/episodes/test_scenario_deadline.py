@@ -55,7 +55,12 @@ def test_a_bad_deadline_is_one_message_naming_file_field_and_expected_value(
 def test_the_bundled_deadline_scenarios_build_the_counting_planner() -> None:
     import numpy as np
 
-    for name in ("laundry-3-partial", "laundry-3-total", "histogram-3-total"):
+    for name in (
+        "laundry-3-partial",
+        "laundry-3-total",
+        "histogram-3-total",
+        "laundry-3-partial-learned",
+    ):
         scenario = load_scenario(SCENARIO_DIR / f"{name}-deadline.yaml")
         assert scenario.deadline == Deadline(actions_left=8, rollouts=500)
         _, planner = load_planner(scenario, rng=np.random.default_rng(0))

@@ -1,0 +1,17 @@
+# 3 garments like laundry, partial occlusion, hard world, POMDP on the model learned from its own episodes, counting the actions it has left
+name: laundry-3-partial-learned-deadline
+description: "3 garments like laundry, partial occlusion, hard world, POMDP, model learned from 100 episodes, counting the actions it has left"
+seed: 201
+world: laundry                 # the hard world (twin/world.py): grasps hold every layer the
+                               # fingertips reach, a Kinect v1 camera, garments like laundry
+garments: {draw: 3}            # 3 garments drawn like laundry from each episode's seed
+occlusion: partial             # partial: garments overlap; total: some lie fully under others
+model: ../models/twin-learned-laundry-3-partial.yaml   # twin.yaml plus what the 100 laundry-3-partial episodes (seeds 4001-4100) showed (clothsep learn)
+policy: ../models/twin-learned-laundry-3-partial.policy # solved for it (solve --timeout 120)
+planner: pomdp                 # pomdp (belief + policy) or mdp (perceptions taken as truth)
+deadline: {actions_left: 8, rollouts: 500}  # the last 8 actions chosen on rollouts of the model
+step_budget: 40                # actions before the episode is truncated
+goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
+camera_noise: {depth_std_m: 0.002}  # the Kinect model's depth noise at 1 m
+motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
+paper_row: pomdp-3-partial     # the paper's Table III row it reproduces
