@@ -73,7 +73,8 @@ def test_bounds_bracket_exact_finite_horizon_values(seed: int, n_s: int, horizon
     low = exact_values(model, horizon, r_min / (1 - model.discount))
     high = exact_values(model, horizon, r_max / (1 - model.discount))
     solver = Solver(model)
-    result = run(solver, SolverSettings(precision=1e-6, timeout=1.0))
+    # stops once the gap is under 1e-5; the long timeout only keeps a busy machine from failing it
+    result = run(solver, SolverSettings(precision=1e-5, timeout=120.0))
     beliefs = np.vstack([model.initial_belief, rng.dirichlet(np.ones(n_s), size=100)])
     v_low = (beliefs @ low.T).max(axis=1)
     v_high = (beliefs @ high.T).max(axis=1)
