@@ -40,7 +40,7 @@ def mdp_q_values(
     threshold = tolerance * (1.0 - gamma) / gamma
     q = prep.reward.copy()
     for _ in range(max_iterations):
-        q = prep.reward + gamma * (prep.transition @ values)
+        q = prep.reward + gamma * prep.expect(values)
         new = q.max(axis=0)
         residual = float(np.max(np.abs(new - values)))
         values = new

@@ -26,7 +26,7 @@ from planning.model import POMDP, FloatArray
 from planning.prediction import Predictor
 from planning.solver.bounds import blind_alphas, fib_alphas
 from planning.solver.lower import LowerBound
-from planning.solver.prepared import Prepared
+from planning.solver.prepared import Expansion, Prepared
 from planning.solver.threads import single_threaded_blas
 from planning.solver.upper import UpperBound
 
@@ -103,7 +103,7 @@ class _Node:
     q_upper: FloatArray  # (A,)
     child_lower: FloatArray  # (A, O) unnormalised
     child_upper: FloatArray  # (A, O) unnormalised
-    successors: FloatArray  # (A, O, S)
+    expansion: Expansion  # the successors (A, O, C) on the states they reach
     upper_action: int  # an action of highest upper Q-value, evaluated afresh
 
 
@@ -138,14 +138,16 @@ class Solver:
         ``child_upper`` is NaN for actions not evaluated afresh.
         """
         prep = self.prep
-        n_a, n_s, n_o = prep.shape
-        succ = prep.successors(belief)
+        n_a, _, n_o = prep.shape
+        expansion = prep.expand(belief)
+        succ, columns = expansion.x, None if expansion.dense else expansion.columns
+        n_c = succ.shape[2]
         prob = succ.sum(axis=2)  # (A, O)
         live = prob > _LIVE
-        flat = succ.reshape(n_a * n_o, n_s)
+        flat = succ.reshape(n_a * n_o, n_c)
         live_flat = live.reshape(-1)
         child_lower = np.zeros(n_a * n_o)
-        child_lower[live_flat] = self.lower.value(flat[live_flat])
+        child_lower[live_flat] = self.lower.value(flat[live_flat], columns)
         cl = child_lower.reshape(n_a, n_o)
         immediate = prep.reward @ belief
         g = prep.discount
@@ -168,7 +170,7 @@ class Solver:
             rows = succ[batch][mask]
             values = np.zeros((len(batch), n_o))
             if len(rows):
-                values[mask] = self.upper.value(rows)
+                values[mask] = self.upper.value(rows, columns)
             cu[batch] = np.where(mask, values, 0.0)
             q_upper[batch] = immediate[batch] + g * values.sum(axis=1)
             top = int(np.argmax(q_upper[batch]))
@@ -184,24 +186,46 @@ class Solver:
             q_upper=q_upper,
             child_lower=cl,
             child_upper=cu,
-            successors=succ,
+            expansion=expansion,
             upper_action=best_action,
         )
 
-    def _alpha(self, belief: FloatArray, action: int, succ: FloatArray) -> FloatArray:
-        """The backed-up alpha vector for ``action`` given successors ``succ[a]`` (O, S)."""
+    def _alpha(self, action: int, expansion: Expansion) -> FloatArray:
+        """The backed-up alpha vector for ``action`` given a belief's successors, ``(S,)``."""
+        # Unreachable observations (all-zero rows) take any vector: the first.
+        values = expansion.x[action] @ expansion.restrict(self.lower.alphas).T  # (O, N)
+        return self._alpha_of(action, np.argmax(values, axis=1))
+
+    def _alpha_of(self, action: int, best: NDArray[np.int64]) -> FloatArray:
+        """``R[a] + γ T[a] Σ_o O[a, o] ⊙ Γ[best[o]]``, ``best`` ``(O,)`` indices; ``(S,)``."""
         prep = self.prep
-        alphas = self.lower.alphas
-        x = succ[action]
-        prob = x.sum(axis=1)
-        # Unreachable observations: use the vector best at the predicted belief.
-        predicted = belief @ prep.transition[action]
-        x = np.where(prob[:, None] > _LIVE, x, predicted[None, :] * prep.obs_t[action])
-        best = np.argmax(x @ alphas.T, axis=1)  # (O,)
-        chosen = alphas[best]  # (O, S2)
+        chosen = self.lower.alphas[best]  # (O, S2)
         future = (prep.obs_t[action] * chosen).sum(axis=0)  # (S2,)
-        alpha: FloatArray = prep.reward[action] + prep.discount * (prep.transition[action] @ future)
+        alpha: FloatArray = prep.reward[action] + prep.discount * prep.expect_one(action, future)
         return alpha
+
+    def backup_lower(self, belief: FloatArray) -> bool:
+        """Back up the lower bound alone at ``belief`` ``(S,)``; return True if a vector was added.
+
+        Evaluates only the successors with a non-zero probability, on the
+        states they can reach.
+        """
+        prep = self.prep
+        n_a, _, n_o = prep.shape
+        expansion = prep.expand(belief)
+        x = expansion.x.reshape(n_a * n_o, -1)
+        live = np.flatnonzero(x.sum(axis=1) > _LIVE)
+        values = x[live] @ expansion.restrict(self.lower.alphas).T  # (L, N)
+        best = np.zeros(n_a * n_o, dtype=np.int64)
+        best[live] = values.argmax(axis=1)
+        top = np.zeros(n_a * n_o)
+        top[live] = values.max(axis=1)
+        q = prep.reward @ belief + prep.discount * top.reshape(n_a, n_o).sum(axis=1)
+        action = int(np.argmax(q))
+        self.backups += 1
+        if q[action] <= float(self.lower.value(belief[None, :])[0]) + 1e-12:
+            return False
+        return self.lower.add(self._alpha_of(action, best.reshape(n_a, n_o)[action]), action)
 
     def backup(self, belief: FloatArray) -> _Node:
         """Back up both bounds at ``belief``; return the evaluation (before the update)."""
@@ -209,7 +233,7 @@ class Solver:
         self.backups += 1
         a_low = int(np.argmax(node.q_lower))
         if node.q_lower[a_low] > float(self.lower.value(belief)) + 1e-12:
-            self.lower.add(self._alpha(belief, a_low, node.successors), a_low)
+            self.lower.add(self._alpha(a_low, node.expansion), a_low)
         support = np.flatnonzero(belief)
         if len(support) == 1:
             corners = self.upper.corners.copy()
@@ -229,6 +253,13 @@ class Solver:
         prep = self.prep
         n_a, _, n_o = prep.shape
         added = 0
+        if prep.table is not None:
+            # Sparse successors: one belief at a time, on the states it reaches.
+            for belief in beliefs:
+                if self.clock() > deadline:
+                    break
+                added += self.backup_lower(belief)
+            return added
         start = 0
         while start < len(beliefs):
             if self.clock() > deadline:
@@ -290,12 +321,12 @@ class Solver:
                 break
             action = node.upper_action
             threshold /= g
-            prob = node.successors[action].sum(axis=1)
+            prob = node.expansion.x[action].sum(axis=1)
             excess = node.child_upper[action] - node.child_lower[action] - prob * threshold
             o = int(np.argmax(excess))
             if excess[o] <= 0.0:
                 break
-            belief = node.successors[action, o] / prob[o]
+            belief = node.expansion.belief(action, o, len(belief))
         for b in path:
             self.beliefs.setdefault(_key(b), b)
         for belief in reversed(path[:-1]):

@@ -17,6 +17,9 @@ from numpy.typing import NDArray
 
 from planning.model import FloatArray
 
+#: Elements of one block of the sawtooth's ratio computation at most.
+_BLOCK = 1 << 18
+
 
 class UpperBound:
     """Sawtooth points plus corner values plus upper-bound alpha vectors."""
@@ -29,6 +32,7 @@ class UpperBound:
         self._inverse_t = np.empty((n_s, 64))
         self._deltas = np.empty(64)
         self._values = np.empty(64)
+        self._sizes = np.empty(64, dtype=np.int64)
         self._n = 0
 
     def __len__(self) -> int:
@@ -44,32 +48,38 @@ class UpperBound:
         """Values of the points, ``(K,)``."""
         return self._values[: self._n]
 
-    def value(self, beliefs: FloatArray) -> FloatArray:
-        """Upper bound at each row of ``beliefs`` (m, S); shape ``(m,)``."""
+    def value(self, beliefs: FloatArray, columns: NDArray[np.int64] | None = None) -> FloatArray:
+        """Upper bound at each row of ``beliefs`` (m, S); shape ``(m,)``.
+
+        With ``columns`` ``(C,)``, the rows are ``(m, C)``: the beliefs on those
+        states only (zero elsewhere).
+        """
         beliefs = np.atleast_2d(beliefs)
-        corner = beliefs @ self.corners
-        bound = np.minimum(corner, (beliefs @ self._alphas.T).max(axis=1))
+        corners = self.corners if columns is None else self.corners[columns]
+        alphas = self._alphas if columns is None else self._alphas[:, columns]
+        corner = beliefs @ corners
+        bound = np.minimum(corner, (beliefs @ alphas.T).max(axis=1))
         if self._n == 0:
             return bound
         # Only points whose support lies inside the rows' joint support can
         # lower the bound (elsewhere the ratio is 0), and only those columns matter.
-        columns = np.flatnonzero((beliefs > 0.0).any(axis=0))
-        inverse_t = self._inverse_t[:, : self._n]  # (S, K)
-        outside = np.ones(len(self.corners), dtype=bool)
-        outside[columns] = False
-        useful = ~np.isfinite(inverse_t[outside]).any(axis=0)
+        present = np.flatnonzero((beliefs > 0.0).any(axis=0))
+        states = present if columns is None else columns[present]
+        inverse_t = self._inverse_t[states, : self._n]  # (C', K)
+        useful = np.isfinite(inverse_t).sum(axis=0) == self._sizes[: self._n]
         if not useful.any():
             return bound
         chosen = np.flatnonzero(useful)
-        inverse_t = inverse_t[np.ix_(columns, chosen)]
+        inverse_t = inverse_t[:, chosen]
+        rows = beliefs[:, present]  # (m, C')
         deltas = self._deltas[: self._n][chosen]
-        ratio = np.full((beliefs.shape[0], len(chosen)), np.inf)
-        term = np.empty_like(ratio)
+        ratio = np.full((rows.shape[0], len(chosen)), np.inf)
+        block = max(1, _BLOCK // ratio.size)
         with np.errstate(invalid="ignore"):
             # ratio[m, k] = min over supp(b_k) of x(s) / b_k(s); 0·inf → NaN is skipped by fmin.
-            for j, s in enumerate(columns):
-                np.multiply(beliefs[:, s, None], inverse_t[j][None, :], out=term)
-                np.fmin(ratio, term, out=ratio)
+            for start in range(0, len(states), block):
+                term = rows[:, start : start + block, None] * inverse_t[None, start : start + block]
+                np.fmin(ratio, np.fmin.reduce(term, axis=1), out=ratio)
         ratio *= deltas
         saw = corner + ratio.min(axis=1)
         np.minimum(bound, saw, out=bound)
@@ -88,6 +98,7 @@ class UpperBound:
             )
             self._deltas = np.concatenate([self._deltas, np.empty(grow)])
             self._values = np.concatenate([self._values, np.empty(grow)])
+            self._sizes = np.concatenate([self._sizes, np.empty(grow, dtype=np.int64)])
         with np.errstate(divide="ignore"):
             inverse = np.where(belief > 0.0, 1.0 / np.where(belief > 0.0, belief, 1.0), np.inf)
         if self._n:
@@ -103,6 +114,7 @@ class UpperBound:
         self._inverse_t[:, self._n] = inverse
         self._deltas[self._n] = delta
         self._values[self._n] = value
+        self._sizes[self._n] = int(np.count_nonzero(belief > 0.0))
         self._n += 1
         return True
 
@@ -121,4 +133,5 @@ class UpperBound:
         self._inverse_t[:, :n] = self._inverse_t[:, : self._n][:, keep]
         self._deltas[:n] = self._deltas[: self._n][keep]
         self._values[:n] = self._values[: self._n][keep]
+        self._sizes[:n] = self._sizes[: self._n][keep]
         self._n = n
