@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from planning.model import FloatArray
+from planning.solver.sparse import SparseRows
 
 _DOMINANCE_TOLERANCE = 1e-12
 
@@ -47,6 +48,11 @@ class LowerBound:
         """
         alphas = self.alphas if columns is None else self.alphas[:, columns]
         values: FloatArray = (beliefs @ alphas.T).max(axis=-1)
+        return values
+
+    def value_sparse(self, rows: SparseRows) -> FloatArray:
+        """:meth:`value` of rows held sparse, ``(L,)``."""
+        values: FloatArray = rows.dot(self.alphas).max(axis=0)
         return values
 
     def add(self, alpha: FloatArray, action: int) -> bool:

@@ -27,6 +27,7 @@ from planning.prediction import Predictor
 from planning.solver.bounds import blind_alphas, fib_alphas
 from planning.solver.lower import LowerBound
 from planning.solver.prepared import Expansion, Prepared
+from planning.solver.sparse import SparseRows
 from planning.solver.threads import single_threaded_blas
 from planning.solver.upper import UpperBound
 
@@ -140,14 +141,14 @@ class Solver:
         prep = self.prep
         n_a, _, n_o = prep.shape
         expansion = prep.expand(belief)
-        succ, columns = expansion.x, None if expansion.dense else expansion.columns
+        succ = expansion.x
         n_c = succ.shape[2]
         prob = succ.sum(axis=2)  # (A, O)
         live = prob > _LIVE
         flat = succ.reshape(n_a * n_o, n_c)
         live_flat = live.reshape(-1)
         child_lower = np.zeros(n_a * n_o)
-        child_lower[live_flat] = self.lower.value(flat[live_flat], columns)
+        child_lower[live_flat] = self._lower_values(flat[live_flat], expansion)
         cl = child_lower.reshape(n_a, n_o)
         immediate = prep.reward @ belief
         g = prep.discount
@@ -170,7 +171,7 @@ class Solver:
             rows = succ[batch][mask]
             values = np.zeros((len(batch), n_o))
             if len(rows):
-                values[mask] = self.upper.value(rows, columns)
+                values[mask] = self._upper_values(rows, expansion)
             cu[batch] = np.where(mask, values, 0.0)
             q_upper[batch] = immediate[batch] + g * values.sum(axis=1)
             top = int(np.argmax(q_upper[batch]))
@@ -190,11 +191,33 @@ class Solver:
             upper_action=best_action,
         )
 
+    def _lower_values(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
+        """Lower bound at successors ``rows`` ``(L, C)`` of ``expansion`` (each non-zero)."""
+        if expansion.dense:
+            return self.lower.value(rows)
+        return self.lower.value_sparse(SparseRows.of(rows, expansion.columns))
+
+    def _upper_values(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
+        """Upper bound at successors ``rows`` ``(L, C)`` of ``expansion`` (each non-zero)."""
+        if expansion.dense:
+            return self.upper.value(rows)
+        return self.upper.value_sparse(SparseRows.of(rows, expansion.columns))
+
+    def _best_vectors(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
+        """``(L, N)`` every lower-bound vector's value at ``rows`` ``(L, C)`` (each non-zero)."""
+        if expansion.dense:
+            dense: FloatArray = rows @ self.lower.alphas.T
+            return dense
+        return SparseRows.of(rows, expansion.columns).dot(self.lower.alphas).T
+
     def _alpha(self, action: int, expansion: Expansion) -> FloatArray:
         """The backed-up alpha vector for ``action`` given a belief's successors, ``(S,)``."""
         # Unreachable observations (all-zero rows) take any vector: the first.
-        values = expansion.x[action] @ expansion.restrict(self.lower.alphas).T  # (O, N)
-        return self._alpha_of(action, np.argmax(values, axis=1))
+        x = expansion.x[action]
+        live = np.flatnonzero(x.sum(axis=1) > 0.0)
+        best = np.zeros(len(x), dtype=np.int64)
+        best[live] = np.argmax(self._best_vectors(x[live], expansion), axis=1)
+        return self._alpha_of(action, best)
 
     def _alpha_of(self, action: int, best: NDArray[np.int64]) -> FloatArray:
         """``R[a] + γ T[a] Σ_o O[a, o] ⊙ Γ[best[o]]``, ``best`` ``(O,)`` indices; ``(S,)``."""
@@ -215,7 +238,7 @@ class Solver:
         expansion = prep.expand(belief)
         x = expansion.x.reshape(n_a * n_o, -1)
         live = np.flatnonzero(x.sum(axis=1) > _LIVE)
-        values = x[live] @ expansion.restrict(self.lower.alphas).T  # (L, N)
+        values = self._best_vectors(x[live], expansion)  # (L, N)
         best = np.zeros(n_a * n_o, dtype=np.int64)
         best[live] = values.argmax(axis=1)
         top = np.zeros(n_a * n_o)

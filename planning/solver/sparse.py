@@ -83,3 +83,34 @@ class SuccessorTable:
             flat[live], weights=weight[live], minlength=n_a * len(columns)
         ).reshape(n_a, len(columns))
         return columns, predicted
+
+
+@dataclass(frozen=True, eq=False)
+class SparseRows:
+    """Unnormalised beliefs held by their non-zero entries, row after row.
+
+    Attributes:
+        starts: ``(L,)`` the first entry of each row (every row has one at least).
+        states: ``(nnz,)`` the state of each entry.
+        data: ``(nnz,)`` its probability (unnormalised).
+    """
+
+    starts: NDArray[np.int64]
+    states: NDArray[np.int64]
+    data: FloatArray
+
+    @classmethod
+    def of(cls, rows: FloatArray, columns: NDArray[np.int64]) -> SparseRows:
+        """The rows ``(L, C)`` on ``columns`` ``(C,)``; each row needs a non-zero entry."""
+        row, column = np.nonzero(rows)
+        starts = np.searchsorted(row, np.arange(rows.shape[0]))
+        return cls(starts.astype(np.int64), columns[column], rows[row, column])
+
+    def __len__(self) -> int:
+        return len(self.starts)
+
+    def dot(self, matrix: FloatArray) -> FloatArray:
+        """``matrix @ rowsᵀ`` for ``matrix`` ``(N, S)``; shape ``(N, L)``."""
+        products = matrix[:, self.states] * self.data  # (N, nnz)
+        result: FloatArray = np.add.reduceat(products, self.starts, axis=1)
+        return result

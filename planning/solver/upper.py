@@ -12,10 +12,13 @@ Every term is positively homogeneous in ``x``, so unnormalised beliefs work.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
 
 from planning.model import FloatArray
+from planning.solver.sparse import SparseRows
 
 #: Elements of one block of the sawtooth's ratio computation at most.
 _BLOCK = 1 << 18
@@ -33,6 +36,10 @@ class UpperBound:
         self._deltas = np.empty(64)
         self._values = np.empty(64)
         self._sizes = np.empty(64, dtype=np.int64)
+        #: Each point's support and ``1 / b_k(s)`` there, for :meth:`value_sparse`.
+        self._supports: list[NDArray[np.int64]] = []
+        self._inverses: list[FloatArray] = []
+        self._point_index: _PointIndex | None = None
         self._n = 0
 
     def __len__(self) -> int:
@@ -85,6 +92,41 @@ class UpperBound:
         np.minimum(bound, saw, out=bound)
         return bound
 
+    def value_sparse(self, rows: SparseRows) -> FloatArray:
+        """:meth:`value` of rows held sparse, ``(L,)``.
+
+        A point ``b_k`` lowers row ``x``'s bound by ``δ_k · min_{s ∈ supp b_k} x(s)/b_k(s)``,
+        which is zero unless ``supp b_k ⊆ supp x``: so only the points whose
+        first state (their *anchor*) is one of the row's states are candidates,
+        and the ratio is taken over each candidate's own support.
+        """
+        states, data, starts = rows.states, rows.data, rows.starts
+        corner = np.add.reduceat(self.corners[states] * data, starts)
+        informed = rows.dot(self._alphas).max(axis=0)
+        bound: FloatArray = np.minimum(corner, informed)
+        if self._n == 0:
+            return bound
+        index = self._index()
+        row_of = np.repeat(np.arange(len(rows)), np.diff(np.append(starts, len(states))))
+        # Candidate (row, point) pairs: the points anchored at each of the row's states.
+        first, count = index.anchor_ptr[states], np.diff(index.anchor_ptr)[states]
+        pair_row = np.repeat(row_of, count)
+        if not len(pair_row):
+            return bound
+        pair_point = index.by_anchor[_ragged_arange(first, count)]
+        # Each pair's entries: the point's support.
+        size = self._sizes[pair_point]
+        entries = _ragged_arange(index.point_ptr[pair_point], size)
+        dense = np.zeros((len(rows), len(self.corners)))
+        dense[row_of, states] = data
+        terms = dense[np.repeat(pair_row, size), index.states[entries]] * index.inverse[entries]
+        pair_starts = np.cumsum(size) - size
+        ratio = np.minimum.reduceat(terms, pair_starts)
+        lowered = np.zeros(len(rows))
+        np.minimum.at(lowered, pair_row, ratio * self._deltas[pair_point])
+        np.minimum(bound, corner + lowered, out=bound)
+        return bound
+
     def add(self, belief: FloatArray, value: float) -> bool:
         """Add the point ``(belief, value)`` (belief normalised) if it lowers the bound there."""
         delta = value - float(belief @ self.corners)
@@ -114,9 +156,28 @@ class UpperBound:
         self._inverse_t[:, self._n] = inverse
         self._deltas[self._n] = delta
         self._values[self._n] = value
-        self._sizes[self._n] = int(np.count_nonzero(belief > 0.0))
+        support = np.flatnonzero(belief > 0.0)
+        self._sizes[self._n] = len(support)
+        self._supports.append(support)
+        self._inverses.append(inverse[support])
+        self._point_index = None
         self._n += 1
         return True
+
+    def _index(self) -> _PointIndex:
+        """The points' supports as one ragged array, and the points by anchor (built lazily)."""
+        if self._point_index is None:
+            n_s = len(self.corners)
+            anchors = np.array([support[0] for support in self._supports], dtype=np.int64)
+            by_anchor = np.argsort(anchors, kind="stable")
+            self._point_index = _PointIndex(
+                point_ptr=np.cumsum(self._sizes[: self._n]) - self._sizes[: self._n],
+                states=np.concatenate(self._supports),
+                inverse=np.concatenate(self._inverses),
+                by_anchor=by_anchor,
+                anchor_ptr=np.searchsorted(anchors[by_anchor], np.arange(n_s + 1)),
+            )
+        return self._point_index
 
     def set_corners(self, corners: FloatArray) -> None:
         """Lower the corner values to ``corners`` (element-wise min); recompute deltas."""
@@ -134,4 +195,36 @@ class UpperBound:
         self._deltas[:n] = self._deltas[: self._n][keep]
         self._values[:n] = self._values[: self._n][keep]
         self._sizes[:n] = self._sizes[: self._n][keep]
+        kept = np.flatnonzero(keep)
+        self._supports = [self._supports[i] for i in kept]
+        self._inverses = [self._inverses[i] for i in kept]
+        self._point_index = None
         self._n = n
+
+
+@dataclass(frozen=True, eq=False)
+class _PointIndex:
+    """The sawtooth points' supports, ragged, and the points sorted by anchor.
+
+    Attributes:
+        point_ptr: ``(K,)`` where each point's entries start in ``states``.
+        states: ``(Σ|supp|,)`` each point's support, point after point.
+        inverse: ``(Σ|supp|,)`` ``1 / b_k(s)`` at those states.
+        by_anchor: ``(K,)`` the points sorted by their first support state.
+        anchor_ptr: ``(S + 1,)`` the points anchored at ``s`` are
+            ``by_anchor[anchor_ptr[s] : anchor_ptr[s + 1]]``.
+    """
+
+    point_ptr: NDArray[np.int64]
+    states: NDArray[np.int64]
+    inverse: FloatArray
+    by_anchor: NDArray[np.int64]
+    anchor_ptr: NDArray[np.int64]
+
+
+def _ragged_arange(first: NDArray[np.int64], count: NDArray[np.int64]) -> NDArray[np.int64]:
+    """``concatenate([arange(f, f + c) for f, c in zip(first, count)])``."""
+    total = int(count.sum())
+    offsets = np.repeat(first - (np.cumsum(count) - count), count)
+    result: NDArray[np.int64] = offsets + np.arange(total)
+    return result
