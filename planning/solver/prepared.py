@@ -11,13 +11,13 @@ only (:class:`Expansion`), and ``T[a] @ v`` over each state's successors.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
 from planning.model import POMDP, FloatArray
-from planning.solver.sparse import SuccessorTable
+from planning.solver.sparse import SparseRows, SuccessorTable
 
 
 @dataclass(frozen=True, eq=False)
@@ -33,6 +33,19 @@ class Expansion:
     columns: NDArray[np.int64]
     x: FloatArray
     dense: bool
+    _rows: dict[float, SparseRows] = field(default_factory=dict)
+
+    def live_rows(self, threshold: float) -> SparseRows:
+        """The rows ``x[a, o]`` of probability above ``threshold``, sparse, in ``(a, o)`` order.
+
+        Computed once per threshold (not for dense expansions).
+        """
+        rows = self._rows.get(threshold)
+        if rows is None:
+            flat = self.x.reshape(-1, self.x.shape[2])
+            live = flat[flat.sum(axis=1) > threshold]
+            rows = self._rows[threshold] = SparseRows.of(live, self.columns)
+        return rows
 
     def restrict(self, matrix: FloatArray) -> FloatArray:
         """``matrix[..., columns]`` (``matrix`` itself when dense)."""

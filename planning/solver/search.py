@@ -39,6 +39,9 @@ _LIVE = 1e-14
 #: (~0.1 s on one core) however many vectors N the lower bound holds.
 _SWEEP_ELEMENTS = 1 << 22
 
+#: Successor rows of one block of a sparse model's corner backups at most.
+_CORNER_ROWS = 4096
+
 
 @dataclass(frozen=True)
 class SolverSettings:
@@ -120,12 +123,14 @@ class Solver:
         blind = blind_alphas(self.prep)
         self.lower = LowerBound(blind, np.arange(n_a, dtype=np.int64))
         fib = fib_alphas(self.prep, tolerance=1e-6)
-        self.upper = UpperBound(fib.max(axis=0), fib)
+        self.upper = UpperBound(fib.max(axis=0), fib, sparse=self.prep.table is not None)
         #: Beliefs visited by trials, by :func:`_key` (no duplicates), oldest first.
         self.beliefs: dict[bytes, FloatArray] = {}
         self.backups = 0
         self._q_cache: dict[bytes, FloatArray] = {}
         self.explored: list[FloatArray] = []
+        self._root_key = _key(self.prep.initial_belief)
+        self._root_expansion: Expansion | None = None
 
     # -- one belief ---------------------------------------------------------------
 
@@ -140,7 +145,13 @@ class Solver:
         """
         prep = self.prep
         n_a, _, n_o = prep.shape
-        expansion = prep.expand(belief)
+        if key is not None and key == self._root_key:
+            # b0 starts every trial: its successors (and their sparse rows) are kept.
+            if self._root_expansion is None:
+                self._root_expansion = prep.expand(belief)
+            expansion = self._root_expansion
+        else:
+            expansion = prep.expand(belief)
         succ = expansion.x
         n_c = succ.shape[2]
         prob = succ.sum(axis=2)  # (A, O)
@@ -148,7 +159,10 @@ class Solver:
         flat = succ.reshape(n_a * n_o, n_c)
         live_flat = live.reshape(-1)
         child_lower = np.zeros(n_a * n_o)
-        child_lower[live_flat] = self._lower_values(flat[live_flat], expansion)
+        if expansion.dense:
+            child_lower[live_flat] = self.lower.value(flat[live_flat])
+        else:
+            child_lower[live_flat] = self.lower.value_sparse(expansion.live_rows(_LIVE))
         cl = child_lower.reshape(n_a, n_o)
         immediate = prep.reward @ belief
         g = prep.discount
@@ -310,6 +324,9 @@ class Solver:
 
     def backup_corners(self, deadline: float = math.inf) -> None:
         """Back up the upper bound at every corner (unit belief), until ``deadline``."""
+        if self.prep.table is not None:
+            self._backup_corners_sparse(deadline)
+            return
         n_s = self.prep.shape[1]
         corners = self.upper.corners.copy()
         for s in range(n_s):
@@ -318,6 +335,38 @@ class Solver:
             unit = np.zeros(n_s)
             unit[s] = 1.0
             corners[s] = min(corners[s], float(self._evaluate(unit, _key(unit)).q_upper.max()))
+        self.upper.set_corners(corners)
+
+    def _backup_corners_sparse(self, deadline: float) -> None:
+        """:meth:`backup_corners` batched over states, on each state's successors.
+
+        The successors of corner ``s`` under ``a`` and ``o`` are the rows
+        ``P(s2 | s, a) P(o | s2, a)`` over the table's successors of ``s``;
+        a block of states is backed up in one :meth:`UpperBound.value_sparse`.
+        """
+        prep = self.prep
+        table = prep.table
+        assert table is not None
+        n_a, n_s, n_o = prep.shape
+        observation = prep.obs_t.transpose(0, 2, 1)  # (A, S, O)
+        actions = np.arange(n_a)[:, None, None]
+        corners = self.upper.corners.copy()
+        block = max(1, _CORNER_ROWS // (n_a * n_o))
+        for start in range(0, n_s, block):
+            if self.clock() > deadline:
+                break
+            index = table.index[:, start : start + block]  # (A, b, m)
+            weight = (
+                table.probability[:, start : start + block, :, None] * observation[actions, index]
+            )  # (A, b, m, O)
+            data = weight.transpose(0, 1, 3, 2)  # (A, b, O, m)
+            states = np.broadcast_to(index[:, :, None, :], data.shape)
+            live = data.sum(axis=3) > _LIVE
+            values = np.zeros(live.shape)
+            values[live] = self.upper.value_sparse(SparseRows.of_entries(states[live], data[live]))
+            q = prep.reward[:, start : start + block] + prep.discount * values.sum(axis=2)
+            part = corners[start : start + block]
+            np.minimum(part, q.max(axis=0), out=part)
         self.upper.set_corners(corners)
 
     # -- bounds at b0 ---------------------------------------------------------------

@@ -89,6 +89,8 @@ class SuccessorTable:
 class SparseRows:
     """Unnormalised beliefs held by their non-zero entries, row after row.
 
+    Within a row the entries are in state order.
+
     Attributes:
         starts: ``(L,)`` the first entry of each row (every row has one at least).
         states: ``(nnz,)`` the state of each entry.
@@ -105,6 +107,13 @@ class SparseRows:
         row, column = np.nonzero(rows)
         starts = np.searchsorted(row, np.arange(rows.shape[0]))
         return cls(starts.astype(np.int64), columns[column], rows[row, column])
+
+    @classmethod
+    def of_entries(cls, states: NDArray[np.int64], data: FloatArray) -> SparseRows:
+        """Rows of ``states`` / ``data`` ``(L, w)`` (each row's states sorted; zeros dropped)."""
+        row, entry = np.nonzero(data)
+        starts = np.searchsorted(row, np.arange(data.shape[0]))
+        return cls(starts.astype(np.int64), states[row, entry], data[row, entry])
 
     def __len__(self) -> int:
         return len(self.starts)

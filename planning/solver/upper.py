@@ -27,12 +27,15 @@ _BLOCK = 1 << 18
 class UpperBound:
     """Sawtooth points plus corner values plus upper-bound alpha vectors."""
 
-    def __init__(self, corners: FloatArray, alphas: FloatArray) -> None:
+    def __init__(self, corners: FloatArray, alphas: FloatArray, sparse: bool = False) -> None:
+        """Corners ``(S,)``, alpha vectors ``(A, S)``; ``sparse``: every evaluation by
+        :meth:`value_sparse` (for beliefs with few non-zeros among many states)."""
         n_s = corners.shape[0]
+        self._sparse = sparse
         self.corners = corners.astype(np.float64).copy()
         self._alphas = alphas.astype(np.float64).copy()
         self._points = np.empty((64, n_s))
-        self._inverse_t = np.empty((n_s, 64))
+        self._inverse_t = np.empty((n_s, 0 if sparse else 64))
         self._deltas = np.empty(64)
         self._values = np.empty(64)
         self._sizes = np.empty(64, dtype=np.int64)
@@ -62,6 +65,8 @@ class UpperBound:
         states only (zero elsewhere).
         """
         beliefs = np.atleast_2d(beliefs)
+        if self._sparse:
+            return self._value_via_sparse(beliefs, columns)
         corners = self.corners if columns is None else self.corners[columns]
         alphas = self._alphas if columns is None else self._alphas[:, columns]
         corner = beliefs @ corners
@@ -92,6 +97,18 @@ class UpperBound:
         np.minimum(bound, saw, out=bound)
         return bound
 
+    def _value_via_sparse(
+        self, beliefs: FloatArray, columns: NDArray[np.int64] | None
+    ) -> FloatArray:
+        """:meth:`value` by :meth:`value_sparse` (all-zero rows: 0)."""
+        if columns is None:
+            columns = np.arange(beliefs.shape[1])
+        result = np.zeros(beliefs.shape[0])
+        present = np.flatnonzero((beliefs != 0.0).any(axis=1))
+        if len(present):
+            result[present] = self.value_sparse(SparseRows.of(beliefs[present], columns))
+        return result
+
     def value_sparse(self, rows: SparseRows) -> FloatArray:
         """:meth:`value` of rows held sparse, ``(L,)``.
 
@@ -117,9 +134,13 @@ class UpperBound:
         # Each pair's entries: the point's support.
         size = self._sizes[pair_point]
         entries = _ragged_arange(index.point_ptr[pair_point], size)
-        dense = np.zeros((len(rows), len(self.corners)))
-        dense[row_of, states] = data
-        terms = dense[np.repeat(pair_row, size), index.states[entries]] * index.inverse[entries]
+        # x_row(s) at each entry: looked up among the row's entries (sorted by row, then state).
+        n_s = len(self.corners)
+        keys = row_of * n_s + states
+        wanted = np.repeat(pair_row, size) * n_s + index.states[entries]
+        found = np.minimum(np.searchsorted(keys, wanted), len(keys) - 1)
+        x = np.where(keys[found] == wanted, data[found], 0.0)
+        terms = x * index.inverse[entries]
         pair_starts = np.cumsum(size) - size
         ratio = np.minimum.reduceat(terms, pair_starts)
         lowered = np.zeros(len(rows))
@@ -135,9 +156,10 @@ class UpperBound:
         if self._n == len(self._points):
             grow = len(self._points)
             self._points = np.concatenate([self._points, np.empty_like(self._points[:grow])])
-            self._inverse_t = np.concatenate(
-                [self._inverse_t, np.empty_like(self._inverse_t)], axis=1
-            )
+            if not self._sparse:
+                self._inverse_t = np.concatenate(
+                    [self._inverse_t, np.empty_like(self._inverse_t)], axis=1
+                )
             self._deltas = np.concatenate([self._deltas, np.empty(grow)])
             self._values = np.concatenate([self._values, np.empty(grow)])
             self._sizes = np.concatenate([self._sizes, np.empty(grow, dtype=np.int64)])
@@ -153,7 +175,8 @@ class UpperBound:
             if stale.any():
                 self._compact(~stale)
         self._points[self._n] = belief
-        self._inverse_t[:, self._n] = inverse
+        if not self._sparse:
+            self._inverse_t[:, self._n] = inverse
         self._deltas[self._n] = delta
         self._values[self._n] = value
         support = np.flatnonzero(belief > 0.0)
@@ -191,7 +214,8 @@ class UpperBound:
     def _compact(self, keep: NDArray[np.bool_]) -> None:
         n = int(keep.sum())
         self._points[:n] = self._points[: self._n][keep]
-        self._inverse_t[:, :n] = self._inverse_t[:, : self._n][:, keep]
+        if not self._sparse:
+            self._inverse_t[:, :n] = self._inverse_t[:, : self._n][:, keep]
         self._deltas[:n] = self._deltas[: self._n][keep]
         self._values[:n] = self._values[: self._n][keep]
         self._sizes[:n] = self._sizes[: self._n][keep]
