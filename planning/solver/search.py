@@ -50,7 +50,8 @@ class SolverSettings:
     Attributes:
         precision: stop when ``upper − lower`` at b0 is at most this (value units).
         timeout: stop after this many seconds (wall clock) at the latest.
-        trial_fraction: ``ε`` of a trial as a fraction of the gap at b0, in (0, 1).
+        trial_fraction: ``ε`` of a trial as a fraction of the gap at b0, in (0, 1)
+            (see :func:`trial_target`).
         progress_every: seconds between progress lines on stderr; 0 for none.
         max_depth: deepest belief a trial may reach.
         sweep_share: share of the time spent on batched lower-bound sweeps
@@ -63,7 +64,7 @@ class SolverSettings:
 
     precision: float = 1e-3
     timeout: float = 60.0
-    trial_fraction: float = 0.2
+    trial_fraction: float = 0.9
     progress_every: float = 0.0
     max_depth: int = 300
     sweep_share: float = 0.3
@@ -496,7 +497,7 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
     depth_cap = int(math.log(settings.precision * (1 - gamma) / span) / math.log(gamma)) + 1
     max_depth = max(1, min(settings.max_depth, depth_cap))
     while upper - lower > settings.precision and clock() < deadline:
-        solver.trial(settings.trial_fraction * (upper - lower), max_depth, deadline)
+        solver.trial(trial_target(settings, upper - lower), max_depth, deadline)
         trials += 1
         now = clock()
         if sweep_time < settings.sweep_share * (now - start) and solver.beliefs:
@@ -544,6 +545,20 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
         converged=upper - lower <= settings.precision,
         upper_points=len(solver.upper),
     )
+
+
+def trial_target(settings: SolverSettings, gap: float) -> float:
+    """A trial's target gap ``ε`` at b0 given the current ``gap`` (value units).
+
+    ``trial_fraction · gap``: shallow trials (each stops where the gap is
+    within ``ε γ^-t``), which spread the backups over the beliefs near b0 —
+    on SARSOP's TagAvoid 0.9 gave gap 4.8 at 10 s of CPU where 0.2 gave 5.6.
+    Once the gap nears the precision, the target is at most half the
+    precision (but no less than a fifth of the gap), so that the last trials
+    close it with a margin rather than just below the precision.
+    """
+    target = settings.trial_fraction * gap
+    return min(target, max(0.2 * gap, 0.5 * settings.precision))
 
 
 def _key(belief: FloatArray) -> bytes:

@@ -79,9 +79,8 @@ class SuccessorTable:
         position = np.searchsorted(columns, index)
         position = np.minimum(position, len(columns) - 1)  # padding: its weight is 0
         flat = position + len(columns) * np.arange(n_a)[:, None, None]
-        predicted = np.bincount(
-            flat[live], weights=weight[live], minlength=n_a * len(columns)
-        ).reshape(n_a, len(columns))
+        sums = np.bincount(flat[live], weights=weight[live], minlength=n_a * len(columns))
+        predicted: FloatArray = sums.astype(np.float64).reshape(n_a, len(columns))
         return columns, predicted
 
 
