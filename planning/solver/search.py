@@ -558,7 +558,9 @@ def trial_target(settings: SolverSettings, gap: float) -> float:
     close it with a margin rather than just below the precision.
     """
     target = settings.trial_fraction * gap
-    return min(target, max(0.2 * gap, 0.5 * settings.precision))
+    if target >= settings.precision:
+        return target
+    return max(0.2 * gap, min(target, 0.5 * settings.precision))
 
 
 def _key(belief: FloatArray) -> bytes:
