@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from planning.model import FloatArray
+from planning.solver.sparse import SparseRows
 
 _DOMINANCE_TOLERANCE = 1e-12
 
@@ -39,9 +40,19 @@ class LowerBound:
     def __len__(self) -> int:
         return self._n
 
-    def value(self, beliefs: FloatArray) -> FloatArray:
-        """``max_i Γ[i] · x`` for each row ``x`` of ``beliefs`` (…, S) (unnormalised allowed)."""
-        values: FloatArray = (beliefs @ self.alphas.T).max(axis=-1)
+    def value(self, beliefs: FloatArray, columns: NDArray[np.int64] | None = None) -> FloatArray:
+        """``max_i Γ[i] · x`` for each row ``x`` of ``beliefs`` (…, S) (unnormalised allowed).
+
+        With ``columns`` ``(C,)``, the rows are ``(…, C)``: the beliefs on those
+        states only (zero elsewhere).
+        """
+        alphas = self.alphas if columns is None else self.alphas[:, columns]
+        values: FloatArray = (beliefs @ alphas.T).max(axis=-1)
+        return values
+
+    def value_sparse(self, rows: SparseRows) -> FloatArray:
+        """:meth:`value` of rows held sparse, ``(L,)``."""
+        values: FloatArray = rows.dot(self.alphas).max(axis=0)
         return values
 
     def add(self, alpha: FloatArray, action: int) -> bool:

@@ -26,7 +26,8 @@ from planning.model import POMDP, FloatArray
 from planning.prediction import Predictor
 from planning.solver.bounds import blind_alphas, fib_alphas
 from planning.solver.lower import LowerBound
-from planning.solver.prepared import Prepared
+from planning.solver.prepared import Expansion, Prepared
+from planning.solver.sparse import SparseRows
 from planning.solver.threads import single_threaded_blas
 from planning.solver.upper import UpperBound
 
@@ -38,6 +39,9 @@ _LIVE = 1e-14
 #: (~0.1 s on one core) however many vectors N the lower bound holds.
 _SWEEP_ELEMENTS = 1 << 22
 
+#: Successor rows of one block of a sparse model's corner backups at most.
+_CORNER_ROWS = 4096
+
 
 @dataclass(frozen=True)
 class SolverSettings:
@@ -46,7 +50,8 @@ class SolverSettings:
     Attributes:
         precision: stop when ``upper − lower`` at b0 is at most this (value units).
         timeout: stop after this many seconds (wall clock) at the latest.
-        trial_fraction: ``ε`` of a trial as a fraction of the gap at b0, in (0, 1).
+        trial_fraction: ``ε`` of a trial as a fraction of the gap at b0, in (0, 1)
+            (see :func:`trial_target`).
         progress_every: seconds between progress lines on stderr; 0 for none.
         max_depth: deepest belief a trial may reach.
         sweep_share: share of the time spent on batched lower-bound sweeps
@@ -59,7 +64,7 @@ class SolverSettings:
 
     precision: float = 1e-3
     timeout: float = 60.0
-    trial_fraction: float = 0.2
+    trial_fraction: float = 0.9
     progress_every: float = 0.0
     max_depth: int = 300
     sweep_share: float = 0.3
@@ -103,7 +108,7 @@ class _Node:
     q_upper: FloatArray  # (A,)
     child_lower: FloatArray  # (A, O) unnormalised
     child_upper: FloatArray  # (A, O) unnormalised
-    successors: FloatArray  # (A, O, S)
+    expansion: Expansion  # the successors (A, O, C) on the states they reach
     upper_action: int  # an action of highest upper Q-value, evaluated afresh
 
 
@@ -119,12 +124,14 @@ class Solver:
         blind = blind_alphas(self.prep)
         self.lower = LowerBound(blind, np.arange(n_a, dtype=np.int64))
         fib = fib_alphas(self.prep, tolerance=1e-6)
-        self.upper = UpperBound(fib.max(axis=0), fib)
+        self.upper = UpperBound(fib.max(axis=0), fib, sparse=self.prep.table is not None)
         #: Beliefs visited by trials, by :func:`_key` (no duplicates), oldest first.
         self.beliefs: dict[bytes, FloatArray] = {}
         self.backups = 0
         self._q_cache: dict[bytes, FloatArray] = {}
         self.explored: list[FloatArray] = []
+        self._root_key = _key(self.prep.initial_belief)
+        self._root_expansion: Expansion | None = None
 
     # -- one belief ---------------------------------------------------------------
 
@@ -138,14 +145,25 @@ class Solver:
         ``child_upper`` is NaN for actions not evaluated afresh.
         """
         prep = self.prep
-        n_a, n_s, n_o = prep.shape
-        succ = prep.successors(belief)
+        n_a, _, n_o = prep.shape
+        if key is not None and key == self._root_key:
+            # b0 starts every trial: its successors (and their sparse rows) are kept.
+            if self._root_expansion is None:
+                self._root_expansion = prep.expand(belief)
+            expansion = self._root_expansion
+        else:
+            expansion = prep.expand(belief)
+        succ = expansion.x
+        n_c = succ.shape[2]
         prob = succ.sum(axis=2)  # (A, O)
         live = prob > _LIVE
-        flat = succ.reshape(n_a * n_o, n_s)
+        flat = succ.reshape(n_a * n_o, n_c)
         live_flat = live.reshape(-1)
         child_lower = np.zeros(n_a * n_o)
-        child_lower[live_flat] = self.lower.value(flat[live_flat])
+        if expansion.dense:
+            child_lower[live_flat] = self.lower.value(flat[live_flat])
+        else:
+            child_lower[live_flat] = self.lower.value_sparse(expansion.live_rows(_LIVE))
         cl = child_lower.reshape(n_a, n_o)
         immediate = prep.reward @ belief
         g = prep.discount
@@ -168,7 +186,7 @@ class Solver:
             rows = succ[batch][mask]
             values = np.zeros((len(batch), n_o))
             if len(rows):
-                values[mask] = self.upper.value(rows)
+                values[mask] = self._upper_values(rows, expansion)
             cu[batch] = np.where(mask, values, 0.0)
             q_upper[batch] = immediate[batch] + g * values.sum(axis=1)
             top = int(np.argmax(q_upper[batch]))
@@ -184,24 +202,68 @@ class Solver:
             q_upper=q_upper,
             child_lower=cl,
             child_upper=cu,
-            successors=succ,
+            expansion=expansion,
             upper_action=best_action,
         )
 
-    def _alpha(self, belief: FloatArray, action: int, succ: FloatArray) -> FloatArray:
-        """The backed-up alpha vector for ``action`` given successors ``succ[a]`` (O, S)."""
+    def _lower_values(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
+        """Lower bound at successors ``rows`` ``(L, C)`` of ``expansion`` (each non-zero)."""
+        if expansion.dense:
+            return self.lower.value(rows)
+        return self.lower.value_sparse(SparseRows.of(rows, expansion.columns))
+
+    def _upper_values(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
+        """Upper bound at successors ``rows`` ``(L, C)`` of ``expansion`` (each non-zero)."""
+        if expansion.dense:
+            return self.upper.value(rows)
+        return self.upper.value_sparse(SparseRows.of(rows, expansion.columns))
+
+    def _best_vectors(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
+        """``(L, N)`` every lower-bound vector's value at ``rows`` ``(L, C)`` (each non-zero)."""
+        if expansion.dense:
+            dense: FloatArray = rows @ self.lower.alphas.T
+            return dense
+        return SparseRows.of(rows, expansion.columns).dot(self.lower.alphas).T
+
+    def _alpha(self, action: int, expansion: Expansion) -> FloatArray:
+        """The backed-up alpha vector for ``action`` given a belief's successors, ``(S,)``."""
+        # Unreachable observations (all-zero rows) take any vector: the first.
+        x = expansion.x[action]
+        live = np.flatnonzero(x.sum(axis=1) > 0.0)
+        best = np.zeros(len(x), dtype=np.int64)
+        best[live] = np.argmax(self._best_vectors(x[live], expansion), axis=1)
+        return self._alpha_of(action, best)
+
+    def _alpha_of(self, action: int, best: NDArray[np.int64]) -> FloatArray:
+        """``R[a] + γ T[a] Σ_o O[a, o] ⊙ Γ[best[o]]``, ``best`` ``(O,)`` indices; ``(S,)``."""
         prep = self.prep
-        alphas = self.lower.alphas
-        x = succ[action]
-        prob = x.sum(axis=1)
-        # Unreachable observations: use the vector best at the predicted belief.
-        predicted = belief @ prep.transition[action]
-        x = np.where(prob[:, None] > _LIVE, x, predicted[None, :] * prep.obs_t[action])
-        best = np.argmax(x @ alphas.T, axis=1)  # (O,)
-        chosen = alphas[best]  # (O, S2)
+        chosen = self.lower.alphas[best]  # (O, S2)
         future = (prep.obs_t[action] * chosen).sum(axis=0)  # (S2,)
-        alpha: FloatArray = prep.reward[action] + prep.discount * (prep.transition[action] @ future)
+        alpha: FloatArray = prep.reward[action] + prep.discount * prep.expect_one(action, future)
         return alpha
+
+    def backup_lower(self, belief: FloatArray) -> bool:
+        """Back up the lower bound alone at ``belief`` ``(S,)``; return True if a vector was added.
+
+        Evaluates only the successors with a non-zero probability, on the
+        states they can reach.
+        """
+        prep = self.prep
+        n_a, _, n_o = prep.shape
+        expansion = prep.expand(belief)
+        x = expansion.x.reshape(n_a * n_o, -1)
+        live = np.flatnonzero(x.sum(axis=1) > _LIVE)
+        values = self._best_vectors(x[live], expansion)  # (L, N)
+        best = np.zeros(n_a * n_o, dtype=np.int64)
+        best[live] = values.argmax(axis=1)
+        top = np.zeros(n_a * n_o)
+        top[live] = values.max(axis=1)
+        q = prep.reward @ belief + prep.discount * top.reshape(n_a, n_o).sum(axis=1)
+        action = int(np.argmax(q))
+        self.backups += 1
+        if q[action] <= float(self.lower.value(belief[None, :])[0]) + 1e-12:
+            return False
+        return self.lower.add(self._alpha_of(action, best.reshape(n_a, n_o)[action]), action)
 
     def backup(self, belief: FloatArray) -> _Node:
         """Back up both bounds at ``belief``; return the evaluation (before the update)."""
@@ -209,7 +271,7 @@ class Solver:
         self.backups += 1
         a_low = int(np.argmax(node.q_lower))
         if node.q_lower[a_low] > float(self.lower.value(belief)) + 1e-12:
-            self.lower.add(self._alpha(belief, a_low, node.successors), a_low)
+            self.lower.add(self._alpha(a_low, node.expansion), a_low)
         support = np.flatnonzero(belief)
         if len(support) == 1:
             corners = self.upper.corners.copy()
@@ -229,6 +291,13 @@ class Solver:
         prep = self.prep
         n_a, _, n_o = prep.shape
         added = 0
+        if prep.table is not None:
+            # Sparse successors: one belief at a time, on the states it reaches.
+            for belief in beliefs:
+                if self.clock() > deadline:
+                    break
+                added += self.backup_lower(belief)
+            return added
         start = 0
         while start < len(beliefs):
             if self.clock() > deadline:
@@ -256,6 +325,9 @@ class Solver:
 
     def backup_corners(self, deadline: float = math.inf) -> None:
         """Back up the upper bound at every corner (unit belief), until ``deadline``."""
+        if self.prep.table is not None:
+            self._backup_corners_sparse(deadline)
+            return
         n_s = self.prep.shape[1]
         corners = self.upper.corners.copy()
         for s in range(n_s):
@@ -264,6 +336,38 @@ class Solver:
             unit = np.zeros(n_s)
             unit[s] = 1.0
             corners[s] = min(corners[s], float(self._evaluate(unit, _key(unit)).q_upper.max()))
+        self.upper.set_corners(corners)
+
+    def _backup_corners_sparse(self, deadline: float) -> None:
+        """:meth:`backup_corners` batched over states, on each state's successors.
+
+        The successors of corner ``s`` under ``a`` and ``o`` are the rows
+        ``P(s2 | s, a) P(o | s2, a)`` over the table's successors of ``s``;
+        a block of states is backed up in one :meth:`UpperBound.value_sparse`.
+        """
+        prep = self.prep
+        table = prep.table
+        assert table is not None
+        n_a, n_s, n_o = prep.shape
+        observation = prep.obs_t.transpose(0, 2, 1)  # (A, S, O)
+        actions = np.arange(n_a)[:, None, None]
+        corners = self.upper.corners.copy()
+        block = max(1, _CORNER_ROWS // (n_a * n_o))
+        for start in range(0, n_s, block):
+            if self.clock() > deadline:
+                break
+            index = table.index[:, start : start + block]  # (A, b, m)
+            weight = (
+                table.probability[:, start : start + block, :, None] * observation[actions, index]
+            )  # (A, b, m, O)
+            data = weight.transpose(0, 1, 3, 2)  # (A, b, O, m)
+            states = np.broadcast_to(index[:, :, None, :], data.shape)
+            live = data.sum(axis=3) > _LIVE
+            values = np.zeros(live.shape)
+            values[live] = self.upper.value_sparse(SparseRows.of_entries(states[live], data[live]))
+            q = prep.reward[:, start : start + block] + prep.discount * values.sum(axis=2)
+            part = corners[start : start + block]
+            np.minimum(part, q.max(axis=0), out=part)
         self.upper.set_corners(corners)
 
     # -- bounds at b0 ---------------------------------------------------------------
@@ -290,12 +394,12 @@ class Solver:
                 break
             action = node.upper_action
             threshold /= g
-            prob = node.successors[action].sum(axis=1)
+            prob = node.expansion.x[action].sum(axis=1)
             excess = node.child_upper[action] - node.child_lower[action] - prob * threshold
             o = int(np.argmax(excess))
             if excess[o] <= 0.0:
                 break
-            belief = node.successors[action, o] / prob[o]
+            belief = node.expansion.belief(action, o, len(belief))
         for b in path:
             self.beliefs.setdefault(_key(b), b)
         for belief in reversed(path[:-1]):
@@ -393,7 +497,7 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
     depth_cap = int(math.log(settings.precision * (1 - gamma) / span) / math.log(gamma)) + 1
     max_depth = max(1, min(settings.max_depth, depth_cap))
     while upper - lower > settings.precision and clock() < deadline:
-        solver.trial(settings.trial_fraction * (upper - lower), max_depth, deadline)
+        solver.trial(trial_target(settings, upper - lower), max_depth, deadline)
         trials += 1
         now = clock()
         if sweep_time < settings.sweep_share * (now - start) and solver.beliefs:
@@ -441,6 +545,22 @@ def _run(solver: Solver, settings: SolverSettings) -> SolveResult:
         converged=upper - lower <= settings.precision,
         upper_points=len(solver.upper),
     )
+
+
+def trial_target(settings: SolverSettings, gap: float) -> float:
+    """A trial's target gap ``ε`` at b0 given the current ``gap`` (value units).
+
+    ``trial_fraction · gap``: shallow trials (each stops where the gap is
+    within ``ε γ^-t``), which spread the backups over the beliefs near b0 —
+    on SARSOP's TagAvoid 0.9 gave gap 4.8 at 10 s of CPU where 0.2 gave 5.6.
+    Once the gap nears the precision, the target is at most half the
+    precision (but no less than a fifth of the gap), so that the last trials
+    close it with a margin rather than just below the precision.
+    """
+    target = settings.trial_fraction * gap
+    if target >= settings.precision:
+        return target
+    return max(0.2 * gap, min(target, 0.5 * settings.precision))
 
 
 def _key(belief: FloatArray) -> bytes:
