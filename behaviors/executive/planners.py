@@ -129,6 +129,7 @@ class DeadlinePlanner(PomdpPlanner):
     """
 
     name = "pomdp"
+    policy: BatchPolicy
 
     def __init__(
         self,
@@ -141,7 +142,6 @@ class DeadlinePlanner(PomdpPlanner):
         rng: np.random.Generator,
     ) -> None:
         super().__init__(clothes.pomdp, policy)
-        self.batch_policy = policy
         self.tables = RolloutTables.of(clothes)
         self.step_budget = step_budget
         self.goal_threshold = goal_threshold
@@ -166,7 +166,7 @@ class DeadlinePlanner(PomdpPlanner):
             return super().action(belief)
         self.last_choice = best_within(
             self.tables,
-            self.batch_policy,
+            self.policy,
             np.asarray(belief, dtype=np.float64),
             left,
             self.rollouts,

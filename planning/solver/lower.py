@@ -40,14 +40,9 @@ class LowerBound:
     def __len__(self) -> int:
         return self._n
 
-    def value(self, beliefs: FloatArray, columns: NDArray[np.int64] | None = None) -> FloatArray:
-        """``max_i Γ[i] · x`` for each row ``x`` of ``beliefs`` (…, S) (unnormalised allowed).
-
-        With ``columns`` ``(C,)``, the rows are ``(…, C)``: the beliefs on those
-        states only (zero elsewhere).
-        """
-        alphas = self.alphas if columns is None else self.alphas[:, columns]
-        values: FloatArray = (beliefs @ alphas.T).max(axis=-1)
+    def value(self, beliefs: FloatArray) -> FloatArray:
+        """``max_i Γ[i] · x`` for each row ``x`` of ``beliefs`` (…, S) (unnormalised allowed)."""
+        values: FloatArray = (beliefs @ self.alphas.T).max(axis=-1)
         return values
 
     def value_sparse(self, rows: SparseRows) -> FloatArray:

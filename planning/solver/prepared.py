@@ -47,13 +47,6 @@ class Expansion:
             rows = self._rows[threshold] = SparseRows.of(live, self.columns)
         return rows
 
-    def restrict(self, matrix: FloatArray) -> FloatArray:
-        """``matrix[..., columns]`` (``matrix`` itself when dense)."""
-        if self.dense:
-            return matrix
-        restricted: FloatArray = matrix[..., self.columns]
-        return restricted
-
     def belief(self, action: int, observation: int, n_states: int) -> FloatArray:
         """The normalised successor belief ``τ(b, action, observation)``, ``(S,)``."""
         row = self.x[action, observation]

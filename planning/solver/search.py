@@ -206,12 +206,6 @@ class Solver:
             upper_action=best_action,
         )
 
-    def _lower_values(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
-        """Lower bound at successors ``rows`` ``(L, C)`` of ``expansion`` (each non-zero)."""
-        if expansion.dense:
-            return self.lower.value(rows)
-        return self.lower.value_sparse(SparseRows.of(rows, expansion.columns))
-
     def _upper_values(self, rows: FloatArray, expansion: Expansion) -> FloatArray:
         """Upper bound at successors ``rows`` ``(L, C)`` of ``expansion`` (each non-zero)."""
         if expansion.dense:

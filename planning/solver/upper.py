@@ -58,32 +58,25 @@ class UpperBound:
         """Values of the points, ``(K,)``."""
         return self._values[: self._n]
 
-    def value(self, beliefs: FloatArray, columns: NDArray[np.int64] | None = None) -> FloatArray:
-        """Upper bound at each row of ``beliefs`` (m, S); shape ``(m,)``.
-
-        With ``columns`` ``(C,)``, the rows are ``(m, C)``: the beliefs on those
-        states only (zero elsewhere).
-        """
+    def value(self, beliefs: FloatArray) -> FloatArray:
+        """Upper bound at each row of ``beliefs`` (m, S); shape ``(m,)``."""
         beliefs = np.atleast_2d(beliefs)
         if self._sparse:
-            return self._value_via_sparse(beliefs, columns)
-        corners = self.corners if columns is None else self.corners[columns]
-        alphas = self._alphas if columns is None else self._alphas[:, columns]
-        corner = beliefs @ corners
-        bound = np.minimum(corner, (beliefs @ alphas.T).max(axis=1))
+            return self._value_via_sparse(beliefs)
+        corner = beliefs @ self.corners
+        bound = np.minimum(corner, (beliefs @ self._alphas.T).max(axis=1))
         if self._n == 0:
             return bound
         # Only points whose support lies inside the rows' joint support can
         # lower the bound (elsewhere the ratio is 0), and only those columns matter.
-        present = np.flatnonzero((beliefs > 0.0).any(axis=0))
-        states = present if columns is None else columns[present]
+        states = np.flatnonzero((beliefs > 0.0).any(axis=0))
         inverse_t = self._inverse_t[states, : self._n]  # (C', K)
         useful = np.isfinite(inverse_t).sum(axis=0) == self._sizes[: self._n]
         if not useful.any():
             return bound
         chosen = np.flatnonzero(useful)
         inverse_t = inverse_t[:, chosen]
-        rows = beliefs[:, present]  # (m, C')
+        rows = beliefs[:, states]  # (m, C')
         deltas = self._deltas[: self._n][chosen]
         ratio = np.full((rows.shape[0], len(chosen)), np.inf)
         block = max(1, _BLOCK // ratio.size)
@@ -97,12 +90,9 @@ class UpperBound:
         np.minimum(bound, saw, out=bound)
         return bound
 
-    def _value_via_sparse(
-        self, beliefs: FloatArray, columns: NDArray[np.int64] | None
-    ) -> FloatArray:
+    def _value_via_sparse(self, beliefs: FloatArray) -> FloatArray:
         """:meth:`value` by :meth:`value_sparse` (all-zero rows: 0)."""
-        if columns is None:
-            columns = np.arange(beliefs.shape[1])
+        columns = np.arange(beliefs.shape[1])
         result = np.zeros(beliefs.shape[0])
         present = np.flatnonzero((beliefs != 0.0).any(axis=1))
         if len(present):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from planning.clothes import ClothesModel, load_clothes_model
-from planning.deadline import RolloutTables, best_within, success_within
+from planning.deadline import DeadlineChoice, RolloutTables, best_within, success_within
 from planning.policy import AlphaVectorPolicy
 from planning.policy_files import read_policy
 
@@ -28,13 +28,24 @@ def _sure(clothes: ClothesModel, state: str) -> np.ndarray:
     return belief
 
 
+def _choose_when_sure(
+    paper: tuple[ClothesModel, AlphaVectorPolicy, RolloutTables],
+    state: str,
+    rollouts: int,
+    seed: int,
+) -> DeadlineChoice:
+    """best_within with one action left and the belief sure of ``state``."""
+    clothes, policy, tables = paper
+    return best_within(
+        tables, policy, _sure(clothes, state), 1, rollouts, 0.95, np.random.default_rng(seed)
+    )
+
+
 def test_with_one_action_left_only_a_remove_of_the_lone_garment_can_succeed(
     paper: tuple[ClothesModel, AlphaVectorPolicy, RolloutTables],
 ) -> None:
-    clothes, policy, tables = paper
-    choice = best_within(
-        tables, policy, _sure(clothes, "L0-R1"), 1, 400, 0.95, np.random.default_rng(3)
-    )
+    clothes = paper[0]
+    choice = _choose_when_sure(paper, "L0-R1", 400, 3)
     remove_right = clothes.action_index("remove R")
     assert choice.action == remove_right
     moves = [a for a, spec in enumerate(clothes.actions) if spec.name.startswith("move")]
@@ -48,10 +59,7 @@ def test_with_one_action_left_only_a_remove_of_the_lone_garment_can_succeed(
 def test_no_action_can_separate_two_areas_of_one_garment_each_in_one_action(
     paper: tuple[ClothesModel, AlphaVectorPolicy, RolloutTables],
 ) -> None:
-    clothes, policy, tables = paper
-    choice = best_within(
-        tables, policy, _sure(clothes, "L1-R1"), 1, 200, 0.95, np.random.default_rng(4)
-    )
+    choice = _choose_when_sure(paper, "L1-R1", 200, 4)
     assert choice.success.max() == 0.0
     assert choice.action == choice.policy_action  # nothing beats the policy: its action stays
 
