@@ -45,6 +45,7 @@ COMMANDS: dict[str, tuple[str, ...]] = {
     "compare": ("behaviors.commands.compare",),
     "learn": ("behaviors.commands.learn",),
     "improve": ("behaviors.commands.improve",),
+    "sweep": ("behaviors.commands.sweep",),
 }
 #: The modules of :data:`COMMANDS`, in the order ``clothsep --help`` registers them.
 COMMAND_MODULES = tuple(dict.fromkeys(m for modules in COMMANDS.values() for m in modules))

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 from behaviors.episodes.scenario import PROJECT_ROOT, SCENARIO_DIR
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.batch import add_batch_options
+from behaviors.lab.grasp_overrides import parse_grasp_overrides
 
 if TYPE_CHECKING:  # the handler imports the twin-facing parts when it runs
     from behaviors.lab.calibration import TrialResult
@@ -70,6 +71,12 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         choices=("laundry", "clean"),
         help="draw every pile in this named world (its garments, grasps and camera, "
         "twin/world.py), as its episodes do; count each frame with both perception modes",
+    )
+    p.add_argument(
+        "--grasps",
+        metavar="FIELD=VALUE,...",
+        help="with --world: override the world's grasp settings (twin/grasp_physics.py), "
+        "as a scenario's grasps: mapping does, e.g. remove_below_m=0.02",
     )
     p.add_argument(
         "--frames",
@@ -387,6 +394,9 @@ def _calibrate(args: argparse.Namespace) -> int:
         kinds = tuple(k for k in kinds if k.name in args.kinds)
     if args.histogram_out and not args.world:
         raise ExecutiveInputError("calibrate: --histogram-out: expected --world as well")
+    if args.grasps and not args.world:
+        raise ExecutiveInputError("calibrate: --grasps: expected --world as well")
+    grasps = parse_grasp_overrides(args.grasps, "calibrate: --grasps")
     if args.recount and not (args.frames and args.log and args.world):
         raise ExecutiveInputError(
             "calibrate: --recount: expected --world, --frames and --log of the calibration"
@@ -420,6 +430,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         buckets=model.buckets,
         rows=rows,
         world=args.world or "",
+        grasps=grasps,
     )
     if args.frames:
         specs = [dataclasses.replace(s, frames=str(args.frames)) for s in specs]
@@ -437,6 +448,8 @@ def _calibrate(args: argparse.Namespace) -> int:
     }
     if args.world:
         header["world"] = args.world
+    if grasps:
+        header["grasps"] = dict(sorted(grasps.items()))
     if rows is not None:
         header["rows"] = rows
     if args.estimate:
@@ -477,6 +490,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         for p in args.add
     )
     where = f"world {args.world}" if args.world else f"garments from {args.garments.name}"
+    if grasps:
+        where += " with grasps " + ", ".join(f"{k}={v}" for k, v in sorted(grasps.items()))
     outputs = [(args.out, "", "the project's perception" if args.world else "")]
     if args.histogram_out:
         outputs.append((args.histogram_out, "colour-histogram", "the colour-histogram count"))

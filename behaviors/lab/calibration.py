@@ -46,7 +46,7 @@ Trials are independent and run one per fresh process
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
@@ -68,6 +68,8 @@ from perception.frame import save_frame
 from perception.params import PerceptionMode
 from planning.buckets import PAPER_BUCKETS, CountBuckets
 from planning.clothes_actions import ActionSpec
+from twin.config import TwinConfig
+from twin.grasp_physics import grasp_physics_from_mapping
 
 #: The remove grasp's kind name (its point, depth and hand are fixed by the model).
 REMOVE_KIND = "remove"
@@ -136,6 +138,8 @@ class TrialSpec:
             (``garments`` then empty); "": the clean twin with ``garments``.
         frames: "" or a folder to keep the trial's frame in (:func:`frame_file`), so
             that its counts can be made again by another perception, with no physics.
+        grasps: with a named world, its grasp settings overridden (field, value)
+            pairs (:class:`twin.grasp_physics.GraspPhysics`'s fields), sorted.
     """
 
     index: int
@@ -148,6 +152,7 @@ class TrialSpec:
     handled: bool = False
     world: str = ""
     frames: str = ""
+    grasps: tuple[tuple[str, float | bool], ...] = ()
 
 
 def frame_file(folder: Path, index: int) -> Path:
@@ -242,6 +247,7 @@ def plan_trials(
     buckets: CountBuckets = PAPER_BUCKETS,
     rows: Sequence[int] | None = None,
     world: str = "",
+    grasps: Mapping[str, float | bool] | None = None,
 ) -> list[TrialSpec]:
     """Trials for every grasp kind × present bucket 1..K, >K, ``trials_per_cell`` each.
 
@@ -258,7 +264,8 @@ def plan_trials(
     ``handled``, every second trial of a cell is a handled one (fresh and
     handled each meet both occlusion modes).  With a named ``world`` the pool
     is not used: the world draws each trial's garments from its seed (a total
-    pile's first garment drawn small).
+    pile's first garment drawn small), and ``grasps`` overrides its grasp
+    settings (the piles and seeds stay those of the world without it).
 
     Raises:
         ValueError: ``trials_per_cell < 1``, a pool of fewer than K + 1 garments
@@ -302,6 +309,7 @@ def plan_trials(
                     depth_noise_m=depth_noise_m,
                     handled=handled and t % 2 == 1,
                     world=world,
+                    grasps=tuple(sorted((grasps or {}).items())) if world else (),
                 )
             )
     return specs
@@ -318,25 +326,26 @@ def _run_motion(adapter: object, request: MotionRequest) -> tuple[bool, str]:
             return status.state == "success", status.reason
 
 
+def trial_pile(spec: TrialSpec, label: str) -> tuple[TwinConfig, np.random.Generator]:
+    """The trial's twin config (its world's, with ``spec.grasps`` applied, or the clean
+    twin's of ``spec.garments``) and its perception noise generator, both from its seed."""
+    from behaviors.episodes.wiring import seeded_pile, world_pile
+
+    if not spec.world:
+        return seeded_pile(spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, label)
+    config, perception_rng = world_pile(spec.world, spec.present, spec.occlusion, spec.seed, label)
+    if spec.grasps:
+        physics = grasp_physics_from_mapping(dict(spec.grasps), label, config.grasps)
+        config = replace(config, grasps=physics)
+    return config, perception_rng
+
+
 def run_trial(spec: TrialSpec) -> TrialResult:
     """Build the pile, perceive, grasp, lift, count what the hand carries (real twin)."""
-    from behaviors.episodes.wiring import (
-        PerceptionAdapter,
-        TwinAdapter,
-        perceive_in_modes,
-        seeded_pile,
-        world_pile,
-    )
+    from behaviors.episodes.wiring import PerceptionAdapter, TwinAdapter, perceive_in_modes
 
     label = f"calibration trial {spec.index}"
-    if spec.world:
-        config, perception_rng = world_pile(
-            spec.world, spec.present, spec.occlusion, spec.seed, label
-        )
-    else:
-        config, perception_rng = seeded_pile(
-            spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, label
-        )
+    config, perception_rng = trial_pile(spec, label)
     seen_modes: dict[str, list[int]] = {}
 
     area: Area = "left" if spec.handled else "right"

@@ -62,6 +62,7 @@ from behaviors.lab.fidelity_tables import (
     rows_to_json,
     table_rows,
 )
+from behaviors.lab.grasp_overrides import parse_grasp_overrides
 from behaviors.lab.stats import wilson_percent
 from perception.params import PerceptionMode
 from planning.statistics import read_statistics
@@ -546,8 +547,7 @@ def run(
         raise ExecutiveInputError(f"bench fidelity: --trials: expected >= 1, found {per_row}")
     name = world or "laundry"
     world_named(name, "bench fidelity")
-    overrides = _parse_grasps(grasps)
-    grasp_physics_from_mapping(overrides, "bench fidelity: --grasps")  # checked before any trial
+    overrides = parse_grasp_overrides(grasps, "bench fidelity: --grasps")
     head = header(per_row, 1 if seed is None else seed, name, overrides)
     specs = [s for s in plan(per_row, head["seed"], name, overrides) if not only or s.kind in only]
     processes = workers or os.cpu_count() or 1
@@ -556,23 +556,3 @@ def run(
         specs, results, per_row, head["seed"], lambda extra: run_trials(extra, out, head, processes)
     )
     return summarise(results, head)
-
-
-def _parse_grasps(text: str | None) -> dict[str, Any]:
-    """``"shallow_below_m=0.02,remove_below_m=0.015"`` → a mapping (numbers and booleans)."""
-    values: dict[str, Any] = {}
-    for item in (text or "").split(","):
-        if not item.strip():
-            continue
-        key, _, value = item.partition("=")
-        word = value.strip().lower()
-        if word in ("true", "false"):
-            values[key.strip()] = word == "true"
-            continue
-        try:
-            values[key.strip()] = float(value)
-        except ValueError:
-            raise ExecutiveInputError(
-                f"bench fidelity: --grasps: {key.strip()}: expected a number, found {value!r}"
-            ) from None
-    return values

@@ -17,6 +17,7 @@ from behaviors.lab.calibration import (
     grasp_kinds,
     plan_trials,
     run_trial,
+    trial_pile,
 )
 from behaviors.lab.calibration_tables import count, statistics_document, write_statistics
 from planning.clothes import load_clothes_model
@@ -145,6 +146,25 @@ def test_a_world_plan_leaves_the_piles_to_the_world_and_alternates_the_more_than
     assert [s.seed for s in specs] == [s.seed for s in clean]
 
 
+def test_a_world_plan_with_grasp_overrides_keeps_its_piles_and_changes_only_the_grasps() -> None:
+    kinds = grasp_kinds(PAPER_ACTIONS)[:1]
+    plain = plan_trials(kinds, 2, (), seed=5, depth_noise_m=0.002, world="laundry")
+    deeper = plan_trials(
+        kinds, 2, (), seed=5, depth_noise_m=0.002, world="laundry", grasps={"remove_below_m": 0.02}
+    )
+    assert [s.seed for s in deeper] == [s.seed for s in plain]
+    assert {s.grasps for s in deeper} == {(("remove_below_m", 0.02),)}
+    spec = deeper[3]
+    config, _ = trial_pile(spec, "test")
+    before, _ = trial_pile(plain[3], "test")
+    assert config.grasps.remove_below_m == 0.02 and before.grasps.remove_below_m != 0.02
+    assert config.grasps.shallow_below_m == before.grasps.shallow_below_m
+    assert config.garments == before.garments
+    # the clean twin takes no overrides: a plan without a world carries none
+    clean = plan_trials(kinds, 1, POOL, 5, 0.002, grasps={"remove_below_m": 0.02})
+    assert {s.grasps for s in clean} == {()}
+
+
 def test_a_world_trials_counts_by_each_perception_mode_give_their_own_observation_table() -> None:
     kinds = [k.name for k in grasp_kinds(PAPER_ACTIONS)]
     trial = TrialResult(
@@ -211,6 +231,11 @@ def test_one_real_trial_of_the_hard_world_counts_its_frame_in_both_modes(tmp_pat
         (["--world", "laundry", "--recount"], "calibrate: --recount: expected --world, --frames"),
         (["--recounted-log", "r.jsonl"], "calibrate: --recounted-log: expected --recount as well"),
         (["--probes", "2"], "calibrate: --probes, --json: expected --estimate as well"),
+        (["--grasps", "remove_below_m=0.02"], "calibrate: --grasps: expected --world as well"),
+        (
+            ["--world", "laundry", "--grasps", "reach=0.02"],
+            "calibrate: --grasps: grasps.reach: expected one of",
+        ),
         (["--estimate", "--cluster", "auto"], "calibrate: --estimate: expected trials on the"),
         (["--estimate", "--probes", "0"], "calibrate: --probes: expected >= 1, found 0"),
     ],

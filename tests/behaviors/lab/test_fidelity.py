@@ -70,15 +70,6 @@ def test_a_results_file_of_the_same_batch_on_a_changed_world_is_refused(tmp_path
     assert fidelity.run_trials([], same, fidelity.header(5, 1, "laundry", {}), workers=1) == []
 
 
-def test_bad_grasp_overrides_are_named() -> None:
-    assert fidelity._parse_grasps("remove_below_m=0.02,shallow_sweeps_table=true") == {
-        "remove_below_m": 0.02,
-        "shallow_sweeps_table": True,
-    }
-    with pytest.raises(ExecutiveInputError, match="--grasps: remove_below_m: expected a number"):
-        fidelity._parse_grasps("remove_below_m=deep")
-
-
 def test_one_real_trial_counts_in_both_modes_and_takes_a_lone_garment(tmp_path: Path) -> None:
     spec = fidelity.plan(1, 3, "laundry", {})[0]
     assert (spec.kind, spec.present) == ("action-9", 1)

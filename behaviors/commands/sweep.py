@@ -1,0 +1,142 @@
+"""``clothsep sweep``: a difficulty sweep, point by point, resumable (behaviors/lab/sweep.py).
+
+At each point the sweep runs what a user would run by hand, with the same
+commands: ``calibrate --world W --grasps ...`` (the point's model),
+``solve`` (its policy, once), then ``experiment`` for each planner on the same
+seeds; each with ``--resume``, so a killed sweep run again goes on where it
+stopped.  After each batch it rewrites ``OUT/sweep.jsonl``, the summary that
+``clothsep report`` draws the figure from.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+from pathlib import Path
+from typing import Any
+
+from behaviors.errors import ExecutiveInputError
+from behaviors.lab.batch import add_batch_options
+
+#: The summary's file name in the sweep's --out.
+SUMMARY_FILE = "sweep.jsonl"
+
+
+def register(subparsers: argparse._SubParsersAction[Any]) -> None:
+    """Add ``sweep``."""
+    p = subparsers.add_parser(
+        "sweep",
+        help="a difficulty sweep: at each value of one grasp knob calibrate a model, solve "
+        "it and run every planner's episodes (resumable); writes the summary report draws",
+    )
+    p.add_argument("sweep", type=Path, metavar="SWEEP", help="sweep file (YAML)")
+    p.add_argument("--out", type=Path, required=True, help="folder for the points and summary")
+    add_batch_options(p)
+    p.add_argument("--points", metavar="I,J,...", help="only these points (0-based, in order)")
+    p.add_argument(
+        "--summary-only",
+        action="store_true",
+        help="run nothing: write the summary of the batches already in --out",
+    )
+    p.add_argument("--quiet", action="store_true", help="no per-trial or per-episode lines")
+    p.set_defaults(func=_sweep)
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from behaviors.lab import sweep
+
+    spec = sweep.load_sweep(args.sweep)
+    if args.workers < 1:
+        raise ExecutiveInputError(f"sweep: --workers: expected >= 1, found {args.workers}")
+    points = _points(args.points, len(spec.values))
+    summary = args.out / SUMMARY_FILE
+    header = sweep.summary_header(spec)
+    if not args.summary_only:
+        for index in points:
+            _run_point(args, spec, index, summary, header)
+    sweep.write_summary(summary, header, sweep.point_rows(spec, args.out))
+    print(summary)
+    return 0
+
+
+def _points(text: str | None, count: int) -> list[int]:
+    if not text:
+        return list(range(count))
+    try:
+        points = [int(word) for word in text.split(",") if word.strip()]
+    except ValueError:
+        raise ExecutiveInputError(
+            f"sweep: --points: expected point numbers 0..{count - 1}, found {text!r}"
+        ) from None
+    if not points or any(not 0 <= p < count for p in points):
+        raise ExecutiveInputError(
+            f"sweep: --points: expected point numbers 0..{count - 1}, found {text!r}"
+        )
+    return sorted(set(points))
+
+
+def _run_point(
+    args: argparse.Namespace, spec: Any, index: int, summary: Path, header: dict[str, Any]
+) -> None:
+    from behaviors.episodes.scenario import load_scenario
+    from behaviors.lab import sweep
+
+    folder = sweep.point_dir(args.out, index)
+    folder.mkdir(parents=True, exist_ok=True)
+    value = spec.values[index]
+    print(f"sweep {spec.name}: point {index}, {', '.join(spec.knob)} = {value:g}", flush=True)
+    where = ["--workers", str(args.workers), *(["--cluster", args.cluster] if args.cluster else [])]
+    quiet = ["--quiet"] if args.quiet else []
+    grasps = ",".join(
+        f"{k}={str(v).lower() if isinstance(v, bool) else repr(v)}"
+        for k, v in sorted(sweep.grasps_at(spec, value).items())
+    )
+    model, policy = folder / "model.yaml", folder / "model.policy"
+    world = load_scenario(spec.scenario).world
+    _command(
+        "behaviors.commands.calibrate",
+        [
+            "calibrate",
+            *("--world", world, "--grasps", grasps),
+            *("--trials", str(spec.trials), "--seed", str(spec.calibration_seed)),
+            *("--base", str(spec.base_model)),
+            *("--log", str(folder / "calibration.jsonl"), "--out", str(model)),
+            "--resume",
+            *where,
+            *quiet,
+        ],
+    )
+    if not model.is_file():
+        raise ExecutiveInputError(
+            f"sweep: point {index}: calibrate wrote no model {model} (its last line says why)"
+        )
+    if not policy.is_file():
+        _command(
+            "planning.solver_cli",
+            ["solve", str(model), "--timeout", str(spec.solve_timeout_s), "-o", str(policy)],
+        )
+    scenarios = sweep.write_point_scenarios(spec, args.out, index)
+    for planner, scenario in scenarios.items():
+        _command(
+            "behaviors.commands.experiment",
+            [
+                "experiment",
+                str(scenario),
+                *("--episodes", str(spec.episodes), "--first-seed", str(spec.first_seed)),
+                *("--out", str(folder / planner)),
+                "--resume",
+                *where,
+                *quiet,
+            ],
+        )
+        sweep.write_summary(summary, header, sweep.point_rows(spec, args.out))
+
+
+def _command(module: str, argv: list[str]) -> None:
+    """Run one ``clothsep`` subcommand (registered by ``module``) in this process."""
+    parser = argparse.ArgumentParser(prog="clothsep")
+    importlib.import_module(module).register(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(argv)
+    status = args.func(args)
+    if status != 0:
+        raise ExecutiveInputError(f"sweep: {argv[0]} ended with status {status}: {' '.join(argv)}")

@@ -1,0 +1,153 @@
+"""The difficulty sweep: its file, each point's scenarios, its summary and figure."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+
+from behaviors.cli import main
+from behaviors.episodes.scenario import PROJECT_ROOT, load_scenario
+from behaviors.lab import sweep
+
+BUNDLED = PROJECT_ROOT / "scenarios" / "sweeps" / "fingertip-depth.yaml"
+
+
+def _copy_sweep(tmp_path: Path, **changes: object) -> Path:
+    """The bundled sweep file, with ``changes``, in ``tmp_path`` (its paths made absolute)."""
+    data = yaml.safe_load(BUNDLED.read_text(encoding="utf-8"))
+    data["scenario"] = str(PROJECT_ROOT / "scenarios" / "laundry-3-total.yaml")
+    data["calibration"]["base"] = str(PROJECT_ROOT / "models" / "twin.yaml")
+    data.update(changes)
+    path = tmp_path / "sweep.yaml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    return path
+
+
+def test_the_bundled_sweep_reads_and_each_points_scenarios_load(tmp_path: Path) -> None:
+    spec = sweep.load_sweep(BUNDLED)
+    assert spec.knob == ("shallow_below_m", "remove_below_m") and len(spec.values) >= 5
+    assert spec.planners == ("pomdp", "mdp", "greedy", "oracle") and spec.episodes >= 30
+    index = 3
+    written = sweep.write_point_scenarios(spec, tmp_path, index)
+    folder = sweep.point_dir(tmp_path, index)
+    # the point's model and policy, as calibrate and solve would leave them
+    shutil.copy(PROJECT_ROOT / "models" / "twin.yaml", folder / "model.yaml")
+    shutil.copy(PROJECT_ROOT / "models" / "twin.policy", folder / "model.policy")
+    base = load_scenario(spec.scenario)
+    for planner, path in written.items():
+        scenario = load_scenario(path)
+        assert scenario.planner == planner and scenario.world == base.world
+        assert scenario.name == f"fingertip-depth-{index}-{planner}"
+        assert dict(scenario.grasps) == {k: spec.values[index] for k in spec.knob}
+        assert scenario.occlusion == base.occlusion and scenario.step_budget == base.step_budget
+        assert scenario.model.resolve() == (folder / "model.yaml").resolve()
+        assert scenario.policy.resolve() == (folder / "model.policy").resolve()
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"knob": ["finger_length_m"]}, "knob: expected a list of grasp settings"),
+        ({"values": [0.01]}, "values: expected a list of at least two numbers"),
+        ({"values": [0.0, 0.9]}, "values: 0.9: grasps.shallow_below_m: expected a number in"),
+        ({"planners": ["pomdp", "pomdp"]}, "planners: expected distinct planners"),
+        ({"planners": ["pomcp"]}, "planners: expected distinct planners"),
+        ({"episodes": 0}, "episodes: expected episodes per point and planner (>= 1)"),
+        ({"calibration": {"trials": 10, "seed": 1}}, "calibration.base: expected a value"),
+        ({"solve_timeout_s": 0}, "solve_timeout_s: expected > 0"),
+        ({"scenario": "nowhere.yaml"}, "nowhere.yaml: no such scenario file"),
+    ],
+)
+def test_a_bad_sweep_file_gets_one_line_naming_the_field(
+    changes: dict[str, object], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = _copy_sweep(tmp_path, **changes)
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--summary-only"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0], err
+
+
+def _fake_batch(folder: Path, seeds: range, separated: set[int]) -> None:
+    """A FAKE experiment's summary: episode rows as ``experiment`` writes them, no physics."""
+    folder.mkdir(parents=True)
+    rows = [{"jobs": len(seeds), "type": "header"}] + [
+        {"type": "episode", "seed": s, "separated": s in separated, "garments_lost": 0}
+        for s in seeds
+    ]
+    (folder / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+
+
+def test_the_summary_counts_each_finished_batch_and_report_draws_it(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = _copy_sweep(tmp_path, episodes=4)
+    out = tmp_path / "out"
+    seeds = range(5001, 5005)
+    _fake_batch(sweep.point_dir(out, 0) / "pomdp", seeds, {5001, 5002, 5003})
+    _fake_batch(sweep.point_dir(out, 0) / "mdp", seeds, {5001})
+    _fake_batch(sweep.point_dir(out, 2) / "pomdp", seeds, set())
+    assert main(["sweep", str(path), "--out", str(out), "--summary-only"]) == 0
+    header, rows = sweep.read_summary(out / "sweep.jsonl")
+    assert header["sweep"] == "fingertip-depth"
+    assert header["knob"] == list(sweep.load_sweep(path).knob)
+    got = {(r["point"], r["planner"]): (r["separated"], r["episodes"]) for r in rows}
+    assert got == {(0, "pomdp"): (3, 4), (0, "mdp"): (1, 4), (2, "pomdp"): (0, 4)}
+    first = next(r for r in rows if (r["point"], r["planner"]) == (0, "pomdp"))
+    low, high = first["interval_percent"]
+    assert low < 75.0 < high and first["seeds"] == [5001, 5004]
+
+    capsys.readouterr()
+    assert main(["report", str(out / "sweep.jsonl"), "-o", str(tmp_path / "report")]) == 0
+    png = tmp_path / "report" / "fingertip-depth.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    table = (tmp_path / "report" / "fingertip-depth.md").read_text()
+    assert "| 0 | 3 of 4 (30–95 %) | 1 of 4 (5–70 %) | not run |" in table
+    assert "| 0.006 | not run |" in table and "| 0.012 | 0 of 4 (0–49 %)" in table
+
+
+def test_report_refuses_a_sweep_summary_mixed_with_experiments(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    summary = tmp_path / "sweep.jsonl"
+    sweep.write_summary(summary, {"type": sweep.HEADER_TYPE, "sweep": "s"}, [])
+    assert main(["report", str(summary), str(tmp_path), "-o", str(tmp_path / "r")]) == 2
+    assert "expected sweep summaries or experiments, not both" in capsys.readouterr().err
+
+
+def test_a_point_runs_calibrate_solve_and_each_planner_and_solves_only_once(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from behaviors.commands import sweep as command
+
+    ran: list[list[str]] = []
+
+    def fake_command(module: str, argv: list[str]) -> None:  # FAKE: records, runs nothing
+        ran.append(argv)
+        if argv[0] == "solve":
+            Path(argv[argv.index("-o") + 1]).write_text("{}")
+
+    monkeypatch.setattr(command, "_command", fake_command)
+    path = _copy_sweep(tmp_path, episodes=2)
+    out = tmp_path / "out"
+    for _ in range(2):  # the second run finds the policy and does not solve again
+        assert main(["sweep", str(path), "--out", str(out), "--points", "1", "--workers", "1"]) == 0
+    words = [argv[0] for argv in ran]
+    assert words == ["calibrate", "solve", *["experiment"] * 4, "calibrate", *["experiment"] * 4]
+    calibrate = ran[0]
+    grasps = calibrate[calibrate.index("--grasps") + 1]
+    assert grasps == "remove_below_m=0.006,shallow_below_m=0.006"
+    assert calibrate[calibrate.index("--world") + 1] == "laundry" and "--resume" in calibrate
+    folder = sweep.point_dir(out, 1)
+    experiments = [argv for argv in ran if argv[0] == "experiment"][:4]
+    assert [a[1] for a in experiments] == [str(folder / f"{p}.yaml") for p in sweep.PLANNERS]
+    assert all(a[a.index("--first-seed") + 1] == "5001" and "--resume" in a for a in experiments)
+
+
+def test_bad_points_are_named(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = _copy_sweep(tmp_path)
+    assert main(["sweep", str(path), "--out", str(tmp_path), "--points", "7"]) == 2
+    assert "sweep: --points: expected point numbers 0..4, found '7'" in capsys.readouterr().err
