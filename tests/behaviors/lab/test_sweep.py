@@ -127,6 +127,8 @@ def test_a_point_runs_calibrate_solve_and_each_planner_and_solves_only_once(
 
     def fake_command(module: str, argv: list[str]) -> None:  # FAKE: records, runs nothing
         ran.append(argv)
+        if argv[0] == "calibrate":
+            Path(argv[argv.index("--out") + 1]).write_text("{}")
         if argv[0] == "solve":
             Path(argv[argv.index("-o") + 1]).write_text("{}")
 
@@ -145,6 +147,17 @@ def test_a_point_runs_calibrate_solve_and_each_planner_and_solves_only_once(
     experiments = [argv for argv in ran if argv[0] == "experiment"][:4]
     assert [a[1] for a in experiments] == [str(folder / f"{p}.yaml") for p in sweep.PLANNERS]
     assert all(a[a.index("--first-seed") + 1] == "5001" and "--resume" in a for a in experiments)
+
+
+def test_a_point_whose_calibration_wrote_no_model_stops_with_one_line(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from behaviors.commands import sweep as command
+
+    monkeypatch.setattr(command, "_command", lambda module, argv: None)  # FAKE: writes nothing
+    path = _copy_sweep(tmp_path)
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--points", "0"]) == 2
+    assert "sweep: point 0: calibrate wrote no model" in capsys.readouterr().err
 
 
 def test_bad_points_are_named(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
