@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import json
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +39,19 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         action="store_true",
         help="run nothing: write the summary of the batches already in --out",
     )
+    p.add_argument(
+        "--estimate",
+        action="store_true",
+        help="print what the points still cost on --workers and run nothing (a few probe "
+        "trials; episodes from recorded wall times)",
+    )
+    p.add_argument(
+        "--probes",
+        type=int,
+        metavar="N",
+        help="with --estimate: probe trials (default: 2 per worker)",
+    )
+    p.add_argument("--json", action="store_true", help="with --estimate: print it as JSON")
     p.add_argument("--quiet", action="store_true", help="no per-trial or per-episode lines")
     p.set_defaults(func=_sweep)
 
@@ -49,6 +63,10 @@ def _sweep(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise ExecutiveInputError(f"sweep: --workers: expected >= 1, found {args.workers}")
     points = _points(args.points, len(spec.values))
+    if (args.probes is not None or args.json) and not args.estimate:
+        raise ExecutiveInputError("sweep: --probes, --json: expected --estimate as well")
+    if args.estimate:
+        return _estimate(args, spec, points)
     summary = args.out / SUMMARY_FILE
     header = sweep.summary_header(spec)
     if not args.summary_only:
@@ -56,6 +74,28 @@ def _sweep(args: argparse.Namespace) -> int:
             _run_point(args, spec, index, summary, header)
     sweep.write_summary(summary, header, sweep.point_rows(spec, args.out))
     print(summary)
+    return 0
+
+
+def _estimate(args: argparse.Namespace, spec: Any, points: list[int]) -> int:
+    from behaviors.lab import sweep
+    from behaviors.lab.estimate import as_json, estimate_trials, render
+
+    if args.cluster:
+        raise ExecutiveInputError("sweep: --estimate: expected the local pool, not --cluster")
+    probes = args.probes if args.probes is not None else 2 * args.workers
+    if probes < 1:
+        raise ExecutiveInputError(f"sweep: --probes: expected >= 1, found {probes}")
+    estimates, unknown = sweep.estimate_sweep(
+        spec, args.out, points, args.workers, probes, estimate_trials
+    )
+    if args.json:
+        figures = {**as_json(estimates, args.workers), "not_estimated": unknown}
+        print(json.dumps(figures, indent=2, sort_keys=True))
+        return 0
+    print(render(estimates, args.workers))
+    if unknown:
+        print(f"  not in the total (no wall times recorded): {'; '.join(unknown)}")
     return 0
 
 

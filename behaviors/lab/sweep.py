@@ -17,10 +17,10 @@ log), ``model.yaml`` and ``model.policy``, a scenario per planner
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
@@ -31,6 +31,10 @@ from behaviors.errors import ExecutiveInputError
 from behaviors.lab.stats import wilson_percent
 from perception.files import write_text_atomic
 from twin.grasp_physics import FIELDS, grasp_physics_from_mapping
+
+if TYPE_CHECKING:
+    from behaviors.lab.calibration import TrialSpec
+    from behaviors.lab.estimate import Estimate
 
 #: The planners a sweep may run (the scenario's ``planner`` field).
 PLANNERS = ("pomdp", "mdp", "greedy", "oracle")
@@ -389,3 +393,91 @@ def markdown_table(header: dict[str, Any], rows: Sequence[dict[str, Any]]) -> st
             cells.append(f"{r['separated']} of {r['episodes']} ({low:.0f}–{high:.0f} %)")
         lines.append(f"| {value:g} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
+
+
+def base_row_name(spec: SweepSpec, planner: str) -> str:
+    """The name of the base scenario's own row for ``planner`` (``laundry-3-total`` for its
+    planner, ``laundry-3-total-mdp`` for the MDP, ...): whose recorded wall times stand in
+    for a point's batch that has none yet."""
+    base = load_scenario(spec.scenario)
+    return base.name if planner == base.planner else f"{base.name}-{planner}"
+
+
+def estimate_sweep(
+    spec: SweepSpec,
+    out: Path,
+    points: Sequence[int],
+    workers: int,
+    probes: int,
+    probe_trials: Callable[[Sequence[TrialSpec], int, int, int], Estimate],
+) -> tuple[list[Estimate], list[str]]:
+    """What the sweep's ``points`` still cost on ``workers``: per point its calibration
+    (the trials not yet in its log; their wall time probed once, at the first point with
+    trials to run, by ``probe_trials``, and taken for every point: the plan and its piles
+    are the same at each) and each planner's episodes not yet finished (wall times from
+    the sweep's own batches of that planner, else from the base scenario's committed
+    rows).  Returns the estimates and the batches no wall time is known for."""
+    from behaviors.lab.calibration import grasp_kinds, plan_trials
+    from behaviors.lab.estimate import (
+        COMMITTED_WALLS,
+        estimate_from,
+        nearest_workers,
+        read_walls,
+    )
+    from planning.clothes import load_clothes_model
+
+    model = load_clothes_model(spec.base_model)
+    world = load_scenario(spec.scenario).world
+    kinds = grasp_kinds(model.actions)
+    own = [point_dir(out, i) / p / "walls.jsonl" for i in range(len(spec.values)) for p in PLANNERS]
+    walls = read_walls([*own, COMMITTED_WALLS])
+    estimates: list[Estimate] = []
+    unknown: list[str] = []
+    per_trial: Estimate | None = None
+    probed_at = -1
+    for index in points:
+        folder = point_dir(out, index)
+        plan = plan_trials(
+            kinds,
+            spec.trials,
+            (),
+            spec.calibration_seed,
+            0.0,
+            buckets=model.buckets,
+            world=world,
+            grasps=grasps_at(spec, spec.values[index]),
+        )
+        done = min(_calibration_trials(folder / "calibration.jsonl"), len(plan))
+        label = f"point {index} calibration"
+        if done < len(plan) and per_trial is None:
+            per_trial = probe_trials(plan[done:], done, workers, probes)
+            probed_at = index
+            estimates.append(replace(per_trial, scenario=label))
+        elif done < len(plan) and per_trial is not None:
+            left, source = len(plan) - done, f"those of point {probed_at}"
+            estimates.append(
+                replace(per_trial, scenario=label, to_run=left, done=done, source=source)
+            )
+        for planner in spec.planners:
+            finished = len(_episode_rows(folder / planner / "episodes.jsonl"))
+            to_run = max(spec.episodes - finished, 0)
+            label = f"point {index} {planner}"
+            if to_run == 0:
+                continue
+            mine = [
+                walls[f"{spec.name}-{i}-{planner}"]
+                for i in range(len(spec.values))
+                if f"{spec.name}-{i}-{planner}" in walls
+            ]
+            found = mine[0] if mine else walls.get(base_row_name(spec, planner))
+            if found is None:
+                unknown.append(f"{label} ({to_run} episodes)")
+                continue
+            by_workers, files = found
+            measured = nearest_workers(by_workers, workers)
+            estimates.append(
+                estimate_from(
+                    label, to_run, finished, by_workers[measured], measured, ", ".join(files)
+                )
+            )
+    return estimates, unknown

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 import shutil
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -12,6 +14,7 @@ import yaml
 from behaviors.cli import main
 from behaviors.episodes.scenario import PROJECT_ROOT, load_scenario
 from behaviors.lab import sweep
+from behaviors.lab.estimate import Estimate
 
 BUNDLED = PROJECT_ROOT / "scenarios" / "sweeps" / "fingertip-depth.yaml"
 
@@ -164,3 +167,46 @@ def test_bad_points_are_named(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     path = _copy_sweep(tmp_path)
     assert main(["sweep", str(path), "--out", str(tmp_path), "--points", "7"]) == 2
     assert "sweep: --points: expected point numbers 0..4, found '7'" in capsys.readouterr().err
+
+
+def test_the_estimate_probes_the_calibration_once_and_takes_episodes_from_recorded_walls(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from behaviors.lab import estimate
+
+    probed: list[int] = []
+
+    def fake_probe(specs: Sequence[Any], done: int, workers: int, probes: int) -> Estimate:
+        # FAKE: times no trial; 12 s per trial
+        probed.append(len(specs))
+        return estimate.estimate_from(
+            "calibration", len(specs), done, [12.0], workers, "fake", "trials"
+        )
+
+    monkeypatch.setattr(estimate, "estimate_trials", fake_probe)
+    path = _copy_sweep(tmp_path)
+    out = tmp_path / "out"
+    _fake_batch(sweep.point_dir(out, 1) / "mdp", range(5001, 5031), set())  # point 1's MDP done
+    argv = ["sweep", str(path), "--out", str(out), "--estimate", "--json", "--points", "0,1"]
+    assert main([*argv, "--workers", "2"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    names = [s["scenario"] for s in figures["scenarios"]]
+    assert len(probed) == 1  # the plan is the same at every point: probed once
+    assert names == [
+        "point 0 calibration",
+        "point 0 pomdp",
+        "point 0 mdp",
+        "point 0 greedy",
+        "point 1 calibration",
+        "point 1 pomdp",
+        "point 1 greedy",
+    ]
+    calibration = figures["scenarios"][4]
+    assert calibration["trials_to_run"] == probed[0] and calibration["wall_s"] == probed[0] * 12 / 2
+    pomdp = figures["scenarios"][1]
+    assert pomdp["episodes_to_run"] == 30 and "laundry-3-total-seeds" in pomdp["source"]
+    # no oracle row of the base scenario has recorded wall times: said, not guessed
+    assert figures["not_estimated"] == [
+        "point 0 oracle (30 episodes)",
+        "point 1 oracle (30 episodes)",
+    ]
