@@ -161,11 +161,10 @@ def load_sweep(path: Path) -> SweepSpec:
         base_model=here / base,
         solve_timeout_s=float(timeout),
     )
-    scenario = load_scenario(spec.scenario)
-    if not scenario.world:
+    load_scenario(spec.scenario)
+    if not spec.base_model.is_file():
         raise ExecutiveInputError(
-            f"{path}: scenario: expected a scenario of a named world (world: laundry), "
-            f"found {spec.scenario.name} without one"
+            f"{path}: calibration.base: expected a statistics file, found no {spec.base_model}"
         )
     for value in spec.values:  # each point's world must be one the twin accepts
         point_scenario(spec, 0, value, spec.planners[0])

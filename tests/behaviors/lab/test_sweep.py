@@ -63,6 +63,10 @@ def test_the_bundled_sweep_reads_and_each_points_scenarios_load(tmp_path: Path) 
         ({"calibration": {"trials": 10, "seed": 1}}, "calibration.base: expected a value"),
         ({"solve_timeout_s": 0}, "solve_timeout_s: expected > 0"),
         ({"scenario": "nowhere.yaml"}, "nowhere.yaml: no such scenario file"),
+        (
+            {"calibration": {"trials": 10, "seed": 1, "base": "none.yaml"}},
+            "calibration.base: expected a statistics file, found no",
+        ),
     ],
 )
 def test_a_bad_sweep_file_gets_one_line_naming_the_field(
