@@ -221,15 +221,39 @@ def run_with(repeats: int, scenario: Scenario, build: Builder) -> dict[str, Any]
     return medians([measure_episode(scenario, build) for _ in range(max(repeats, 1))], scenario)
 
 
-def _measure_default(_: int) -> dict[str, float]:
+#: The default scenario with its speed options off: what its episode is measured beside.
+BASELINE_OVERRIDES: dict[str, Any] = {"retire_in_basket": False}
+#: The figures given for the baseline too (``baseline_<key>_median``).
+BASELINE_KEYS = ("episode_wall_s", "episode_cpu_s", "real_time_factor", "ticks")
+
+
+def _measure_default(overrides: dict[str, Any]) -> dict[str, float]:
     from behaviors.episodes.wiring import build_real
 
-    return measure_episode(load_scenario(DEFAULT_SCENARIO), build_real)
+    return measure_episode(load_scenario(DEFAULT_SCENARIO, overrides), build_real)
 
 
 def run(repeats: int) -> dict[str, Any]:
     """Benchmark whole episodes of the default scenario with the real parts, one
-    fresh process per repeat, one at a time (so that they do not share the CPU)."""
+    fresh process per repeat, one at a time (so that they do not share the CPU).
+
+    Where the default turns a speed option on (:data:`BASELINE_OVERRIDES`), each
+    repeat also runs it with the option off, right after, in the same run: its
+    figures are ``baseline_*`` and ``speedup_wall`` is the baseline's median wall
+    time over the default's."""
+    default = load_scenario(DEFAULT_SCENARIO)
+    options = [key for key, off in BASELINE_OVERRIDES.items() if getattr(default, key) != off]
+    variants: list[dict[str, Any]] = [{}, BASELINE_OVERRIDES] if options else [{}]
+    jobs = [variant for _ in range(max(repeats, 1)) for variant in variants]
     with multiprocessing.get_context("spawn").Pool(1, maxtasksperchild=1) as pool:
-        runs = pool.map(_measure_default, range(max(repeats, 1)))
-    return medians(runs, load_scenario(DEFAULT_SCENARIO))
+        runs = pool.map(_measure_default, jobs)
+    figures = medians(runs[:: len(variants)], default)
+    if options:
+        baseline = runs[1 :: len(variants)]
+        for key in BASELINE_KEYS:
+            figures[f"baseline_{key}_median"] = statistics.median(r[key] for r in baseline)
+        figures["baseline_options_off"] = ", ".join(options)
+        figures["speedup_wall"] = (
+            figures["baseline_episode_wall_s_median"] / figures["episode_wall_s_median"]
+        )
+    return figures
