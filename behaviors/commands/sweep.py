@@ -118,7 +118,6 @@ def _points(text: str | None, count: int) -> list[int]:
 def _run_point(
     args: argparse.Namespace, spec: Any, index: int, summary: Path, header: dict[str, Any]
 ) -> None:
-    from behaviors.episodes.scenario import load_scenario
     from behaviors.lab import sweep
 
     folder = sweep.point_dir(args.out, index)
@@ -132,12 +131,11 @@ def _run_point(
         for k, v in sorted(sweep.grasps_at(spec, value).items())
     )
     model, policy = folder / "model.yaml", folder / "model.policy"
-    world = load_scenario(spec.scenario).world
     _command(
         "behaviors.commands.calibrate",
         [
             "calibrate",
-            *("--world", world, "--grasps", grasps),
+            *("--world", spec.world, "--grasps", grasps),
             *("--trials", str(spec.trials), "--seed", str(spec.calibration_seed)),
             *("--base", str(spec.base_model)),
             *("--log", str(folder / "calibration.jsonl"), "--out", str(model)),

@@ -64,6 +64,7 @@ from planning.policy_files import read_policy
 from planning.solver.baselines import mdp_baseline
 from twin.config import GarmentSpec, Occlusion, TwinConfig
 from twin.errors import TwinFault
+from twin.grasp_physics import grasp_physics_from_mapping
 from twin.motions import GraspDepth, Motion, Status, Target
 from twin.scene import Twin
 from twin.world import world_named
@@ -324,14 +325,23 @@ def seeded_pile(
 
 
 def world_pile(
-    world: str, present: int, occlusion: str, seed: int, source: str
+    world: str,
+    present: int,
+    occlusion: str,
+    seed: int,
+    source: str,
+    grasps: Sequence[tuple[str, float | bool]] = (),
 ) -> tuple[TwinConfig, np.random.Generator]:
     """A lab pile of ``present`` garments drawn by a named world (twin/world.py), with the
-    world's grasps and camera, and its perception noise generator, both from ``seed``
-    (calibration trials, fidelity trials)."""
+    world's grasps (``grasps``: (field, value) overrides of them, as a scenario's
+    ``grasps:`` mapping) and camera, and its perception noise generator, both from
+    ``seed`` (calibration trials, fidelity trials); the overrides change no draw."""
     twin_seq, perception_seq = np.random.SeedSequence(seed).spawn(2)
     twin_seed = int(twin_seq.generate_state(1, np.uint64)[0] >> np.uint64(2))
     config = world_named(world).config(present, twin_seed, Occlusion(occlusion), source=source)
+    if grasps:
+        physics = grasp_physics_from_mapping(dict(grasps), source, config.grasps)
+        config = dataclasses.replace(config, grasps=physics)
     return config, np.random.default_rng(perception_seq)
 
 

@@ -69,7 +69,6 @@ from perception.params import PerceptionMode
 from planning.buckets import PAPER_BUCKETS, CountBuckets
 from planning.clothes_actions import ActionSpec
 from twin.config import TwinConfig
-from twin.grasp_physics import grasp_physics_from_mapping
 
 #: The remove grasp's kind name (its point, depth and hand are fixed by the model).
 REMOVE_KIND = "remove"
@@ -333,11 +332,7 @@ def trial_pile(spec: TrialSpec, label: str) -> tuple[TwinConfig, np.random.Gener
 
     if not spec.world:
         return seeded_pile(spec.garments, spec.occlusion, spec.seed, spec.depth_noise_m, label)
-    config, perception_rng = world_pile(spec.world, spec.present, spec.occlusion, spec.seed, label)
-    if spec.grasps:
-        physics = grasp_physics_from_mapping(dict(spec.grasps), label, config.grasps)
-        config = replace(config, grasps=physics)
-    return config, perception_rng
+    return world_pile(spec.world, spec.present, spec.occlusion, spec.seed, label, spec.grasps)
 
 
 def run_trial(spec: TrialSpec) -> TrialResult:

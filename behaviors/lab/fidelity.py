@@ -228,11 +228,7 @@ def trial_config(spec: FidelitySpec, world: World) -> tuple[TwinConfig, np.rando
     from behaviors.episodes.wiring import world_pile
 
     source = f"fidelity trial {spec.index}"
-    config, perception_rng = world_pile(world.name, spec.present, spec.occlusion, spec.seed, source)
-    if spec.grasps:
-        grasps = grasp_physics_from_mapping(dict(spec.grasps), "bench fidelity", config.grasps)
-        config = dataclasses.replace(config, grasps=grasps)
-    return config, perception_rng
+    return world_pile(world.name, spec.present, spec.occlusion, spec.seed, source, spec.grasps)
 
 
 def _run_motion(adapter: Any, request: MotionRequest) -> tuple[bool, str]:

@@ -67,6 +67,9 @@ class SweepSpec:
         base_model: the statistics file whose actions and settings each
             point's calibrated model keeps.
         solve_timeout_s: ``clothsep solve --timeout`` for each point's policy, seconds.
+        base: the base scenario file's mapping, as read (each point's scenarios copy it).
+        world: the base scenario's named world.
+        base_name, base_planner: the base scenario's name and planner.
     """
 
     path: Path
@@ -83,6 +86,10 @@ class SweepSpec:
     calibration_seed: int
     base_model: Path
     solve_timeout_s: float
+    base: dict[str, Any]
+    world: str
+    base_name: str
+    base_planner: str
 
 
 def load_sweep(path: Path) -> SweepSpec:
@@ -145,11 +152,13 @@ def load_sweep(path: Path) -> SweepSpec:
     timeout = field("solve_timeout_s", (int, float), "seconds (a number > 0)")
     if timeout <= 0:
         raise ExecutiveInputError(f"{path}: solve_timeout_s: expected > 0, found {timeout}")
+    scenario_path = here / field("scenario", str, "the base scenario's path")
+    scenario = load_scenario(scenario_path)
     spec = SweepSpec(
         path=path,
         name=field("name", str, "a name"),
         description=str(data.get("description", "")),
-        scenario=here / field("scenario", str, "the base scenario's path"),
+        scenario=scenario_path,
         knob=tuple(knob),
         label=field("label", str, "the knob's axis label"),
         values=tuple(float(v) for v in values),
@@ -160,8 +169,11 @@ def load_sweep(path: Path) -> SweepSpec:
         calibration_seed=seed,
         base_model=here / base,
         solve_timeout_s=float(timeout),
+        base=yaml.safe_load(scenario_path.read_text(encoding="utf-8")),
+        world=scenario.world,
+        base_name=scenario.name,
+        base_planner=scenario.planner,
     )
-    load_scenario(spec.scenario)
     if not spec.base_model.is_file():
         raise ExecutiveInputError(
             f"{path}: calibration.base: expected a statistics file, found no {spec.base_model}"
@@ -178,8 +190,7 @@ def point_dir(out: Path, index: int) -> Path:
 
 def grasps_at(spec: SweepSpec, value: float) -> dict[str, Any]:
     """The base scenario's grasp overrides with the knob's settings at ``value``."""
-    base = yaml.safe_load(spec.scenario.read_text(encoding="utf-8"))
-    grasps = dict(base.get("grasps") or {})
+    grasps = dict(spec.base.get("grasps") or {})
     grasps.update({name: value for name in spec.knob})
     return grasps
 
@@ -188,8 +199,7 @@ def point_scenario(spec: SweepSpec, index: int, value: float, planner: str) -> d
     """The scenario (a mapping, as a scenario file holds it) that ``planner`` runs at
     point ``index`` (knob at ``value``): the base scenario with the point's grasps,
     model and policy (files of the point's folder) and ``planner``, checked."""
-    data = yaml.safe_load(spec.scenario.read_text(encoding="utf-8"))
-    data.pop("paper_row", None)
+    data = {k: v for k, v in spec.base.items() if k != "paper_row"}
     data.update(
         name=f"{spec.name}-{index}-{planner}",
         description=f"{spec.description} ({', '.join(spec.knob)} = {value:g}), {planner}",
@@ -266,32 +276,28 @@ def point_rows(spec: SweepSpec, out: Path) -> list[dict[str, Any]]:
     return rows
 
 
-def _episode_rows(path: Path) -> list[dict[str, Any]]:
+def _records(path: Path, kind: str) -> list[dict[str, Any]]:
+    """The records of type ``kind`` in the JSON-lines file ``path`` ([] if there is none
+    yet); a line cut by a kill is skipped (the batch's resume writes it again)."""
     if not path.is_file():
         return []
-    rows = []
-    for line in path.read_text(encoding="utf-8").splitlines():
-        try:
-            obj = json.loads(line)
-        except json.JSONDecodeError:
-            continue  # a line cut by a kill: the batch's resume writes it again
-        if isinstance(obj, dict) and obj.get("type") == "episode":
-            rows.append(obj)
-    return rows
-
-
-def _calibration_trials(path: Path) -> int:
-    if not path.is_file():
-        return 0
-    count = 0
+    found = []
     for line in path.read_text(encoding="utf-8").splitlines():
         try:
             obj = json.loads(line)
         except json.JSONDecodeError:
             continue
-        if isinstance(obj, dict) and obj.get("type") == "trial":
-            count += 1
-    return count
+        if isinstance(obj, dict) and obj.get("type") == kind:
+            found.append(obj)
+    return found
+
+
+def _episode_rows(path: Path) -> list[dict[str, Any]]:
+    return _records(path, "episode")
+
+
+def _calibration_trials(path: Path) -> int:
+    return len(_records(path, "trial"))
 
 
 def write_summary(path: Path, header: dict[str, Any], rows: Sequence[dict[str, Any]]) -> None:
@@ -398,8 +404,7 @@ def base_row_name(spec: SweepSpec, planner: str) -> str:
     """The name of the base scenario's own row for ``planner`` (``laundry-3-total`` for its
     planner, ``laundry-3-total-mdp`` for the MDP, ...): whose recorded wall times stand in
     for a point's batch that has none yet."""
-    base = load_scenario(spec.scenario)
-    return base.name if planner == base.planner else f"{base.name}-{planner}"
+    return spec.base_name if planner == spec.base_planner else f"{spec.base_name}-{planner}"
 
 
 def estimate_sweep(
@@ -426,7 +431,6 @@ def estimate_sweep(
     from planning.clothes import load_clothes_model
 
     model = load_clothes_model(spec.base_model)
-    world = load_scenario(spec.scenario).world
     kinds = grasp_kinds(model.actions)
     own = [point_dir(out, i) / p / "walls.jsonl" for i in range(len(spec.values)) for p in PLANNERS]
     walls = read_walls([*own, COMMITTED_WALLS])
@@ -443,7 +447,7 @@ def estimate_sweep(
             spec.calibration_seed,
             0.0,
             buckets=model.buckets,
-            world=world,
+            world=spec.world,
             grasps=grasps_at(spec, spec.values[index]),
         )
         done = min(_calibration_trials(folder / "calibration.jsonl"), len(plan))
