@@ -1,4 +1,4 @@
-"""How a Kinect v1 errs, applied to the twin's exact rendered RGB-D images (pure numpy).
+"""How a Kinect v1 errs, applied to the twin's exact rendered RGB-D images (numpy, OpenCV).
 
 A Kinect v1 triangulates: its IR projector, ``baseline_m`` beside the IR camera,
 casts a dot pattern whose shift d = f·b/z (pixels) a correlation window finds and
@@ -16,6 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
 from typing import Any
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
@@ -189,14 +190,13 @@ def projector_shadow(
 def depth_edges(depth: NDArray[np.float64], jump_m: float) -> NDArray[np.bool_]:
     """(H, W) bool: returning pixels whose 3x3 range of returning depths exceeds ``jump_m``."""
     hit = depth > 0
-    hi = np.pad(np.where(hit, depth, -np.inf), 1, constant_values=-np.inf)
-    lo = np.pad(np.where(hit, depth, np.inf), 1, constant_values=np.inf)
-    h, w = depth.shape
-    top, bottom = hi[1:-1, 1:-1].copy(), lo[1:-1, 1:-1].copy()
-    for dy in range(3):
-        for dx in range(3):
-            np.maximum(top, hi[dy : dy + h, dx : dx + w], out=top)
-            np.minimum(bottom, lo[dy : dy + h, dx : dx + w], out=bottom)
+    window = np.ones((3, 3), np.uint8)
+    top = cv2.dilate(
+        np.where(hit, depth, -np.inf), window, borderType=cv2.BORDER_CONSTANT, borderValue=-np.inf
+    )
+    bottom = cv2.erode(
+        np.where(hit, depth, np.inf), window, borderType=cv2.BORDER_CONSTANT, borderValue=np.inf
+    )
     return hit & (top - bottom > jump_m)
 
 
@@ -225,9 +225,8 @@ def illumination(
     times 1 + light_gradient·(projection of r on a random direction).
     """
     h, w = shape
-    dy, dx = np.mgrid[0:h, 0:w].astype(np.float64)
-    dx -= k.cx
-    dy -= k.cy
+    dx = np.arange(w, dtype=np.float64)[None, :] - k.cx  # (1, W): the field is built by
+    dy = np.arange(h, dtype=np.float64)[:, None] - k.cy  # broadcasting, value for value
     r_max = float(np.hypot(max(k.cx, w - 1 - k.cx), max(k.cy, h - 1 - k.cy)))
     light = 1.0 - noise.vignetting * (dx**2 + dy**2) / r_max**2
     if noise.light_gradient > 0:
@@ -240,9 +239,10 @@ def _color_effects(
     color: NDArray[np.uint8], k: Intrinsics, noise: KinectNoise, rng: np.random.Generator
 ) -> NDArray[np.uint8]:
     """(H, W, 3) uint8: uneven light, exposure/white-balance gain, then sensor noise."""
-    img = color.astype(np.float64)
     if noise.vignetting > 0 or noise.light_gradient > 0:
-        img *= illumination(color.shape[:2], k, noise, rng)[:, :, None]
+        img = np.multiply(color, illumination(color.shape[:2], k, noise, rng)[:, :, None])
+    else:
+        img = color.astype(np.float64)
     gain = np.ones(3)
     if noise.exposure_std > 0:
         gain *= rng.normal(1.0, noise.exposure_std)
@@ -251,7 +251,9 @@ def _color_effects(
     img *= gain
     if noise.color_std > 0:
         img += rng.normal(0.0, noise.color_std, size=img.shape)
-    return np.clip(np.rint(img), 0, 255).astype(np.uint8)
+    np.rint(img, out=img)
+    np.clip(img, 0, 255, out=img)
+    return img.astype(np.uint8)
 
 
 def apply_kinect_noise(

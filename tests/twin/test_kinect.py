@@ -18,6 +18,7 @@ from twin.kinect import (
     KINECT_V1,
     KinectNoise,
     apply_kinect_noise,
+    depth_edges,
     illumination,
     kinect_noise_from_mapping,
     quantise_depth,
@@ -127,6 +128,19 @@ def test_edge_dropout_zero_keeps_all_one_drops_exactly_the_jump_pixels() -> None
     _, half = _apply(depth, replace(keep, edge_dropout=0.5))
     assert not np.any(half[~ring] == 0)
     assert 0.3 < float(np.mean(half[ring] == 0)) < 0.7
+
+
+def test_a_depth_edge_is_a_3x3_range_of_returns_above_the_jump_holes_and_border_included() -> None:
+    rng = np.random.default_rng(4)
+    depth = np.where(rng.random((H, W)) < 0.1, 0.0, rng.uniform(0.9, 1.1, (H, W)))
+    padded = np.pad(depth, 1)  # the border's outside returns nothing, as a hole
+    want = np.zeros((H, W), bool)
+    for y in range(H):
+        for x in range(W):
+            window = padded[y : y + 3, x : x + 3]
+            returns = window[window > 0]
+            want[y, x] = depth[y, x] > 0 and float(returns.max() - returns.min()) > 0.05
+    np.testing.assert_array_equal(depth_edges(depth, 0.05), want)
 
 
 def test_nothing_returns_nearer_than_the_minimum_range() -> None:
