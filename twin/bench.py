@@ -9,12 +9,14 @@ Figures (wall-clock, on whatever else the machine is running):
   simulated / wall time during it;
 - ``frame_640x480_ms_median`` — one camera capture (render + depth + Frame),
   wall and (``_cpu_ms``) CPU;
+- ``action{3,5}_cpu_s_median`` — a frame and a grasp–lift–leave, CPU seconds;
 - ``{deformable,classic}_*`` — the two soft-body worlds measured on this
   scene by :func:`twin.worlds.measure_world` (speed, penetration, rest,
   whether anchors release, whether stiffness is honoured), seed 0;
 - ``laundry_*`` — the same figures in the hard world (its garments, grasps and
-  Kinect camera), measured in the same run, and ``laundry_*_ratio`` each over
-  the clean world's;
+  Kinect camera), measured in the same run pile by pile alternating with the
+  clean world's, ``laundry_*_ratio`` each over the clean world's, and the
+  per-pile ratios of an action's cost (``laundry_action_cpu_ratio_*``);
 - ``peak_memory_mb`` — the process's peak resident memory.
 """
 
@@ -52,47 +54,62 @@ def run(repeats: int) -> dict[str, Any]:
 
     The clean world's figures carry no prefix; the hard world's (``laundry_``, its
     garments, grasps and Kinect camera, :mod:`twin.world`) are measured in the same
-    run, with their ratio to the clean world's (``laundry_*_ratio``).
+    run, pile by pile alternating with the clean world's (so a change of load on the
+    machine falls on both), with their ratio to the clean world's (``laundry_*_ratio``).
+    An *action* is what an episode pays per grasp: one frame, then one grasp–lift–leave
+    (``action{3,5}_cpu_s_median``, CPU); ``laundry_action_cpu_ratio_*`` are the median,
+    least and greatest of the per-pile ratios (laundry over clean, same seed and pile
+    size) and ``laundry_action_slower_pairs`` how many of those pairs the laundry
+    world's action cost more.
     """
-    figures = _world_figures(repeats, "clean")
-    laundry = _world_figures(repeats, "laundry")
-    for key, value in laundry.items():
+    samples: dict[str, dict[str, list[float]]] = {"clean": {}, "laundry": {}}
+    for n in (3, 5):
+        for seed in range(repeats):
+            for world, lists in samples.items():
+                for key, value in _one_pile(world, n, seed).items():
+                    lists.setdefault(key, []).append(value)
+    figures: dict[str, Any] = _medians(samples["clean"])
+    for key, value in _medians(samples["laundry"]).items():
         figures[f"laundry_{key}"] = value
         if key.endswith("_median") and "real_time" not in key:
             figures[f"laundry_{key[: -len('_median')]}_ratio"] = value / figures[key]
+    clean = samples["clean"]["action_cpu_s"]
+    ratios = [b / a for a, b in zip(clean, samples["laundry"]["action_cpu_s"], strict=True)]
+    figures["laundry_action_cpu_ratio_median"] = statistics.median(ratios)
+    figures["laundry_action_cpu_ratio_least"] = min(ratios)
+    figures["laundry_action_cpu_ratio_greatest"] = max(ratios)
+    figures["laundry_action_slower_pairs"] = f"{sum(r > 1 for r in ratios)} of {len(ratios)}"
     figures.update(_soft_worlds())
     figures["peak_memory_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     return figures
 
 
-def _world_figures(repeats: int, world: str) -> dict[str, Any]:
-    """Pile build, grasp–lift–leave and frame figures of one world (twin/world.py)."""
-    figures: dict[str, Any] = {}
-    frame_ms: list[float] = []
-    frame_cpu_ms: list[float] = []
-    for n in (3, 5):
-        build, gll, gll_cpu, rtf = [], [], [], []
-        for seed in range(repeats):
-            start = time.perf_counter()
-            twin = Twin(world_named(world).config(n, seed, Occlusion.PARTIAL))
-            twin.make_pile()
-            build.append(time.perf_counter() - start)
-            t0, c0 = time.perf_counter(), time.process_time()
-            twin.capture()
-            frame_ms.append(1000 * (time.perf_counter() - t0))
-            frame_cpu_ms.append(1000 * (time.process_time() - c0))
-            wall, cpu, factor = _gll(twin)
-            gll.append(wall)
-            gll_cpu.append(cpu)
-            rtf.append(factor)
-            twin.close()
-        figures[f"pile{n}_build_settle_s_median"] = statistics.median(build)
-        figures[f"gll{n}_s_median"] = statistics.median(gll)
-        figures[f"gll{n}_cpu_s_median"] = statistics.median(gll_cpu)
-        figures[f"gll{n}_real_time_factor_median"] = statistics.median(rtf)
-    figures["frame_640x480_ms_median"] = statistics.median(frame_ms)
-    figures["frame_640x480_cpu_ms_median"] = statistics.median(frame_cpu_ms)
-    return figures
+def _one_pile(world: str, n: int, seed: int) -> dict[str, float]:
+    """Build and settle one pile of ``n`` in ``world``, take a frame, one grasp–lift–leave."""
+    start = time.perf_counter()
+    twin = Twin(world_named(world).config(n, seed, Occlusion.PARTIAL))
+    twin.make_pile()
+    build = time.perf_counter() - start
+    t0, c0 = time.perf_counter(), time.process_time()
+    twin.capture()
+    frame_ms, frame_cpu_ms = 1000 * (time.perf_counter() - t0), 1000 * (time.process_time() - c0)
+    wall, cpu, factor = _gll(twin)
+    twin.close()
+    return {
+        f"pile{n}_build_settle_s": build,
+        f"gll{n}_s": wall,
+        f"gll{n}_cpu_s": cpu,
+        f"gll{n}_real_time_factor": factor,
+        f"action{n}_cpu_s": cpu + frame_cpu_ms / 1000,
+        "action_cpu_s": cpu + frame_cpu_ms / 1000,
+        "frame_640x480_ms": frame_ms,
+        "frame_640x480_cpu_ms": frame_cpu_ms,
+    }
+
+
+def _medians(samples: dict[str, list[float]]) -> dict[str, float]:
+    """``<key>_median`` of every figure but the pooled per-action list."""
+    return {f"{k}_median": statistics.median(v) for k, v in samples.items() if k != "action_cpu_s"}
 
 
 def _soft_worlds() -> dict[str, Any]:
