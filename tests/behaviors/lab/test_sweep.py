@@ -188,6 +188,12 @@ def test_the_estimate_probes_the_calibration_once_and_takes_episodes_from_record
         )
 
     monkeypatch.setattr(estimate, "estimate_trials", fake_probe)
+    no_oracle = tmp_path / "walls"  # the committed walls but the oracle rows'
+    no_oracle.mkdir()
+    for walls in estimate.COMMITTED_WALLS.glob("*.jsonl"):
+        if "oracle" not in walls.name:
+            shutil.copy(walls, no_oracle / walls.name)
+    monkeypatch.setattr(estimate, "COMMITTED_WALLS", no_oracle)
     path = _copy_sweep(tmp_path)
     out = tmp_path / "out"
     _fake_batch(sweep.point_dir(out, 1) / "mdp", range(5001, 5031), set())  # point 1's MDP done
@@ -209,8 +215,30 @@ def test_the_estimate_probes_the_calibration_once_and_takes_episodes_from_record
     assert calibration["trials_to_run"] == probed[0] and calibration["wall_s"] == probed[0] * 12 / 2
     pomdp = figures["scenarios"][1]
     assert pomdp["episodes_to_run"] == 30 and "laundry-3-total-seeds" in pomdp["source"]
-    # no oracle row of the base scenario has recorded wall times: said, not guessed
+    # no oracle row of the base scenario with recorded wall times: said, not guessed
     assert figures["not_estimated"] == [
         "point 0 oracle (30 episodes)",
         "point 1 oracle (30 episodes)",
     ]
+
+
+def test_the_estimate_times_the_oracle_from_its_committed_row(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from behaviors.lab import estimate
+
+    def fake_probe(specs: Sequence[Any], done: int, workers: int, probes: int) -> Estimate:
+        # FAKE: times no trial; 12 s per trial
+        return estimate.estimate_from(
+            "calibration", len(specs), done, [12.0], workers, "fake", "trials"
+        )
+
+    monkeypatch.setattr(estimate, "estimate_trials", fake_probe)
+    path = _copy_sweep(tmp_path)
+    argv = ["sweep", str(path), "--out", str(tmp_path / "out"), "--estimate", "--json"]
+    assert main([*argv, "--points", "0", "--workers", "2"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    oracle = figures["scenarios"][-1]
+    assert oracle["scenario"] == "point 0 oracle" and oracle["episodes_to_run"] == 30
+    assert "laundry-3-total-oracle-seeds" in oracle["source"]
+    assert figures["not_estimated"] == []
