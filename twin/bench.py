@@ -73,8 +73,12 @@ def run(repeats: int) -> dict[str, Any]:
         figures[f"laundry_{key}"] = value
         if key.endswith("_median") and "real_time" not in key:
             figures[f"laundry_{key[: -len('_median')]}_ratio"] = value / figures[key]
-    clean = samples["clean"]["action_cpu_s"]
-    ratios = [b / a for a, b in zip(clean, samples["laundry"]["action_cpu_s"], strict=True)]
+    clean, laundry = samples["clean"], samples["laundry"]
+    ratios = [
+        b / a
+        for n in (3, 5)
+        for a, b in zip(clean[f"action{n}_cpu_s"], laundry[f"action{n}_cpu_s"], strict=True)
+    ]
     figures["laundry_action_cpu_ratio_median"] = statistics.median(ratios)
     figures["laundry_action_cpu_ratio_least"] = min(ratios)
     figures["laundry_action_cpu_ratio_greatest"] = max(ratios)
@@ -101,15 +105,14 @@ def _one_pile(world: str, n: int, seed: int) -> dict[str, float]:
         f"gll{n}_cpu_s": cpu,
         f"gll{n}_real_time_factor": factor,
         f"action{n}_cpu_s": cpu + frame_cpu_ms / 1000,
-        "action_cpu_s": cpu + frame_cpu_ms / 1000,
         "frame_640x480_ms": frame_ms,
         "frame_640x480_cpu_ms": frame_cpu_ms,
     }
 
 
 def _medians(samples: dict[str, list[float]]) -> dict[str, float]:
-    """``<key>_median`` of every figure but the pooled per-action list."""
-    return {f"{k}_median": statistics.median(v) for k, v in samples.items() if k != "action_cpu_s"}
+    """``<key>_median`` of every figure."""
+    return {f"{k}_median": statistics.median(v) for k, v in samples.items()}
 
 
 def _soft_worlds() -> dict[str, Any]:

@@ -21,7 +21,6 @@ def test_the_worlds_alternate_pile_by_pile_and_the_action_ratios_are_paired(
         return {
             f"gll{n}_cpu_s": action - 0.1,
             f"action{n}_cpu_s": action,
-            "action_cpu_s": action,
             "frame_640x480_cpu_ms": 100.0,
         }
 
