@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 
 from twin.errors import TwinInputError
 from twin.grasp_physics import CLEAN, GraspPhysics
+from twin.layout import RIM_HEIGHT_M
 
 if TYPE_CHECKING:  # numpy is imported where it is used: the command line's parser needs none
     import numpy as np
@@ -129,6 +130,8 @@ class TwinConfig:
             proportion to the garments simulated; out of the camera's view and
             touching nothing on the table, the basket's garments change no outcome
             but the numbers (a different, equally valid run).  Off by default.
+        rim_height_m: how high the upstand round the table top stands, metres
+            (:data:`twin.layout.RIM_HEIGHT_M`, the clean world's 3 cm lip, by default).
         source: where these values came from, for error messages.
     """
 
@@ -144,6 +147,7 @@ class TwinConfig:
     retire_in_basket: bool = False
     grasps: GraspPhysics = CLEAN
     camera: KinectNoise | None = None
+    rim_height_m: float = RIM_HEIGHT_M
     source: str = field(default="options", compare=False)
 
     def __post_init__(self) -> None:
@@ -178,6 +182,10 @@ class TwinConfig:
         if not (1.0 <= self.spring_stiffness <= 500.0):
             raise TwinInputError(
                 f"{src}: spring_stiffness: expected 1..500 N/m, found {self.spring_stiffness}"
+            )
+        if not (0.01 <= self.rim_height_m <= 0.30):
+            raise TwinInputError(
+                f"{src}: rim_height_m: expected 0.01..0.30 m, found {self.rim_height_m}"
             )
         if not (1e-4 <= self.time_step_s <= 1.0 / 120.0):
             raise TwinInputError(

@@ -188,6 +188,10 @@ LAUNDRY = GraspPhysics(
     # one was taken in 11 of 30 and every cell of the rows for 1-3 present matched
     # (``bench fidelity --only action-9``, seed 5, 120 trials)
     cloth_friction=0.45,
+    # below cloth-on-cloth friction x g (0.45² x 9.81 ≈ 2.0 m/s²): at 4 m/s² a garment
+    # lying on the carried one, not held, slid off at the transit's stop and flew on over
+    # the table's edge (twin/world.py, LAUNDRY_RIM_HEIGHT_M)
+    transit_accel_m_s2=1.5,
 )
 
 #: The world before the hard-world change: shallow and remove grasps hold the top layer

@@ -210,10 +210,10 @@ class Twin:
             )
 
     def _add_rim(self) -> None:
-        # a low lip round the table top, RIM_GAP_M outside the areas: cloth pushed
-        # or dragged to the table's edge stays on the table
+        # an upstand round the table top, RIM_GAP_M outside the areas: cloth pushed
+        # or dragged to the table's edge, or sliding off a carried heap, stays on the table
         x0, x1, y0, y1 = layout.TABLE_EXTENT
-        h, t = layout.RIM_HEIGHT_M, layout.RIM_THICKNESS_M
+        h, t = self.config.rim_height_m, layout.RIM_THICKNESS_M
         z = layout.TABLE_TOP_Z + h / 2
         grey = [0.55, 0.53, 0.50, 1]
         cx, cy = (x0 + x1) / 2, (y0 + y1) / 2

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin import grasp_physics, kinect
+from twin import grasp_physics, kinect, layout
 from twin.config import GarmentSpec, Occlusion, TwinConfig, default_garments, make_config
 from twin.errors import TwinInputError
 from twin.grasp_physics import GraspPhysics
@@ -33,12 +33,14 @@ class World:
         grasps: fingertip depths and the grip rule.
         camera: what the camera adds to the rendered frame.
         laundry: how garments are drawn (None: the clean world's one hue each).
+        rim_height_m: the upstand round the table top, metres (twin/layout.py).
     """
 
     name: str
     grasps: GraspPhysics
     camera: KinectNoise
     laundry: LaundryDraw | None = field(default=None)
+    rim_height_m: float = layout.RIM_HEIGHT_M
 
     def garments(self, count: int, rng: np.random.Generator) -> tuple[GarmentSpec, ...]:
         """``count`` garments drawn for this world (drop order)."""
@@ -68,7 +70,7 @@ class World:
             seed=seed,
             grasps=self.grasps,
             camera=self.camera,
-            **options,  # type: ignore[arg-type]
+            **{"rim_height_m": self.rim_height_m, **options},  # type: ignore[arg-type]
         )
 
 
@@ -82,8 +84,18 @@ def shrunk(garment: GarmentSpec, width_m: float, length_m: float) -> GarmentSpec
     return small
 
 
+#: The laundry world's upstand round the table top, metres: a sorting table's raised
+#: edge.  With the clean world's 3 cm lip, 9 of the 12 failures of the oracle on 100
+#: partial piles were garments lost off the table in the first carry of the heap, over
+#: every edge: slid off the carried heap at the transit's stop or off its side on the
+#: way down.  Re-run with 12 cm and a gentler transit (twin/grasp_physics.py), 7 of those
+#: 9 first carries kept every garment on the table.
+LAUNDRY_RIM_HEIGHT_M = 0.12
+
 WORLDS: dict[str, World] = {
-    "laundry": World("laundry", grasp_physics.LAUNDRY, kinect.KINECT_V1, LaundryDraw()),
+    "laundry": World(
+        "laundry", grasp_physics.LAUNDRY, kinect.KINECT_V1, LaundryDraw(), LAUNDRY_RIM_HEIGHT_M
+    ),
     "clean": World("clean", grasp_physics.CLEAN, kinect.CLEAN, None),
 }
 

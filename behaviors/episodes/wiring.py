@@ -304,6 +304,7 @@ def twin_config(scenario: Scenario, seed: int) -> TwinConfig:
         retire_in_basket=scenario.retire_in_basket,
         grasps=grasps,
         camera=camera,
+        rim_height_m=world_named(scenario.world).rim_height_m,
         source=src,
     )
 

@@ -289,6 +289,7 @@ def _streams(spec: PileSpec) -> tuple[TwinConfig, np.random.Generator]:
             depth_noise_m=0.0,
             grasps=w.grasps,
             camera=w.camera,
+            rim_height_m=w.rim_height_m,
             source=f"counting pile {spec.index}",
         ), np.random.default_rng(perception_seq)
     return seeded_pile(

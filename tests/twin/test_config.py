@@ -51,3 +51,8 @@ def test_ten_garments_get_ten_hues_at_least_24_degrees_apart() -> None:
     gaps = [min(abs(a - b), 360 - abs(a - b)) for a, b in itertools.combinations(hues, 2)]
     assert min(gaps) >= 24  # orange and yellow, 24.5 deg
     assert len(make_config(10, seed=1).garments) == 10
+
+
+def test_rim_height_out_of_range_names_the_field() -> None:
+    with pytest.raises(TwinInputError, match=r"s\.yaml: rim_height_m: expected 0\.01\.\.0\.30 m"):
+        make_config(2, seed=0, rim_height_m=0.5, source="s.yaml")
