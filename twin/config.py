@@ -13,7 +13,6 @@ from typing import TYPE_CHECKING
 
 from twin.errors import TwinInputError
 from twin.grasp_physics import CLEAN, GraspPhysics
-from twin.layout import RIM_HEIGHT_M
 
 if TYPE_CHECKING:  # numpy is imported where it is used: the command line's parser needs none
     import numpy as np
@@ -104,6 +103,10 @@ def default_garments(count: int, rng: np.random.Generator) -> tuple[GarmentSpec,
     )
 
 
+#: The clean world's lip round the table top, metres (twin/layout.py has its place).
+RIM_HEIGHT_M = 0.03
+
+
 @dataclass(frozen=True)
 class TwinConfig:
     """Everything that defines one twin episode's world.
@@ -131,7 +134,7 @@ class TwinConfig:
             touching nothing on the table, the basket's garments change no outcome
             but the numbers (a different, equally valid run).  Off by default.
         rim_height_m: how high the upstand round the table top stands, metres
-            (:data:`twin.layout.RIM_HEIGHT_M`, the clean world's 3 cm lip, by default).
+            (:data:`RIM_HEIGHT_M`, the clean world's lip, by default).
         source: where these values came from, for error messages.
     """
 

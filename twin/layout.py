@@ -45,11 +45,11 @@ FLOOR_Z = -0.75
 #: soft bodies cannot tunnel through it.
 TABLE_THICKNESS = TABLE_TOP_Z - FLOOR_Z
 
-#: A lip round the table top (metres): cloth dragged to the edge stays on the table
-#: instead of sliding off it.  It stands ``RIM_GAP_M`` outside the areas: seen from
-#: the camera, the top of a rim right at an area's edge lies up to 1.4 cm inside
-#: the area (at |y| = 0.42 m), and perception took it for the area's highest cloth.
-RIM_HEIGHT_M = 0.03
+#: A rim round the table top, this thick (metres; its height is a world's:
+#: ``TwinConfig.rim_height_m``): cloth dragged to the edge stays on the table instead
+#: of sliding off it.  It stands ``RIM_GAP_M`` outside the areas: seen from the
+#: camera, the top of a rim right at an area's edge lies up to 1.4 cm inside the area
+#: (at |y| = 0.42 m), and perception took it for the area's highest cloth.
 RIM_THICKNESS_M = 0.02
 
 LEFT_AREA = AreaBounds(x_min=0.38, x_max=0.78, y_min=0.0, y_max=0.42)

@@ -16,8 +16,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin import grasp_physics, kinect, layout
-from twin.config import GarmentSpec, Occlusion, TwinConfig, default_garments, make_config
+from twin import grasp_physics, kinect
+from twin.config import (
+    RIM_HEIGHT_M,
+    GarmentSpec,
+    Occlusion,
+    TwinConfig,
+    default_garments,
+    make_config,
+)
 from twin.errors import TwinInputError
 from twin.grasp_physics import GraspPhysics
 from twin.kinect import KinectNoise
@@ -40,7 +47,7 @@ class World:
     grasps: GraspPhysics
     camera: KinectNoise
     laundry: LaundryDraw | None = field(default=None)
-    rim_height_m: float = layout.RIM_HEIGHT_M
+    rim_height_m: float = RIM_HEIGHT_M
 
     def garments(self, count: int, rng: np.random.Generator) -> tuple[GarmentSpec, ...]:
         """``count`` garments drawn for this world (drop order)."""
@@ -88,8 +95,8 @@ def shrunk(garment: GarmentSpec, width_m: float, length_m: float) -> GarmentSpec
 #: edge.  With the clean world's 3 cm lip, 9 of the 12 failures of the oracle on 100
 #: partial piles were garments lost off the table in the first carry of the heap, over
 #: every edge: slid off the carried heap at the transit's stop or off its side on the
-#: way down.  Re-run with 12 cm and a gentler transit (twin/grasp_physics.py), 7 of those
-#: 9 first carries kept every garment on the table.
+#: way down, from 30-40 cm up.  With 12 cm and the gentler transit of
+#: twin/grasp_physics.py the oracle separated 98 of the same 100 (docs/experiments.md).
 LAUNDRY_RIM_HEIGHT_M = 0.12
 
 WORLDS: dict[str, World] = {

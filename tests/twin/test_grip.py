@@ -72,9 +72,9 @@ def test_cloth_friction_keeps_cloth_on_rigid_bodies_as_it_was() -> None:
 
 
 def test_the_transit_ramp_is_a_grasps_field_read_from_a_scenario() -> None:
-    assert LAUNDRY.transit_accel_m_s2 == CLEAN.transit_accel_m_s2 == 4.0
+    assert (LAUNDRY.transit_accel_m_s2, CLEAN.transit_accel_m_s2) == (1.5, 4.0)
     assert (
-        grasp_physics_from_mapping({"transit_accel_m_s2": 1.5}, "s.yaml").transit_accel_m_s2 == 1.5
+        grasp_physics_from_mapping({"transit_accel_m_s2": 3.0}, "s.yaml").transit_accel_m_s2 == 3.0
     )
     for bad in (0.1, "fast", True):
         with pytest.raises(TwinInputError, match=r"s.yaml: grasps.transit_accel_m_s2: expected a"):

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from twin._pybullet import pb
-from twin.config import Occlusion
-from twin.layout import RIM_HEIGHT_M, TABLE_EXTENT, TABLE_TOP_Z
+from twin.config import RIM_HEIGHT_M, Occlusion
+from twin.layout import TABLE_EXTENT, TABLE_TOP_Z
 from twin.scene import Twin
 from twin.world import LAUNDRY_RIM_HEIGHT_M, world_named
 
