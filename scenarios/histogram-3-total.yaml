@@ -14,5 +14,5 @@ step_budget: 40                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
 camera_noise: {depth_std_m: 0.002}  # the Kinect model's depth noise at 1 m
 motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
-retire_in_basket: true         # garments at rest in the basket leave the simulation: 1.7x less per step, no difference in outcome on 100 paired seeds (docs/twin.md)
+retire_in_basket: true         # garments wholly in the basket leave the simulation: less per step, the settle waits for the table only (docs/twin.md)
 paper_row: pomdp-3-total     # the paper's Table III row it reproduces

@@ -22,4 +22,4 @@ step_budget: 80                # actions before the episode is truncated
 goal_threshold: 0.95           # planner's P(table empty) that ends the episode as goal
 camera_noise: {depth_std_m: 0.002}
 motion_timeout_s: 20.0         # simulated seconds a motion may run before it fails
-retire_in_basket: true         # garments at rest in the basket leave the simulation: ~35 % faster (docs/twin.md)
+retire_in_basket: true         # garments wholly in the basket leave the simulation: ~35 % faster (docs/twin.md)

@@ -127,8 +127,10 @@ class TwinConfig:
             None: Gaussian depth noise ``depth_noise_m`` only (the clean world's).
         grasps: the fingertip depths and the grip rule's world
             (:mod:`twin.grasp_physics`); default the clean world's.
-        retire_in_basket: after each settle, take every garment lying wholly in the
-            basket out of the simulation (its last node positions stay its truth).
+        retire_in_basket: during a settle, take every garment lying wholly in the
+            basket out of the simulation as soon as it does, at rest or still
+            falling (its last node positions stay its truth), so that the settle
+            waits only for the table's cloth.
             The deformable solver steps all cloth as one system, so a step costs in
             proportion to the garments simulated; out of the camera's view and
             touching nothing on the table, the basket's garments change no outcome

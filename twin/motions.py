@@ -79,7 +79,7 @@ class Twin(Protocol):
         """Is any cloth node anchored to the hand?"""
         ...
 
-    def retire_resting_in_basket(self) -> tuple[int, ...]:
+    def retire_in_basket(self) -> tuple[int, ...]:
         """Retire the garments lying wholly in the basket, if the twin does that."""
         ...
 
@@ -491,14 +491,13 @@ def _settle_body(twin: Twin, budget: int, centroid_speed_m_s: float, phase: str)
     for _ in range(budget):
         twin.step()
         yield
+        twin.retire_in_basket()  # the settle waits only for the table's cloth
         dog = twin.watchdog
         # the centres first: the nodes' percentile is computed only when asked for
         slow = dog.centroid_speed_m_s < centroid_speed_m_s
         calm = calm + 1 if slow and dog.p95_speed_m_s < pile.REST_SPEED_M_S else 0
         if calm >= pile.REST_STEPS:
-            twin.retire_resting_in_basket()
             return True, "at rest"
-    twin.retire_resting_in_basket()
     return False, (
         f"not at rest within {budget} steps "
         f"(95th-percentile node speed {twin.watchdog.p95_speed_m_s:.3f} m/s, "

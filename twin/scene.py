@@ -133,6 +133,8 @@ class Twin:
         self.watchdog = Watchdog(self.dt, pile.REST_SPEED_M_S)
         #: where the steps went (measured only: twin/step_ledger.py)
         self.ledger = StepLedger()
+        #: the step count and the node positions its watchdog read (config order)
+        self._stepped: tuple[int, list[NDArray[np.float64]]] = (-1, [])
         self.arm: Arm | None = None
         self._build_static()
 
@@ -159,6 +161,7 @@ class Twin:
         self.arm = Arm(c, self.dt)
         self._keep_cloth_on_rigid_friction()
         self.steps = 0
+        self._stepped = (-1, [])
         self.garments = []
         self.carried = ()
         self.watchdog.reset()
@@ -320,7 +323,9 @@ class Twin:
         assert self.arm is not None
         self.arm.place_hand()
         dog = self.watchdog
-        dog.check(self.steps, [g.body for g in self.garments], self.node_positions())
+        nodes = self.node_positions()
+        dog.check(self.steps, [g.body for g in self.garments], nodes)
+        self._stepped = (self.steps, nodes)
         self.ledger.book(time.perf_counter() - start, len(self.garments), dog.garments_at_rest)
 
     def node_positions(self) -> list[NDArray[np.float64]]:
@@ -445,14 +450,19 @@ class Twin:
         """The garments still in the simulation (config order): all but the retired."""
         return [g for g in self.garments if g.retired is None]
 
-    def retire_resting_in_basket(self) -> tuple[int, ...]:
+    def retire_in_basket(self) -> tuple[int, ...]:
         """With ``config.retire_in_basket``: retire every garment held by nothing whose
-        nodes all lie in the basket (``TwinConfig``); the indices retired now."""
+        nodes all lie in the basket, at rest or not (``TwinConfig``); the indices
+        retired now.  Reads the nodes the last step's watchdog read, if no step came
+        since."""
         if not self.config.retire_in_basket:
             return ()
+        step, nodes = self._stepped
+        if step != self.steps:
+            nodes = self.node_positions()
         retired = []
         for g in self.simulated():
-            if not g.anchors and bool(in_basket(g.nodes()).all()):
+            if not g.anchors and bool(in_basket(nodes[g.index]).all()):
                 g.retire()
                 retired.append(g.index)
         return tuple(retired)

@@ -18,7 +18,7 @@ Example (``scenarios/default.yaml``)::
     camera_noise: {depth_std_m: 0.002}
     motion_timeout_s: 20.0          # simulated seconds per motion
     paper_row: pomdp-3-partial      # optional: the paper's Table III row it reproduces
-    retire_in_basket: false         # optional: garments at rest in the basket leave the
+    retire_in_basket: false         # optional: garments wholly in the basket leave the
                                     # simulation (faster big piles; twin/config.py)
     perception: project             # optional: project | colour-histogram (the paper's
                                     # count; perception/histogram.py)
@@ -158,7 +158,7 @@ class Scenario:
         source: where it was read from (for messages).
         paper_row: the key of the paper's Table III row it reproduces
             (:data:`behaviors.episodes.paper.PAPER_TABLE_III`), "" for none.
-        retire_in_basket: the twin takes garments at rest wholly in the basket out of
+        retire_in_basket: the twin takes garments lying wholly in the basket out of
             the simulation (``twin.config.TwinConfig``); written to a log header only
             when set, so the headers of scenarios without it stay as they were.
         perception: how perception counts garments (``perception.params.PerceptionMode``):

@@ -131,7 +131,7 @@ def test_a_gentler_transit_ramp_makes_the_loaded_carry_longer() -> None:
     assert 100 < default < gentle < 2 * default + 40
 
 
-def test_a_garment_at_rest_in_the_basket_leaves_the_simulation_when_asked() -> None:
+def test_a_garment_leaves_the_simulation_once_it_lies_wholly_in_the_basket() -> None:
     config = dataclasses.replace(make_config(2, 3), retire_in_basket=True)
     with Twin(config) as twin:
         twin.make_pile()
@@ -140,7 +140,11 @@ def test_a_garment_at_rest_in_the_basket_leaves_the_simulation_when_asked() -> N
         highest = nodes[int(np.argmax(nodes[:, 2]))]
         for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
             assert twin.run(motion), motion.status
-        twin.run(twin.settle())
+        before = twin.steps
+        assert twin.run(twin.settle())
+        # the settle waits for the table's cloth only, not for the garment creeping in
+        # the basket (which took 330-720 steps to come to rest in the laundry world)
+        assert twin.steps - before < pile.REST_STEPS + 80
         truth = twin.ground_truth()
         retired = [g.index for g in twin.garments if g.retired is not None]
         assert retired and set(retired) <= set(truth.basket)  # wholly inside, so in it
