@@ -199,6 +199,20 @@ LAUNDRY = GraspPhysics(
 CLEAN = GraspPhysics(shallow_sweeps_table=True, remove_sweeps_table=True, top_layer_m=0.002)
 
 
+#: The grasps a field shapes, where it is not all of them: ``shallow`` (a shallow
+#: move's), ``remove`` (the remove's).  Every field not named here shapes the deep
+#: grasps too, and deep grasps make every handled pile, so such a field shapes every
+#: trial of a calibration.
+FIELD_GRASPS: dict[str, frozenset[str]] = {
+    "shallow_below_m": frozenset({"shallow"}),
+    "shallow_grip_height_m": frozenset({"shallow"}),
+    "shallow_min_pinch_m2": frozenset({"shallow"}),
+    "shallow_sweeps_table": frozenset({"shallow"}),
+    "remove_below_m": frozenset({"remove"}),
+    "remove_sweeps_table": frozenset({"remove"}),
+    "top_layer_m": frozenset({"shallow", "remove"}),
+}
+
 FIELDS = (
     "shallow_below_m",
     "remove_below_m",

@@ -104,7 +104,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         help="with --world: also write the statistics file whose observation table is the "
         "paper's colour-histogram count of the same frames",
     )
-    p.add_argument("--kinds", nargs="+", metavar="KIND", help="only these grasp kinds")
+    p.add_argument(
+        "--kinds",
+        nargs="+",
+        metavar="KIND",
+        help="only these grasp kinds (the statistics file is written when --add's logs "
+        "hold the others)",
+    )
     p.add_argument(
         "--rows",
         nargs="+",
@@ -383,7 +389,7 @@ def _calibrate(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise ExecutiveInputError(f"calibrate: --workers: expected >= 1, found {args.workers}")
     model = load_clothes_model(args.base)
-    kinds = grasp_kinds(model.actions)
+    kinds = every_kind = grasp_kinds(model.actions)
     if args.kinds:
         known = {k.name for k in kinds}
         unknown = [k for k in args.kinds if k not in known]
@@ -467,13 +473,21 @@ def _calibrate(args: argparse.Namespace) -> int:
     else:
         ordered = _run_trials(args, header, specs, log_path, kinds, model)
     earlier = [r for path in args.add for r in read_trial_log(path)]
-    tables = count([*earlier, *ordered], [k.name for k in kinds], model.buckets)
-    if args.kinds:
+    names = [k.name for k in every_kind]
+    foreign = sorted({r.kind for r in earlier} - set(names))
+    if foreign:
+        raise ExecutiveInputError(
+            f"calibrate: --add: expected trials of {Path(args.base).name}'s grasp kinds, "
+            f"found {', '.join(foreign)}"
+        )
+    lacking = sorted(set(names) - {k.name for k in kinds} - {r.kind for r in earlier})
+    if lacking:
         print(
-            f"measured {len(kinds)} of {len(grasp_kinds(model.actions))} grasp kinds: "
-            f"no statistics file written (it needs every kind); trials in {log_path}"
+            f"measured {len(kinds)} of {len(names)} grasp kinds: no statistics file written "
+            f"(it needs every kind; --add the logs of {', '.join(lacking)}); trials in {log_path}"
         )
         return 0
+    tables = count([*earlier, *ordered], names, model.buckets)
     missing = _missing_rows(tables, cap) if rows is not None else []
     if missing:
         more = f" and {len(missing) - 4} more" if len(missing) > 4 else ""
@@ -497,7 +511,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         outputs.append((args.histogram_out, "colour-histogram", "the colour-histogram count"))
     for out, mode, counted in outputs:
         try:
-            tables = count([*earlier, *ordered], [k.name for k in kinds], model.buckets, mode)
+            tables = count([*earlier, *ordered], names, model.buckets, mode)
         except KeyError as missing:
             raise ExecutiveInputError(
                 f"calibrate: --add: expected trials counted by {missing} (a --world "

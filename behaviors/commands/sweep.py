@@ -70,8 +70,11 @@ def _sweep(args: argparse.Namespace) -> int:
     summary = args.out / SUMMARY_FILE
     header = sweep.summary_header(spec)
     if not args.summary_only:
+        changed, unchanged = sweep.kinds_split(spec)
+        if unchanged:
+            _calibrate_shared(args, spec, unchanged)
         for index in points:
-            _run_point(args, spec, index, summary, header)
+            _run_point(args, spec, index, summary, header, changed if unchanged else ())
     sweep.write_summary(summary, header, sweep.point_rows(spec, args.out))
     print(summary)
     return 0
@@ -115,17 +118,51 @@ def _points(text: str | None, count: int) -> list[int]:
     return sorted(set(points))
 
 
+def _where(args: argparse.Namespace) -> list[str]:
+    """The workers (or cluster) and quietness every subcommand of the sweep runs with."""
+    cluster = ["--cluster", args.cluster] if args.cluster else []
+    return ["--workers", str(args.workers), *cluster, *(["--quiet"] if args.quiet else [])]
+
+
+def _calibrate_shared(args: argparse.Namespace, spec: Any, kinds: tuple[str, ...]) -> None:
+    """Calibrate, once for every point, the grasp kinds the knob does not shape (at the
+    world's own settings: those kinds do not read the knob)."""
+    from behaviors.lab import sweep
+
+    args.out.mkdir(parents=True, exist_ok=True)
+    print(f"sweep {spec.name}: the kinds the knob leaves alone, once: {', '.join(kinds)}")
+    _command(
+        "behaviors.commands.calibrate",
+        [
+            "calibrate",
+            *("--world", spec.world, "--kinds", *kinds),
+            *("--trials", str(spec.trials), "--seed", str(spec.calibration_seed)),
+            *("--base", str(spec.base_model), "--log", str(args.out / sweep.SHARED_LOG)),
+            *("--out", str(args.out / "shared-model.yaml")),  # never written: kinds lack
+            "--resume",
+            *_where(args),
+        ],
+    )
+
+
 def _run_point(
-    args: argparse.Namespace, spec: Any, index: int, summary: Path, header: dict[str, Any]
+    args: argparse.Namespace,
+    spec: Any,
+    index: int,
+    summary: Path,
+    header: dict[str, Any],
+    kinds: tuple[str, ...] = (),
 ) -> None:
+    """Calibrate the point's model (only ``kinds``, adding the shared log, if given),
+    solve its policy once, run each planner's batch."""
     from behaviors.lab import sweep
 
     folder = sweep.point_dir(args.out, index)
     folder.mkdir(parents=True, exist_ok=True)
     value = spec.values[index]
     print(f"sweep {spec.name}: point {index}, {', '.join(spec.knob)} = {value:g}", flush=True)
-    where = ["--workers", str(args.workers), *(["--cluster", args.cluster] if args.cluster else [])]
-    quiet = ["--quiet"] if args.quiet else []
+    where = _where(args)
+    shared = ["--kinds", *kinds, "--add", str(args.out / sweep.SHARED_LOG)] if kinds else []
     grasps = ",".join(
         f"{k}={str(v).lower() if isinstance(v, bool) else repr(v)}"
         for k, v in sorted(sweep.grasps_at(spec, value).items())
@@ -139,9 +176,9 @@ def _run_point(
             *("--trials", str(spec.trials), "--seed", str(spec.calibration_seed)),
             *("--base", str(spec.base_model)),
             *("--log", str(folder / "calibration.jsonl"), "--out", str(model)),
+            *shared,
             "--resume",
             *where,
-            *quiet,
         ],
     )
     if not model.is_file():
@@ -164,7 +201,6 @@ def _run_point(
                 *("--out", str(folder / planner)),
                 "--resume",
                 *where,
-                *quiet,
             ],
         )
         sweep.write_summary(summary, header, sweep.point_rows(spec, args.out))

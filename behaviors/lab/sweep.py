@@ -12,6 +12,13 @@ point and planner, with its Wilson interval) and the figure drawn from it.
 A point's folder (``OUT/point-<i>/``) holds ``calibration.jsonl`` (the trial
 log), ``model.yaml`` and ``model.policy``, a scenario per planner
 (``<planner>.yaml``) and that planner's episode logs (``<planner>/``).
+
+The grasp kinds the knob does not shape (:func:`kinds_split`; a knob of
+shallow and remove settings leaves the deep grasps, which also make the
+handled piles, as they are) are calibrated once, in
+``OUT/shared-calibration.jsonl``, and every point's model counts those
+trials with its own of the kinds the knob shapes: the same trials as a
+point would run itself, in a world that is the same for them at every point.
 """
 
 from __future__ import annotations
@@ -30,7 +37,7 @@ from behaviors.episodes.scenario import load_scenario
 from behaviors.errors import ExecutiveInputError
 from behaviors.lab.stats import wilson_percent
 from perception.files import write_text_atomic
-from twin.grasp_physics import FIELDS, grasp_physics_from_mapping
+from twin.grasp_physics import FIELD_GRASPS, FIELDS, grasp_physics_from_mapping
 
 if TYPE_CHECKING:
     from behaviors.lab.calibration import TrialSpec
@@ -41,6 +48,8 @@ PLANNERS = ("pomdp", "mdp", "greedy", "oracle")
 #: The summary's first line's type, and its rows'.
 HEADER_TYPE = "sweep-header"
 ROW_TYPE = "sweep-point"
+#: The trial log of the kinds the knob does not shape, in the sweep's --out.
+SHARED_LOG = "shared-calibration.jsonl"
 #: Line colour per planner in the figure.
 COLOURS = {"pomdp": "tab:blue", "mdp": "tab:orange", "greedy": "tab:gray", "oracle": "tab:green"}
 
@@ -244,14 +253,33 @@ def summary_header(spec: SweepSpec) -> dict[str, Any]:
     }
 
 
+def kinds_split(spec: SweepSpec) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(the base model's grasp kinds the knob shapes, those it does not), by name, in
+    the model's order (:data:`twin.grasp_physics.FIELD_GRASPS`).  A knob that shapes
+    the deep grasps shapes every kind: deep grasps make the handled piles."""
+    from behaviors.lab.calibration import grasp_kinds
+    from planning.clothes import load_clothes_model
+
+    shaped: set[str] = set()
+    for name in spec.knob:
+        shaped |= FIELD_GRASPS.get(name, frozenset({"deep", "shallow", "remove"}))
+    kinds = grasp_kinds(load_clothes_model(spec.base_model).actions)
+    if "deep" in shaped:
+        return tuple(k.name for k in kinds), ()
+    changed = [k for k in kinds if ("remove" if k.remove else k.depth) in shaped]
+    return tuple(k.name for k in changed), tuple(k.name for k in kinds if k not in changed)
+
+
 def point_rows(spec: SweepSpec, out: Path) -> list[dict[str, Any]]:
     """One row per point and planner whose batch has finished episodes, in point order:
     the knob's value, episodes, separated and its Wilson 95 % interval (percent), and
-    the calibration behind the point's model (trials used)."""
+    the calibration behind the point's model (trials used: its own and the shared ones
+    it counts, ``calibration_shared_trials`` of them)."""
     rows: list[dict[str, Any]] = []
+    shared = _calibration_trials(out / SHARED_LOG) if kinds_split(spec)[1] else 0
     for index, value in enumerate(spec.values):
         folder = point_dir(out, index)
-        trials = _calibration_trials(folder / "calibration.jsonl")
+        trials = _calibration_trials(folder / "calibration.jsonl") + shared
         for planner in spec.planners:
             episodes = _episode_rows(folder / planner / "episodes.jsonl")
             if not episodes:
@@ -270,6 +298,7 @@ def point_rows(spec: SweepSpec, out: Path) -> list[dict[str, Any]]:
                     "seeds": [min(r["seed"] for r in episodes), max(r["seed"] for r in episodes)],
                     "garments_lost": sum(int(r.get("garments_lost", 0)) for r in episodes),
                     "calibration_trials": trials,
+                    "calibration_shared_trials": shared,
                     "model_sha256": file_sha256(folder / "model.yaml"),
                 }
             )
@@ -415,12 +444,14 @@ def estimate_sweep(
     probes: int,
     probe_trials: Callable[[Sequence[TrialSpec], int, int, int], Estimate],
 ) -> tuple[list[Estimate], list[str]]:
-    """What the sweep's ``points`` still cost on ``workers``: per point its calibration
-    (the trials not yet in its log; their wall time probed once, at the first point with
-    trials to run, by ``probe_trials``, and taken for every point: the plan and its piles
-    are the same at each) and each planner's episodes not yet finished (wall times from
-    the sweep's own batches of that planner, else from the base scenario's committed
-    rows).  Returns the estimates and the batches no wall time is known for."""
+    """What the sweep's ``points`` still cost on ``workers``: the shared calibration of
+    the kinds the knob does not shape (once, its trials probed apart), per point its
+    calibration (the trials not yet in its log; their wall time probed once, at the
+    first point with trials to run, by ``probe_trials``, and taken for every point: the
+    plan and its piles are the same at each) and each planner's episodes not yet
+    finished (wall times from the sweep's own batches of that planner, else from the
+    base scenario's committed rows).  Returns the estimates and the batches no wall
+    time is known for."""
     from behaviors.lab.calibration import grasp_kinds, plan_trials
     from behaviors.lab.estimate import (
         COMMITTED_WALLS,
@@ -431,13 +462,28 @@ def estimate_sweep(
     from planning.clothes import load_clothes_model
 
     model = load_clothes_model(spec.base_model)
-    kinds = grasp_kinds(model.actions)
+    changed, unchanged = kinds_split(spec)
+    kinds = [k for k in grasp_kinds(model.actions) if k.name in changed]
     own = [point_dir(out, i) / p / "walls.jsonl" for i in range(len(spec.values)) for p in PLANNERS]
     walls = read_walls([*own, COMMITTED_WALLS])
     estimates: list[Estimate] = []
     unknown: list[str] = []
     per_trial: Estimate | None = None
     probed_at = -1
+    if unchanged and points:
+        shared = plan_trials(
+            [k for k in grasp_kinds(model.actions) if k.name in unchanged],
+            spec.trials,
+            (),
+            spec.calibration_seed,
+            0.0,
+            buckets=model.buckets,
+            world=spec.world,
+        )
+        done = min(_calibration_trials(out / SHARED_LOG), len(shared))
+        if done < len(shared):
+            probed = probe_trials(shared[done:], done, workers, probes)
+            estimates.append(replace(probed, scenario="shared calibration"))
     for index in points:
         folder = point_dir(out, index)
         plan = plan_trials(

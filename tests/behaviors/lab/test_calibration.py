@@ -308,3 +308,48 @@ def test_a_resumed_calibration_keeps_whole_trials_and_refuses_another_ones_log(
     assert log.read_text().endswith("\n") and log.read_text().count("\n") == 4  # torn line gone
     with pytest.raises(ExecutiveInputError, match="header: expected this calibration's"):
         _resumable(log, {**header, "seed": 5})
+
+
+def _made_up_log(path: Path, kinds: list[str], rows: tuple[int, ...]) -> Path:
+    """A FAKE trial log (made up, no physics): one trial per kind and present row, each
+    taking one garment and seeing every garment present."""
+    import json
+
+    from behaviors.commands.calibrate import LOG_FORMAT
+
+    lines = [json.dumps({"type": "header", "format": LOG_FORMAT})]
+    for kind in kinds:
+        for present in rows:
+            trial = TrialResult(len(lines) - 1, kind, present, "partial", 1, 0, present, 1, "")
+            lines.append(json.dumps({"type": "trial", **trial.to_dict()}))
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+@pytest.mark.physics
+def test_some_kinds_measured_and_the_rest_added_write_a_model(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    others = [k.name for k in grasp_kinds(PAPER_ACTIONS) if k.name != REMOVE_KIND]
+    added = _made_up_log(tmp_path / "others.jsonl", others, (1, 2, 3, 4))
+    out, log = tmp_path / "model.yaml", tmp_path / "calibration.jsonl"
+    argv = ["calibrate", "--trials", "1", "--kinds", REMOVE_KIND, "--workers", "1"]
+    argv += ["--base", str(PAPER_YAML), "--log", str(log), "--out", str(out), "--quiet"]
+    # the remove's rows 2..>3 are in no log: no model
+    assert main([*argv, "--rows", "1", "--add", str(added)]) == 0
+    assert "no statistics file written" in capsys.readouterr().out and not out.exists()
+    assert main([*argv, "--rows", "1", "--resume"]) == 0  # the ten other kinds in no log
+    assert "it needs every kind; --add the logs of highest deep/config-1" in (
+        capsys.readouterr().out
+    )
+    removes = _made_up_log(tmp_path / "removes.jsonl", [REMOVE_KIND], (2, 3, 4))
+    assert main([*argv, "--rows", "1", "--resume", "--add", str(added), str(removes)]) == 0
+    assert "trials used" in capsys.readouterr().out
+    model = load_clothes_model(out)  # every kind: the one measured here and the added ten
+    assert model.actions == load_clothes_model(PAPER_YAML).actions
+    # a log of no kind of the base's gets one line, not a traceback
+    foreign = _made_up_log(tmp_path / "foreign.jsonl", ["sideways"], (1,))
+    assert main([*argv, "--rows", "1", "--resume", "--add", str(foreign)]) == 2
+    assert "calibrate: --add: expected trials of paper.yaml's grasp kinds" in (
+        capsys.readouterr().err
+    )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 from collections.abc import Sequence
@@ -145,11 +146,20 @@ def test_a_point_runs_calibrate_solve_and_each_planner_and_solves_only_once(
     for _ in range(2):  # the second run finds the policy and does not solve again
         assert main(["sweep", str(path), "--out", str(out), "--points", "1", "--workers", "1"]) == 0
     words = [argv[0] for argv in ran]
-    assert words == ["calibrate", "solve", *["experiment"] * 4, "calibrate", *["experiment"] * 4]
-    calibrate = ran[0]
+    once = ["calibrate", "calibrate"]  # the kinds the knob leaves alone, then the point's
+    assert words == [*once, "solve", *["experiment"] * 4, *once, *["experiment"] * 4]
+    shared, calibrate = ran[0], ran[1]
     grasps = calibrate[calibrate.index("--grasps") + 1]
     assert grasps == "remove_below_m=0.006,shallow_below_m=0.006"
     assert calibrate[calibrate.index("--world") + 1] == "laundry" and "--resume" in calibrate
+    # the knob (shallow and remove fingertips) shapes the shallow kinds and the remove only
+    point_kinds = calibrate[calibrate.index("--kinds") + 1 : calibrate.index("--add")]
+    assert len(point_kinds) == 5 and "remove" in point_kinds
+    assert all("shallow" in k for k in point_kinds if k != "remove")
+    assert calibrate[calibrate.index("--add") + 1] == str(out / sweep.SHARED_LOG)
+    kinds_shared = shared[shared.index("--kinds") + 1 : shared.index("--trials")]
+    assert len(kinds_shared) == 6 and all("deep" in k for k in kinds_shared)
+    assert "--grasps" not in shared and shared[shared.index("--log") + 1].endswith(sweep.SHARED_LOG)
     folder = sweep.point_dir(out, 1)
     experiments = [argv for argv in ran if argv[0] == "experiment"][:4]
     assert [a[1] for a in experiments] == [str(folder / f"{p}.yaml") for p in sweep.PLANNERS]
@@ -201,8 +211,10 @@ def test_the_estimate_probes_the_calibration_once_and_takes_episodes_from_record
     assert main([*argv, "--workers", "2"]) == 0
     figures = json.loads(capsys.readouterr().out)
     names = [s["scenario"] for s in figures["scenarios"]]
-    assert len(probed) == 1  # the plan is the same at every point: probed once
+    # the shared kinds once, and the points' plan, the same at every point, once
+    assert len(probed) == 2 and probed[0] == 6 * 4 * 10 and probed[1] == 5 * 4 * 10
     assert names == [
+        "shared calibration",
         "point 0 calibration",
         "point 0 pomdp",
         "point 0 mdp",
@@ -211,9 +223,9 @@ def test_the_estimate_probes_the_calibration_once_and_takes_episodes_from_record
         "point 1 pomdp",
         "point 1 greedy",
     ]
-    calibration = figures["scenarios"][4]
-    assert calibration["trials_to_run"] == probed[0] and calibration["wall_s"] == probed[0] * 12 / 2
-    pomdp = figures["scenarios"][1]
+    calibration = figures["scenarios"][5]
+    assert calibration["trials_to_run"] == probed[1] and calibration["wall_s"] == probed[1] * 12 / 2
+    pomdp = figures["scenarios"][2]
     assert pomdp["episodes_to_run"] == 30 and "laundry-3-total-seeds" in pomdp["source"]
     # no oracle row of the base scenario with recorded wall times: said, not guessed
     assert figures["not_estimated"] == [
@@ -242,3 +254,14 @@ def test_the_estimate_times_the_oracle_from_its_committed_row(
     assert oracle["scenario"] == "point 0 oracle" and oracle["episodes_to_run"] == 30
     assert "laundry-3-total-oracle-seeds" in oracle["source"]
     assert figures["not_estimated"] == []
+
+
+def test_a_knob_of_the_deep_grasps_or_the_cloth_shapes_every_kind(tmp_path: Path) -> None:
+    spec = sweep.load_sweep(_copy_sweep(tmp_path))
+    changed, unchanged = sweep.kinds_split(spec)
+    assert len(changed) == 5 and len(unchanged) == 6
+    for knob in (("deep_clearance_m",), ("cloth_friction",), ("shallow_below_m", "pad_reach_m")):
+        changed, unchanged = sweep.kinds_split(dataclasses.replace(spec, knob=knob))
+        assert len(changed) == 11 and unchanged == ()
+    only_remove = dataclasses.replace(spec, knob=("remove_below_m",))
+    assert sweep.kinds_split(only_remove)[0] == ("remove",)
