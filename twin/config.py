@@ -135,6 +135,10 @@ class TwinConfig:
             proportion to the garments simulated; out of the camera's view and
             touching nothing on the table, the basket's garments change no outcome
             but the numbers (a different, equally valid run).  Off by default.
+        park_resting: while the hand carries cloth, take every garment at rest that
+            it holds nothing of out of the solve (its nodes kept where they lie) and
+            put it back, the same mesh at the same nodes, before the hand lowers its
+            load onto the table and once the leave ends.  Off by default.
         rim_height_m: how high the upstand round the table top stands, metres
             (:data:`RIM_HEIGHT_M`, the clean world's lip, by default).
         source: where these values came from, for error messages.
@@ -150,6 +154,7 @@ class TwinConfig:
     time_step_s: float = 1.0 / 240.0
     gui: bool = False
     retire_in_basket: bool = False
+    park_resting: bool = False
     grasps: GraspPhysics = CLEAN
     camera: KinectNoise | None = None
     rim_height_m: float = RIM_HEIGHT_M

@@ -16,6 +16,7 @@ Each garment is one PyBullet soft body made from a generated grid mesh
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -58,6 +59,10 @@ class Garment:
         anchored: the node ids those constraints hold (the same order).
         retired: its (N, 3) node positions when it was taken out of the simulation
             (``retire``), else None.
+        parked: its (N, 3) node positions while it is out of the solve for a while
+            (``park``; ``unpark`` puts it back), else None.
+        remake: makes a new soft body like the first (its mesh, rest shape, mass,
+            springs, friction and look) and returns its id; ``unpark`` uses it.
     """
 
     index: int
@@ -67,11 +72,15 @@ class Garment:
     anchors: list[int] = field(default_factory=list)
     anchored: list[int] = field(default_factory=list)
     retired: NDArray[np.float64] | None = None
+    parked: NDArray[np.float64] | None = None
+    remake: Callable[[], int] | None = field(default=None, repr=False, compare=False)
 
     def nodes(self) -> NDArray[np.float64]:
         """(N, 3) node positions, world metres (where it was retired, if it was)."""
         if self.retired is not None:
             return self.retired
+        if self.parked is not None:
+            return self.parked
         _, positions = pb.getMeshData(
             self.body, -1, flags=pb.MESH_DATA_SIMULATION_MESH, physicsClientId=self.client
         )
@@ -111,6 +120,21 @@ class Garment:
         self.retired = self.nodes()
         pb.removeBody(self.body, physicsClientId=self.client)
 
+    def park(self) -> None:
+        """Take the garment out of the solve, keeping its node positions (it must hold
+        no anchors): it lies exactly where it lay until :meth:`unpark`."""
+        assert not self.anchors and self.remake is not None, "a held garment cannot park"
+        self.parked = self.nodes().copy()
+        pb.removeBody(self.body, physicsClientId=self.client)
+
+    def unpark(self) -> None:
+        """Put a parked garment back in the solve: a new soft body of the same mesh, its
+        nodes where they lay, at rest."""
+        assert self.parked is not None and self.remake is not None
+        body = self.remake()
+        pb.resetMeshData(body, vertices=self.parked.tolist(), physicsClientId=self.client)
+        self.body, self.parked = body, None
+
     def release(self) -> None:
         """Let go of every anchored node."""
         for constraint in self.anchors:
@@ -135,41 +159,45 @@ def load_garment(
     colours are drawn as they are: the tiny renderer's light makes a flat cloth facing
     the camera about 0.94 times as bright).  ``friction``: the soft body's coefficient."""
     mesh = grid_obj_file(nodes_per_side, spec.width_m, spec.length_m, heights)
-    body = pb.loadSoftBody(
-        str(mesh),
-        basePosition=[float(v) for v in position],
-        baseOrientation=list(orientation),
-        scale=1.0,
-        mass=spec.mass_kg,
-        useNeoHookean=0,
-        useBendingSprings=1,
-        useMassSpring=1,
-        springElasticStiffness=stiffness,
-        springDampingStiffness=SPRING_DAMPING,
-        springBendingStiffness=BENDING_STIFFNESS,
-        springDampingAllDirections=1,
-        useSelfCollision=SELF_COLLISION,
-        frictionCoeff=friction,
-        useFaceContact=1,
-        collisionMargin=COLLISION_MARGIN_M,
-        physicsClientId=client,
-    )
-    if spec.pattern is None:
-        pb.changeVisualShape(
-            body,
-            -1,
-            rgbaColor=list(spec.color),
-            flags=pb.VISUAL_SHAPE_DOUBLE_SIDED,
+
+    def make() -> int:
+        body = pb.loadSoftBody(
+            str(mesh),
+            basePosition=[float(v) for v in position],
+            baseOrientation=list(orientation),
+            scale=1.0,
+            mass=spec.mass_kg,
+            useNeoHookean=0,
+            useBendingSprings=1,
+            useMassSpring=1,
+            springElasticStiffness=stiffness,
+            springDampingStiffness=SPRING_DAMPING,
+            springBendingStiffness=BENDING_STIFFNESS,
+            springDampingAllDirections=1,
+            useSelfCollision=SELF_COLLISION,
+            frictionCoeff=friction,
+            useFaceContact=1,
+            collisionMargin=COLLISION_MARGIN_M,
             physicsClientId=client,
         )
-    else:
-        texture = texture_file(spec.pattern, spec.width_m, spec.length_m)
-        pb.changeVisualShape(
-            body,
-            -1,
-            textureUniqueId=pb.loadTexture(str(texture), physicsClientId=client),
-            rgbaColor=[1.0, 1.0, 1.0, 1.0],
-            flags=pb.VISUAL_SHAPE_DOUBLE_SIDED,
-            physicsClientId=client,
-        )
-    return Garment(index=index, body=body, spec=spec, client=client)
+        if spec.pattern is None:
+            pb.changeVisualShape(
+                body,
+                -1,
+                rgbaColor=list(spec.color),
+                flags=pb.VISUAL_SHAPE_DOUBLE_SIDED,
+                physicsClientId=client,
+            )
+        else:
+            texture = texture_file(spec.pattern, spec.width_m, spec.length_m)
+            pb.changeVisualShape(
+                body,
+                -1,
+                textureUniqueId=pb.loadTexture(str(texture), physicsClientId=client),
+                rgbaColor=[1.0, 1.0, 1.0, 1.0],
+                flags=pb.VISUAL_SHAPE_DOUBLE_SIDED,
+                physicsClientId=client,
+            )
+        return body
+
+    return Garment(index=index, body=make(), spec=spec, client=client, remake=make)

@@ -83,6 +83,14 @@ class Twin(Protocol):
         """Retire the garments lying wholly in the basket, if the twin does that."""
         ...
 
+    def park_resting(self, look: bool = ...) -> tuple[int, ...]:
+        """Take the resting garments no hand holds out of the solve, if the twin does that."""
+        ...
+
+    def unpark(self) -> tuple[int, ...]:
+        """Put every parked garment back in the solve."""
+        ...
+
     def record_carried(self) -> None:
         """Note what the hand carries now."""
 
@@ -131,6 +139,8 @@ MAX_DROP_OFFSET_M = 0.10
 GRASP_BUDGET = 1500
 LIFT_BUDGET = 600
 LEAVE_BUDGET = 2400
+#: How often a carry looks for resting cloth to take out of the solve, steps.
+PARK_EVERY_STEPS = 10
 
 
 class Status(enum.Enum):
@@ -458,11 +468,28 @@ def _leave_body(twin: Twin, target: Target, offset_m: Sequence[float]) -> Body:
         twin.arm.set_fingers(config, config.preshape_flex_rad)
         yield from _phase(twin, "return home", _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S))
         return True, f"left at the {target.value} (empty hand)"
+    try:
+        return (yield from _loaded_leave(twin, target, over, drop))
+    finally:
+        twin.unpark()
+
+
+def _loaded_leave(
+    twin: Twin, target: Target, over: NDArray[np.float64], drop: NDArray[np.float64]
+) -> Body:
+    """The leave with cloth in the hand: carry, (hold over the basket), descend, land,
+    hold, release, return home.  Resting cloth may leave the solve during the carry
+    (``TwinConfig.park_resting``); it comes back before the load comes down on the table."""
+    assert twin.arm is not None
+    config = twin.held_configuration
     accel = twin.config.grasps.transit_accel_m_s2
-    yield from _phase(twin, "carry", _move(twin, over, TRANSIT_SPEED_M_S, accel))
+    yield from _phase(twin, "carry", _parking(twin, _move(twin, over, TRANSIT_SPEED_M_S, accel)))
     if target is Target.BASKET:
         # a garment still swinging from the transit catches on the rim on the way down
-        yield from _phase(twin, "hold over basket", _hold(twin, over, HOLD_OVER_BASKET_STEPS))
+        hold = _hold(twin, over, HOLD_OVER_BASKET_STEPS)
+        yield from _phase(twin, "hold over basket", _parking(twin, hold))
+    else:
+        twin.unpark()  # the load comes down on the table's cloth
     land = drop.copy()
     land[2] = min(float(over[2]), float(drop[2]) + LAND_M)
     yield from _phase(twin, "descend", _move(twin, land, FREE_SPEED_M_S))
@@ -477,6 +504,14 @@ def _leave_body(twin: Twin, target: Target, offset_m: Sequence[float]) -> Body:
         yield from _phase(twin, "return home", _travel(twin, over, TRANSIT_SPEED_M_S))
     yield from _phase(twin, "return home", _travel(twin, layout.HOME_FLANGE, EMPTY_SPEED_M_S))
     return True, f"left at the {target.value}"
+
+
+def _parking(twin: Twin, steps: Generator[None, None, None]) -> Generator[None, None, None]:
+    """``steps``, taking the resting cloth out of the solve every PARK_EVERY_STEPS
+    (``Twin.park_resting``: nothing unless the twin parks)."""
+    for count, _ in enumerate(steps, start=1):
+        twin.park_resting(look=count % PARK_EVERY_STEPS == 0)
+        yield
 
 
 def leave(twin: Twin, target: Target, offset_m: Sequence[float] = (0.0, 0.0)) -> Motion:

@@ -62,6 +62,9 @@ from twin.watchdog import Watchdog
 #: Steps an action's settle may take (3 s): after a drop most piles rest within a
 #: second; a jittering heap would otherwise hold the episode for 10 s per action.
 ACTION_SETTLE_STEPS = 720
+#: Cloth held by nothing that moves lower than this above the table top brings the
+#: parked garments back into the solve (``Twin.park_resting``), metres.
+PARK_CLEAR_M = 0.15
 
 #: After an action the pile counts as at rest once no garment's centre moves faster
 #: than this (with the nodes' 95th-percentile speed below pile.REST_SPEED_M_S), m/s.
@@ -447,8 +450,43 @@ class Twin:
         return moved
 
     def simulated(self) -> list[Garment]:
-        """The garments still in the simulation (config order): all but the retired."""
-        return [g for g in self.garments if g.retired is None]
+        """The garments in the solve (config order): all but the retired and parked."""
+        return [g for g in self.garments if g.retired is None and g.parked is None]
+
+    def park_resting(self, look: bool = True) -> tuple[int, ...]:
+        """With ``config.park_resting``: take out of the solve every garment held by
+        nothing and at rest this step (``Watchdog.resting``; only when ``look``); the
+        indices parked now.  Cloth coming down near the table (a garment held by nothing,
+        moving, lowest node under ``PARK_CLEAR_M`` above the top: one sliding off the
+        load) puts every parked garment back first and parks none."""
+        resting = self.watchdog.resting
+        if not self.config.park_resting or len(resting) != len(self.garments):
+            return ()
+        step, nodes = self._stepped
+        if step != self.steps:
+            nodes = self.node_positions()
+        free = [g for g in self.simulated() if not g.anchors]
+        low = layout.TABLE_TOP_Z + PARK_CLEAR_M
+        if any(not resting[g.index] and float(nodes[g.index][:, 2].min()) < low for g in free):
+            self.unpark()
+            return ()
+        if not look:
+            return ()
+        parked = []
+        for g in free:
+            if resting[g.index]:
+                g.park()
+                parked.append(g.index)
+        return tuple(parked)
+
+    def unpark(self) -> tuple[int, ...]:
+        """Put every parked garment back in the solve; the indices."""
+        back = []
+        for g in self.garments:
+            if g.parked is not None:
+                g.unpark()
+                back.append(g.index)
+        return tuple(back)
 
     def retire_in_basket(self) -> tuple[int, ...]:
         """With ``config.retire_in_basket``: retire every garment held by nothing whose

@@ -39,7 +39,7 @@ class Watchdog:
     """Remembers the previous node positions; :meth:`check` once per step.
 
     ``at_rest_speed_m_s``: a garment whose fastest node is slower counts as at rest
-    (``garments_at_rest``; measured, never acted on), m/s.
+    (``garments_at_rest``, and per garment ``resting``), m/s.
     """
 
     def __init__(self, time_step_s: float, at_rest_speed_m_s: float = 0.03) -> None:
@@ -55,6 +55,9 @@ class Watchdog:
         self.centroid_speed_m_s = 0.0
         #: garments whose fastest node moved slower than ``at_rest_speed_m_s`` this step
         self.garments_at_rest = 0
+        #: per garment (the order of the nodes checked), is it at rest this step; empty
+        #: on a step with no previous one
+        self.resting: tuple[bool, ...] = ()
         #: dips that ended without a fault, since the watchdog was made
         self.dips = 0
         #: the deepest a node over the table has lain under its top in a dip (or a fault), metres
@@ -70,6 +73,7 @@ class Watchdog:
         self._p95 = 0.0
         self.centroid_speed_m_s = 0.0
         self.garments_at_rest = 0
+        self.resting = ()
 
     @property
     def p95_speed_m_s(self) -> float:
@@ -139,6 +143,7 @@ class Watchdog:
         fastest = centroid = 0.0
         node_speed = None
         at_rest = 0
+        resting: tuple[bool, ...] = ()
         previous = self._previous
         if previous is not None and sizes == self._previous_sizes:
             node_speed = np.sqrt(((pts - previous) ** 2).sum(axis=1)) / self.dt
@@ -149,7 +154,9 @@ class Watchdog:
             moved = np.add.reduceat(pts - previous, starts, axis=0) / np.array(sizes)[:, None]
             centroid = float(np.sqrt((moved**2).sum(axis=1)).max()) / self.dt
             garment_fastest = np.maximum.reduceat(node_speed, starts)
-            at_rest = int((garment_fastest < self.at_rest_speed_m_s).sum())
+            still = garment_fastest < self.at_rest_speed_m_s
+            at_rest = int(still.sum())
+            resting = tuple(bool(v) for v in still)
         self._previous = pts
         self._previous_sizes = sizes
         self.max_speed_m_s = fastest
@@ -157,6 +164,7 @@ class Watchdog:
         self._node_speed = node_speed
         self._p95 = None if node_speed is not None else 0.0
         self.garments_at_rest = at_rest
+        self.resting = resting
 
 
 def check_budget(step: int, body: int, motion: str, steps: int, budget: int) -> None:

@@ -20,6 +20,8 @@ Example (``scenarios/default.yaml``)::
     paper_row: pomdp-3-partial      # optional: the paper's Table III row it reproduces
     retire_in_basket: false         # optional: garments wholly in the basket leave the
                                     # simulation (faster big piles; twin/config.py)
+    park_resting: false             # optional: resting cloth leaves the solve while the
+                                    # hand carries other cloth (twin/config.py)
     perception: project             # optional: project | colour-histogram (the paper's
                                     # count; perception/histogram.py)
 
@@ -83,6 +85,7 @@ FIELDS = (
     "motion_timeout_s",
     "paper_row",
     "retire_in_basket",
+    "park_resting",
     "perception",
     "world",
     "grasps",
@@ -161,6 +164,8 @@ class Scenario:
         retire_in_basket: the twin takes garments lying wholly in the basket out of
             the simulation (``twin.config.TwinConfig``); written to a log header only
             when set, so the headers of scenarios without it stay as they were.
+        park_resting: the twin takes resting cloth out of the solve while the hand
+            carries other cloth (``twin.config.TwinConfig``); in a header only when set.
         perception: how perception counts garments (``perception.params.PerceptionMode``):
             ``project`` (the default) or ``colour-histogram`` (the paper's count);
             written to a log header only when not the default, likewise.
@@ -193,6 +198,7 @@ class Scenario:
     source: str
     paper_row: str = ""
     retire_in_basket: bool = False
+    park_resting: bool = False
     perception: PerceptionMode = "project"
     world: str = DEFAULT_WORLD
     garment_draw: int = 0
@@ -253,6 +259,8 @@ class Scenario:
         }
         if self.retire_in_basket:
             data["retire_in_basket"] = True
+        if self.park_resting:
+            data["park_resting"] = True
         if self.perception != PERCEPTION_MODES[0]:
             data["perception"] = self.perception
         if self.world != DEFAULT_WORLD:
@@ -413,6 +421,7 @@ def scenario_from_dict(data: Any, *, source: str, base: Path) -> Scenario:
         source=source,
         paper_row=_paper_row(check, data),
         retire_in_basket=check.flag(data, "retire_in_basket"),
+        park_resting=check.flag(data, "park_resting"),
         perception=_perception(check, data),
         planning_budget=planning_budget(data, planner, source),
         deadline=deadline(data, planner, step_budget, source),

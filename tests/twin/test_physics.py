@@ -259,3 +259,31 @@ def test_a_free_garment_pushed_through_a_held_one_is_put_back_on_its_side() -> N
         np.testing.assert_array_equal(held.nodes()[0], cloth[0])
         twin.release()
         assert held.anchored == []
+
+
+def test_resting_cloth_leaves_the_solve_during_a_carry_and_comes_back_where_it_lay() -> None:
+    config = dataclasses.replace(make_config(3, 3), park_resting=True)
+    with Twin(config) as twin:
+        twin.make_pile()
+        bodies = pb.getNumBodies(physicsClientId=twin.client)
+        nodes = np.concatenate(twin.node_positions())
+        highest = nodes[int(np.argmax(nodes[:, 2]))]
+        for motion in (twin.remove_grasp(highest), twin.lift()):
+            assert twin.run(motion), motion.status
+        held = {g.index for g in twin.garments if g.anchors}
+        parked: dict[int, np.ndarray] = {}
+        leave = twin.leave(Target.BASKET)
+        while (status := leave.step()).state is Status.RUNNING:
+            for g in twin.garments:
+                if g.parked is not None and g.index not in parked:
+                    parked[g.index] = g.parked.copy()
+                    assert pb.getNumBodies(physicsClientId=twin.client) < bodies
+        assert status.state is Status.SUCCESS, status.reason
+        assert parked and not held & set(parked)  # cloth the hand held stayed in the solve
+        # every garment is back in the solve, each where it lay when it left
+        assert pb.getNumBodies(physicsClientId=twin.client) == bodies
+        assert all(g.parked is None for g in twin.garments)
+        for index, kept in parked.items():
+            assert np.allclose(twin.garments[index].nodes(), kept, atol=1e-9)
+        assert twin.run(twin.settle())
+        assert held <= set(twin.ground_truth().basket)

@@ -37,6 +37,19 @@ def test_retiring_basket_garments_is_in_the_header_only_when_asked(tmp_path: Pat
     assert again.retire_in_basket is True
 
 
+def test_parking_resting_cloth_is_in_the_header_only_when_asked(tmp_path: Path) -> None:
+    from behaviors.episodes.wiring import twin_config
+
+    plain = load_scenario(write_scenario(tmp_path))
+    assert plain.park_resting is False and "park_resting" not in plain.to_dict()
+    assert twin_config(plain, 1).park_resting is False
+    (tmp_path / "on").mkdir()
+    parking = load_scenario(write_scenario(tmp_path / "on", park_resting=True))
+    assert parking.to_dict()["park_resting"] is True and twin_config(parking, 1).park_resting
+    again = scenario_from_dict(parking.to_dict(), source="x", base=PROJECT_ROOT)
+    assert again.park_resting is True
+
+
 def test_a_greedy_scenario_loads_without_a_policy_and_wires_the_diagnostic(
     tmp_path: Path,
 ) -> None:
@@ -92,6 +105,7 @@ def test_a_bad_perception_mode_is_one_message_naming_the_field(tmp_path: Path) -
         ({"model": "nowhere.yaml"}, "model", "an existing file"),
         ({"colour": "red"}, "colour", "one of the fields"),
         ({"retire_in_basket": "yes"}, "retire_in_basket", "true or false"),
+        ({"park_resting": 1}, "park_resting", "true or false"),
         ({"perception": 3}, "perception", "project or colour-histogram"),
     ],
 )
