@@ -1,5 +1,6 @@
-# 5 garments like laundry, partial occlusion, hard world, POMDP on a K = 5 model (counts 0..5 and >5, resting cloth parked out of the solve during carries
-# per area) learned from the laundry calibration and the first 5-garment episodes, counting the actions it has left
+# 5 garments like laundry, partial occlusion, hard world, POMDP on a K = 5 model (counts 0..5 and >5
+# per area) learned from the laundry calibration and the first 5-garment episodes, counting the actions it has left,
+# resting cloth parked out of the solve during carries
 name: laundry-5-partial-k5-park
 description: "5 garments like laundry, partial occlusion, hard world, POMDP on the K = 5 model, counting the actions it has left, resting cloth parked out of the solve during carries"
 seed: 206
