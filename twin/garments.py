@@ -117,15 +117,19 @@ class Garment:
         """Take the garment out of the simulation, keeping its node positions (it must
         hold no anchors)."""
         assert not self.anchors, "a held garment cannot be retired"
-        self.retired = self.nodes()
-        pb.removeBody(self.body, physicsClientId=self.client)
+        self.retired = self._leave_solve()
 
     def park(self) -> None:
         """Take the garment out of the solve, keeping its node positions (it must hold
         no anchors): it lies exactly where it lay until :meth:`unpark`."""
         assert not self.anchors and self.remake is not None, "a held garment cannot park"
-        self.parked = self.nodes().copy()
+        self.parked = self._leave_solve()
+
+    def _leave_solve(self) -> NDArray[np.float64]:
+        """Remove the soft body; its (N, 3) node positions as it left."""
+        kept = self.nodes().copy()
         pb.removeBody(self.body, physicsClientId=self.client)
+        return kept
 
     def unpark(self) -> None:
         """Put a parked garment back in the solve: a new soft body of the same mesh, its

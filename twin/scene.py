@@ -449,6 +449,12 @@ class Twin:
                 moved += free.moved + own.moved
         return moved
 
+    def _nodes_now(self) -> list[NDArray[np.float64]]:
+        """:meth:`node_positions`, read from what the last step's watchdog read if no
+        step came since."""
+        step, nodes = self._stepped
+        return nodes if step == self.steps else self.node_positions()
+
     def simulated(self) -> list[Garment]:
         """The garments in the solve (config order): all but the retired and parked."""
         return [g for g in self.garments if g.retired is None and g.parked is None]
@@ -462,9 +468,7 @@ class Twin:
         resting = self.watchdog.resting
         if not self.config.park_resting or len(resting) != len(self.garments):
             return ()
-        step, nodes = self._stepped
-        if step != self.steps:
-            nodes = self.node_positions()
+        nodes = self._nodes_now()
         free = [g for g in self.simulated() if not g.anchors]
         low = layout.TABLE_TOP_Z + PARK_CLEAR_M
         if any(not resting[g.index] and float(nodes[g.index][:, 2].min()) < low for g in free):
@@ -495,9 +499,7 @@ class Twin:
         since."""
         if not self.config.retire_in_basket:
             return ()
-        step, nodes = self._stepped
-        if step != self.steps:
-            nodes = self.node_positions()
+        nodes = self._nodes_now()
         retired = []
         for g in self.simulated():
             if not g.anchors and bool(in_basket(nodes[g.index]).all()):

@@ -55,9 +55,9 @@ class Watchdog:
         self.centroid_speed_m_s = 0.0
         #: garments whose fastest node moved slower than ``at_rest_speed_m_s`` this step
         self.garments_at_rest = 0
-        #: per garment (the order of the nodes checked), is it at rest this step; empty
-        #: on a step with no previous one
-        self.resting: tuple[bool, ...] = ()
+        #: (garments,) per garment (the order of the nodes checked), is it at rest this
+        #: step; empty on a step with no previous one
+        self.resting: NDArray[np.bool_] = np.zeros(0, dtype=bool)
         #: dips that ended without a fault, since the watchdog was made
         self.dips = 0
         #: the deepest a node over the table has lain under its top in a dip (or a fault), metres
@@ -73,7 +73,7 @@ class Watchdog:
         self._p95 = 0.0
         self.centroid_speed_m_s = 0.0
         self.garments_at_rest = 0
-        self.resting = ()
+        self.resting = np.zeros(0, dtype=bool)
 
     @property
     def p95_speed_m_s(self) -> float:
@@ -143,7 +143,7 @@ class Watchdog:
         fastest = centroid = 0.0
         node_speed = None
         at_rest = 0
-        resting: tuple[bool, ...] = ()
+        resting = np.zeros(0, dtype=bool)
         previous = self._previous
         if previous is not None and sizes == self._previous_sizes:
             node_speed = np.sqrt(((pts - previous) ** 2).sum(axis=1)) / self.dt
@@ -154,9 +154,8 @@ class Watchdog:
             moved = np.add.reduceat(pts - previous, starts, axis=0) / np.array(sizes)[:, None]
             centroid = float(np.sqrt((moved**2).sum(axis=1)).max()) / self.dt
             garment_fastest = np.maximum.reduceat(node_speed, starts)
-            still = garment_fastest < self.at_rest_speed_m_s
-            at_rest = int(still.sum())
-            resting = tuple(bool(v) for v in still)
+            resting = garment_fastest < self.at_rest_speed_m_s
+            at_rest = int(resting.sum())
         self._previous = pts
         self._previous_sizes = sizes
         self.max_speed_m_s = fastest

@@ -136,8 +136,7 @@ def test_a_garment_leaves_the_simulation_once_it_lies_wholly_in_the_basket() -> 
     with Twin(config) as twin:
         twin.make_pile()
         bodies = pb.getNumBodies(physicsClientId=twin.client)
-        nodes = np.concatenate(twin.node_positions())
-        highest = nodes[int(np.argmax(nodes[:, 2]))]
+        highest = _top_point(twin)
         for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
             assert twin.run(motion), motion.status
         before = twin.steps
@@ -266,8 +265,7 @@ def test_resting_cloth_leaves_the_solve_during_a_carry_and_comes_back_where_it_l
     with Twin(config) as twin:
         twin.make_pile()
         bodies = pb.getNumBodies(physicsClientId=twin.client)
-        nodes = np.concatenate(twin.node_positions())
-        highest = nodes[int(np.argmax(nodes[:, 2]))]
+        highest = _top_point(twin)
         for motion in (twin.remove_grasp(highest), twin.lift()):
             assert twin.run(motion), motion.status
         held = {g.index for g in twin.garments if g.anchors}
