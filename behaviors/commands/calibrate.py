@@ -40,7 +40,7 @@ then holds).  A failed or refused grasp takes 0.  Modelling choices:
 - the observation table is shared by both areas: every trial adds one sample
   per area (garments there, ground truth, against garments seen there);
 - >{cap} rows alternate {over} and {over_two} garments; piles of 2 or more alternate partial
-  and total occlusion.
+  and total occlusion.{observed}
 Counts (units: counts) are smoothed by the planning package (alpha below)."""
 
 
@@ -119,6 +119,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     )
     p.add_argument(
         "--out", type=Path, default=PROJECT_ROOT / "models" / "twin.yaml", help="statistics file"
+    )
+    p.add_argument(
+        "--observe-occlusion",
+        choices=("partial", "total"),
+        help="count only the trials of piles built in this occlusion mode (and those of "
+        "fewer than two garments) in the observation table: a model for piles of that "
+        "kind; the grasp tables count every trial",
     )
     p.add_argument("--log", type=Path, help="trial log (default runs/calibration-seed<seed>.jsonl)")
     p.add_argument(
@@ -509,15 +516,18 @@ def _calibrate(args: argparse.Namespace) -> int:
     outputs = [(args.out, "", "the project's perception" if args.world else "")]
     if args.histogram_out:
         outputs.append((args.histogram_out, "colour-histogram", "the colour-histogram count"))
+    occlusion = args.observe_occlusion or ""
     for out, mode, counted in outputs:
         try:
-            tables = count([*earlier, *ordered], names, model.buckets, mode)
+            tables = count([*earlier, *ordered], names, model.buckets, mode, occlusion)
         except KeyError as missing:
             raise ExecutiveInputError(
                 f"calibrate: --add: expected trials counted by {missing} (a --world "
                 "calibration's log); found trials without it"
             ) from None
         seen_by = f", frames counted by {counted}" if counted else ""
+        if occlusion:
+            seen_by += f", the observation table from {occlusion}-occlusion piles only"
         if args.recount:
             observed = sum(
                 1 for t in [*earlier, *ordered] if t.taken is not None and t.seen_left >= 0
@@ -532,6 +542,7 @@ def _calibrate(args: argparse.Namespace) -> int:
             f"{where}{seen_by}; actions and settings from {Path(args.base).name}."
         )
         name = f"twin-{args.world}-seed{args.seed}" if args.world else f"twin-seed{args.seed}"
+        name += f"-{occlusion}" if occlusion else ""
         doc = statistics_document(
             tables,
             model.actions,
@@ -539,7 +550,15 @@ def _calibrate(args: argparse.Namespace) -> int:
             name=name + ("-histogram" if mode else ""),
             provenance=provenance,
         )
-        choices = MODELLING_CHOICES.format(cap=cap, over=cap + 1, over_two=cap + 2)
+        matched = (
+            f"\n- the observation table counts only the {occlusion}-occlusion piles and\n"
+            "  those of fewer than two garments (the grasp tables count every pile)."
+            if occlusion
+            else ""
+        )
+        choices = MODELLING_CHOICES.format(
+            cap=cap, over=cap + 1, over_two=cap + 2, observed=matched
+        )
         write_statistics(out, doc, choices)
         load_clothes_model(out)  # the planning package's own checks
         print(

@@ -49,9 +49,15 @@ def count(
     kind_names: Sequence[str],
     buckets: CountBuckets = PAPER_BUCKETS,
     mode: str = "",
+    occlusion: str = "",
 ) -> CountTables:
     """Tally the trials into count tables of the model's ``buckets`` (discarded trials left
     out); the observation table from perception ``mode``'s counts ("": the trials' own).
+
+    ``occlusion`` (``partial`` or ``total``; "": every trial): the observation table
+    counts only the trials whose pile was built in that occlusion mode, and those of
+    fewer than two garments (which no garment can hide); the grasp tables count every
+    trial.
 
     Raises:
         KeyError: a trial used holds no counts of ``mode``.
@@ -66,6 +72,8 @@ def count(
             continue
         used += 1
         grasp[r.kind][bucket(int(r.present)), bucket(int(r.taken))] += 1
+        if occlusion and r.occlusion != occlusion and r.present >= 2:
+            continue
         for present, seen in r.observation_samples(mode):
             if seen >= 0:  # -1: recounted without its frame, no observation
                 observe[bucket(int(present)), bucket(int(seen))] += 1

@@ -134,6 +134,26 @@ def test_counts_become_a_statistics_file_the_planning_package_accepts(tmp_path: 
     assert np.allclose(model.grasp[0].sum(axis=1), 1.0)
 
 
+def test_an_occlusion_matched_observation_table_counts_only_that_modes_piles() -> None:
+    kinds = [k.name for k in grasp_kinds(PAPER_ACTIONS)]
+    lone = TrialResult(0, REMOVE_KIND, 1, "partial", 0, 0, 1, 1, "")
+    overlapping = TrialResult(1, REMOVE_KIND, 2, "partial", 1, 0, 2, 2, "")
+    hidden = TrialResult(2, REMOVE_KIND, 2, "total", 2, 0, 1, 1, "")
+    trials = [lone, overlapping, hidden]
+    every = count(trials, kinds)
+    assert every.observe[2].tolist() == [0, 1, 1, 0, 0]
+    partial = count(trials, kinds, occlusion="partial")
+    assert partial.observe[2].tolist() == [0, 0, 1, 0, 0]
+    total = count(trials, kinds, occlusion="total")
+    assert total.observe[2].tolist() == [0, 1, 0, 0, 0]
+    # a lone garment cannot be hidden: its samples count in either mode's table
+    assert partial.observe[1].tolist() == total.observe[1].tolist() == [0, 1, 0, 0, 0]
+    assert total.observe[0].tolist() == [2, 0, 0, 0, 0]  # the empty other areas it kept
+    # the grasp tables count every trial whatever the filter
+    assert total.grasp[REMOVE_KIND].tolist() == every.grasp[REMOVE_KIND].tolist()
+    assert total.used == every.used == 3
+
+
 def test_a_world_plan_leaves_the_piles_to_the_world_and_alternates_the_more_than_k_rows() -> None:
     kinds = grasp_kinds(PAPER_ACTIONS)[:1]
     specs = plan_trials(kinds, 4, (), seed=5, depth_noise_m=0.002, world="laundry")
@@ -347,6 +367,19 @@ def test_some_kinds_measured_and_the_rest_added_write_a_model(
     assert "trials used" in capsys.readouterr().out
     model = load_clothes_model(out)  # every kind: the one measured here and the added ten
     assert model.actions == load_clothes_model(PAPER_YAML).actions
+    # the same trials, the observation table from one occlusion mode's piles: a model too
+    matched = [*argv, "--rows", "1", "--resume", "--add", str(added), str(removes)]
+    assert main([*matched, "--observe-occlusion", "total"]) == 0
+    written = yaml.safe_load(out.read_text())
+    assert written["provenance"].endswith(
+        "the observation table from total-occlusion piles only; actions and settings from "
+        "paper.yaml."
+    )
+    assert written["name"] == "twin-seed1-total"
+    assert "# - the observation table counts only the total-occlusion piles and\n" in (
+        out.read_text()
+    )
+    assert load_clothes_model(out).actions == model.actions
     # a log of no kind of the base's gets one line, not a traceback
     foreign = _made_up_log(tmp_path / "foreign.jsonl", ["sideways"], (1,))
     assert main([*argv, "--rows", "1", "--resume", "--add", str(foreign)]) == 2
