@@ -127,6 +127,13 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
         "fewer than two garments) in the observation table: a model for piles of that "
         "kind; the grasp tables count every trial",
     )
+    p.add_argument(
+        "--grasp-piles",
+        choices=("fresh", "handled"),
+        help="count only the trials on this kind of pile (fresh, or made by the robot's "
+        "moves) in the grasp tables: a model for the piles an episode grasps after its "
+        "first move; the observation table counts every pile",
+    )
     p.add_argument("--log", type=Path, help="trial log (default runs/calibration-seed<seed>.jsonl)")
     p.add_argument(
         "--add",
@@ -516,10 +523,10 @@ def _calibrate(args: argparse.Namespace) -> int:
     outputs = [(args.out, "", "the project's perception" if args.world else "")]
     if args.histogram_out:
         outputs.append((args.histogram_out, "colour-histogram", "the colour-histogram count"))
-    occlusion = args.observe_occlusion or ""
+    occlusion, piles = args.observe_occlusion or "", args.grasp_piles or ""
     for out, mode, counted in outputs:
         try:
-            tables = count([*earlier, *ordered], names, model.buckets, mode, occlusion)
+            tables = count([*earlier, *ordered], names, model.buckets, mode, occlusion, piles)
         except KeyError as missing:
             raise ExecutiveInputError(
                 f"calibrate: --add: expected trials counted by {missing} (a --world "
@@ -528,6 +535,8 @@ def _calibrate(args: argparse.Namespace) -> int:
         seen_by = f", frames counted by {counted}" if counted else ""
         if occlusion:
             seen_by += f", the observation table from {occlusion}-occlusion piles only"
+        if piles:
+            seen_by += f", the grasp tables from {piles} piles only"
         if args.recount:
             observed = sum(
                 1 for t in [*earlier, *ordered] if t.taken is not None and t.seen_left >= 0
@@ -542,7 +551,7 @@ def _calibrate(args: argparse.Namespace) -> int:
             f"{where}{seen_by}; actions and settings from {Path(args.base).name}."
         )
         name = f"twin-{args.world}-seed{args.seed}" if args.world else f"twin-seed{args.seed}"
-        name += f"-{occlusion}" if occlusion else ""
+        name += "".join(f"-{only}" for only in (occlusion, piles) if only)
         doc = statistics_document(
             tables,
             model.actions,
@@ -552,10 +561,12 @@ def _calibrate(args: argparse.Namespace) -> int:
         )
         matched = (
             f"\n- the observation table counts only the {occlusion}-occlusion piles and\n"
-            "  those of fewer than two garments (the grasp tables count every pile)."
+            "  those of fewer than two garments."
             if occlusion
             else ""
         )
+        if piles:
+            matched += f"\n- the grasp tables count only the trials on {piles} piles."
         choices = MODELLING_CHOICES.format(
             cap=cap, over=cap + 1, over_two=cap + 2, observed=matched
         )

@@ -50,6 +50,7 @@ def count(
     buckets: CountBuckets = PAPER_BUCKETS,
     mode: str = "",
     occlusion: str = "",
+    piles: str = "",
 ) -> CountTables:
     """Tally the trials into count tables of the model's ``buckets`` (discarded trials left
     out); the observation table from perception ``mode``'s counts ("": the trials' own).
@@ -57,7 +58,9 @@ def count(
     ``occlusion`` (``partial`` or ``total``; "": every trial): the observation table
     counts only the trials whose pile was built in that occlusion mode, and those of
     fewer than two garments (which no garment can hide); the grasp tables count every
-    trial.
+    trial.  ``piles`` (``fresh`` or ``handled``; "": both): the grasp tables count only
+    the trials on that kind of pile (``used`` counts those); the observation table
+    counts every pile.
 
     Raises:
         KeyError: a trial used holds no counts of ``mode``.
@@ -70,8 +73,9 @@ def count(
         if r.taken is None:
             discarded += 1
             continue
-        used += 1
-        grasp[r.kind][bucket(int(r.present)), bucket(int(r.taken))] += 1
+        if not piles or r.handled == (piles == "handled"):
+            used += 1
+            grasp[r.kind][bucket(int(r.present)), bucket(int(r.taken))] += 1
         if occlusion and r.occlusion != occlusion and r.present >= 2:
             continue
         for present, seen in r.observation_samples(mode):

@@ -154,6 +154,20 @@ def test_an_occlusion_matched_observation_table_counts_only_that_modes_piles() -
     assert total.used == every.used == 3
 
 
+def test_grasp_tables_of_one_kind_of_pile_count_only_its_trials() -> None:
+    kinds = [k.name for k in grasp_kinds(PAPER_ACTIONS)]
+    fresh = TrialResult(0, REMOVE_KIND, 2, "partial", 0, 0, 2, 2, "")
+    handled = TrialResult(1, REMOVE_KIND, 2, "partial", 1, 2, 0, 1, "", area="left", handled=True)
+    every = count([fresh, handled], kinds)
+    assert every.grasp[REMOVE_KIND][2].tolist() == [0, 1, 1, 0, 0]
+    made = count([fresh, handled], kinds, piles="handled")
+    assert made.grasp[REMOVE_KIND][2].tolist() == [0, 1, 0, 0, 0] and made.used == 1
+    first = count([fresh, handled], kinds, piles="fresh")
+    assert first.grasp[REMOVE_KIND][2].tolist() == [0, 0, 1, 0, 0] and first.used == 1
+    # the observation table counts both kinds of pile whatever the filter
+    assert made.observe.tolist() == first.observe.tolist() == every.observe.tolist()
+
+
 def test_a_world_plan_leaves_the_piles_to_the_world_and_alternates_the_more_than_k_rows() -> None:
     kinds = grasp_kinds(PAPER_ACTIONS)[:1]
     specs = plan_trials(kinds, 4, (), seed=5, depth_noise_m=0.002, world="laundry")
@@ -369,13 +383,13 @@ def test_some_kinds_measured_and_the_rest_added_write_a_model(
     assert model.actions == load_clothes_model(PAPER_YAML).actions
     # the same trials, the observation table from one occlusion mode's piles: a model too
     matched = [*argv, "--rows", "1", "--resume", "--add", str(added), str(removes)]
-    assert main([*matched, "--observe-occlusion", "total"]) == 0
+    assert main([*matched, "--observe-occlusion", "total", "--grasp-piles", "fresh"]) == 0
     written = yaml.safe_load(out.read_text())
     assert written["provenance"].endswith(
-        "the observation table from total-occlusion piles only; actions and settings from "
-        "paper.yaml."
+        "the observation table from total-occlusion piles only, the grasp tables from "
+        "fresh piles only; actions and settings from paper.yaml."
     )
-    assert written["name"] == "twin-seed1-total"
+    assert written["name"] == "twin-seed1-total-fresh"
     assert "# - the observation table counts only the total-occlusion piles and\n" in (
         out.read_text()
     )
