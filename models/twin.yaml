@@ -14,10 +14,9 @@
 #   and total occlusion.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
-name: twin-laundry-seed13
-provenance: 'Measured in the twin (clothsep 0.1.0): 1317 trials used, 3 discarded, 20 per cell, seed 13;
-  plus the 440 trials of calibration-laundry-seed12.jsonl (sha256 e77e62e0ccae25e5), world laundry, frames
-  counted by the project''s perception; actions and settings from paper.yaml.'
+name: twin-laundry-seed14
+provenance: 'Measured in the twin (clothsep 0.1.0): 1316 trials used, 4 discarded, 30 per cell, seed 14,
+  world laundry, frames counted by the project''s perception; actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -37,13 +36,13 @@ observe:
   left: &id001
     units: counts
     source: 'twin calibration: one sample per area and trial (garments there against seen there)'
-    trials: 2634
+    trials: 2632
     table:
     - [1315, 1, 0, 0, 0]
-    - [0, 332, 0, 0, 0]
-    - [0, 162, 164, 2, 0]
-    - [0, 77, 113, 135, 3]
-    - [0, 45, 79, 75, 131]
+    - [0, 330, 0, 0, 0]
+    - [0, 170, 154, 3, 0]
+    - [0, 82, 111, 133, 3]
+    - [0, 36, 87, 76, 131]
   right: *id001
 grasp:
   move R->L highest deep/config-1:
@@ -54,19 +53,19 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 3, 27, 0, 0]
-    - [0, 0, 1, 28, 0]
+    - [0, 6, 23, 0, 0]
+    - [0, 1, 0, 29, 0]
     - [0, 0, 0, 0, 30]
   move R->L highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 119
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 31, 0, 0, 0]
-    - [0, 5, 23, 0, 0]
-    - [0, 0, 2, 28, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 28, 0, 0]
+    - [0, 3, 0, 26, 0]
     - [0, 0, 0, 0, 30]
   move R->L highest deep/config-4:
     units: counts
@@ -75,32 +74,32 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 29, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
     - [0, 3, 27, 0, 0]
-    - [0, 1, 0, 29, 0]
-    - [0, 0, 0, 0, 30]
+    - [0, 1, 1, 28, 0]
+    - [0, 1, 0, 0, 29]
   move R->L highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [20, 10, 0, 0, 0]
-    - [22, 4, 5, 0, 0]
-    - [19, 2, 8, 0, 0]
-    - [19, 1, 10, 0, 0]
+    - [24, 6, 0, 0, 0]
+    - [24, 4, 1, 0, 0]
+    - [17, 5, 8, 0, 0]
+    - [14, 5, 11, 0, 0]
   move R->L highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [16, 14, 0, 0, 0]
-    - [20, 6, 4, 0, 0]
-    - [18, 4, 8, 0, 0]
-    - [14, 3, 13, 0, 0]
+    - [15, 15, 0, 0, 0]
+    - [17, 7, 5, 0, 0]
+    - [16, 6, 8, 0, 0]
+    - [16, 5, 9, 0, 0]
   move R->L wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
@@ -109,9 +108,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 5, 25, 0, 0]
+    - [1, 2, 27, 0, 0]
     - [0, 0, 11, 19, 0]
-    - [0, 0, 1, 10, 19]
+    - [0, 0, 0, 11, 19]
   move R->L wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
@@ -120,20 +119,20 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 4, 26, 0, 0]
-    - [0, 0, 6, 24, 0]
-    - [0, 0, 1, 3, 26]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 4, 26, 0]
+    - [0, 0, 4, 6, 20]
   move R->L wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 2, 28, 0]
-    - [0, 0, 0, 3, 27]
+    - [0, 0, 29, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 1, 3, 26]
   move R->L wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
@@ -141,10 +140,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [16, 14, 0, 0, 0]
-    - [10, 10, 10, 0, 0]
-    - [19, 6, 4, 1, 0]
-    - [19, 5, 3, 2, 1]
+    - [13, 17, 0, 0, 0]
+    - [14, 6, 10, 0, 0]
+    - [16, 8, 2, 4, 0]
+    - [16, 7, 5, 2, 0]
   move R->L wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
@@ -152,10 +151,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [9, 21, 0, 0, 0]
-    - [10, 13, 7, 0, 0]
-    - [11, 5, 12, 2, 0]
-    - [14, 3, 7, 4, 2]
+    - [10, 20, 0, 0, 0]
+    - [16, 9, 5, 0, 0]
+    - [15, 6, 7, 2, 0]
+    - [17, 2, 5, 1, 5]
   move L->R highest deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-1'', fresh piles (right) and robot-made
@@ -164,19 +163,19 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 3, 27, 0, 0]
-    - [0, 0, 1, 28, 0]
+    - [0, 6, 23, 0, 0]
+    - [0, 1, 0, 29, 0]
     - [0, 0, 0, 0, 30]
   move L->R highest deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''highest deep/config-2'', fresh piles (right) and robot-made
       (left)'
-    trials: 119
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [0, 31, 0, 0, 0]
-    - [0, 5, 23, 0, 0]
-    - [0, 0, 2, 28, 0]
+    - [0, 30, 0, 0, 0]
+    - [0, 3, 28, 0, 0]
+    - [0, 3, 0, 26, 0]
     - [0, 0, 0, 0, 30]
   move L->R highest deep/config-4:
     units: counts
@@ -185,32 +184,32 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [1, 29, 0, 0, 0]
+    - [0, 30, 0, 0, 0]
     - [0, 3, 27, 0, 0]
-    - [0, 1, 0, 29, 0]
-    - [0, 0, 0, 0, 30]
+    - [0, 1, 1, 28, 0]
+    - [0, 1, 0, 0, 29]
   move L->R highest shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-1'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [20, 10, 0, 0, 0]
-    - [22, 4, 5, 0, 0]
-    - [19, 2, 8, 0, 0]
-    - [19, 1, 10, 0, 0]
+    - [24, 6, 0, 0, 0]
+    - [24, 4, 1, 0, 0]
+    - [17, 5, 8, 0, 0]
+    - [14, 5, 11, 0, 0]
   move L->R highest shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''highest shallow/config-3'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
-    - [16, 14, 0, 0, 0]
-    - [20, 6, 4, 0, 0]
-    - [18, 4, 8, 0, 0]
-    - [14, 3, 13, 0, 0]
+    - [15, 15, 0, 0, 0]
+    - [17, 7, 5, 0, 0]
+    - [16, 6, 8, 0, 0]
+    - [16, 5, 9, 0, 0]
   move L->R wrinkle deep/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-1'', fresh piles (right) and robot-made
@@ -219,9 +218,9 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 5, 25, 0, 0]
+    - [1, 2, 27, 0, 0]
     - [0, 0, 11, 19, 0]
-    - [0, 0, 1, 10, 19]
+    - [0, 0, 0, 11, 19]
   move L->R wrinkle deep/config-2:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-2'', fresh piles (right) and robot-made
@@ -230,20 +229,20 @@ grasp:
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 4, 26, 0, 0]
-    - [0, 0, 6, 24, 0]
-    - [0, 0, 1, 3, 26]
+    - [0, 1, 29, 0, 0]
+    - [0, 0, 4, 26, 0]
+    - [0, 0, 4, 6, 20]
   move L->R wrinkle deep/config-4:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle deep/config-4'', fresh piles (right) and robot-made
       (left)'
-    trials: 120
+    trials: 119
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 0, 30, 0, 0]
-    - [0, 0, 2, 28, 0]
-    - [0, 0, 0, 3, 27]
+    - [0, 0, 29, 0, 0]
+    - [0, 0, 1, 29, 0]
+    - [0, 0, 1, 3, 26]
   move L->R wrinkle shallow/config-1:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-1'', fresh piles (right) and robot-made
@@ -251,10 +250,10 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [16, 14, 0, 0, 0]
-    - [10, 10, 10, 0, 0]
-    - [19, 6, 4, 1, 0]
-    - [19, 5, 3, 2, 1]
+    - [13, 17, 0, 0, 0]
+    - [14, 6, 10, 0, 0]
+    - [16, 8, 2, 4, 0]
+    - [16, 7, 5, 2, 0]
   move L->R wrinkle shallow/config-3:
     units: counts
     source: 'twin calibration: grasp kind ''wrinkle shallow/config-3'', fresh piles (right) and robot-made
@@ -262,27 +261,27 @@ grasp:
     trials: 120
     table:
     - [0, 0, 0, 0, 0]
-    - [9, 21, 0, 0, 0]
-    - [10, 13, 7, 0, 0]
-    - [11, 5, 12, 2, 0]
-    - [14, 3, 7, 4, 2]
+    - [10, 20, 0, 0, 0]
+    - [16, 9, 5, 0, 0]
+    - [15, 6, 7, 2, 0]
+    - [17, 2, 5, 1, 5]
   remove L:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 119
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 19, 10, 0, 0]
-    - [0, 5, 25, 0, 0]
+    - [0, 21, 9, 0, 0]
+    - [0, 12, 17, 1, 0]
     - [0, 5, 24, 0, 1]
   remove R:
     units: counts
     source: 'twin calibration: grasp kind ''remove'', fresh piles (right) and robot-made (left)'
-    trials: 119
+    trials: 120
     table:
     - [0, 0, 0, 0, 0]
     - [0, 30, 0, 0, 0]
-    - [0, 19, 10, 0, 0]
-    - [0, 5, 25, 0, 0]
+    - [0, 21, 9, 0, 0]
+    - [0, 12, 17, 1, 0]
     - [0, 5, 24, 0, 1]
