@@ -131,14 +131,20 @@ def test_a_gentler_transit_ramp_makes_the_loaded_carry_longer() -> None:
     assert 100 < default < gentle < 2 * default + 40
 
 
+def _remove_grasp_and_lift(twin: Twin) -> None:
+    """The remove grasp at the pile's top point, then the lift, each run to success."""
+    for motion in (twin.remove_grasp(_top_point(twin)), twin.lift()):
+        assert twin.run(motion), motion.status
+
+
 def test_a_garment_leaves_the_simulation_once_it_lies_wholly_in_the_basket() -> None:
     config = dataclasses.replace(make_config(2, 3), retire_in_basket=True)
     with Twin(config) as twin:
         twin.make_pile()
         bodies = pb.getNumBodies(physicsClientId=twin.client)
-        highest = _top_point(twin)
-        for motion in (twin.remove_grasp(highest), twin.lift(), twin.leave(Target.BASKET)):
-            assert twin.run(motion), motion.status
+        _remove_grasp_and_lift(twin)
+        leave = twin.leave(Target.BASKET)
+        assert twin.run(leave), leave.status
         before = twin.steps
         assert twin.run(twin.settle())
         # the settle waits for the table's cloth only, not for the garment creeping in
@@ -265,9 +271,7 @@ def test_resting_cloth_leaves_the_solve_during_a_carry_and_comes_back_where_it_l
     with Twin(config) as twin:
         twin.make_pile()
         bodies = pb.getNumBodies(physicsClientId=twin.client)
-        highest = _top_point(twin)
-        for motion in (twin.remove_grasp(highest), twin.lift()):
-            assert twin.run(motion), motion.status
+        _remove_grasp_and_lift(twin)
         held = {g.index for g in twin.garments if g.anchors}
         parked: dict[int, np.ndarray] = {}
         leave = twin.leave(Target.BASKET)
