@@ -13,7 +13,7 @@
 # - >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
 #   and total occlusion.
 # - the observation table counts only the partial-occlusion piles and
-#   those of fewer than two garments (the grasp tables count every pile).
+#   those of fewer than two garments.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
 name: twin-laundry-seed14-partial
@@ -42,10 +42,10 @@ observe:
     trials: 1716
     table:
     - [857, 1, 0, 0, 0]
-    - [0, 330, 0, 0, 0]
-    - [0, 23, 151, 3, 0]
-    - [0, 6, 35, 131, 3]
-    - [0, 0, 13, 38, 125]
+    - [0, 329, 1, 0, 0]
+    - [0, 12, 161, 4, 0]
+    - [0, 2, 26, 144, 3]
+    - [0, 0, 8, 35, 133]
   right: *id001
 grasp:
   move R->L highest deep/config-1:

@@ -13,7 +13,7 @@
 # - >3 rows alternate 4 and 5 garments; piles of 2 or more alternate partial
 #   and total occlusion.
 # - the observation table counts only the total-occlusion piles and
-#   those of fewer than two garments (the grasp tables count every pile).
+#   those of fewer than two garments.
 # Counts (units: counts) are smoothed by the planning package (alpha below).
 format: clothsep-statistics/1
 name: twin-laundry-seed14-total
@@ -42,10 +42,10 @@ observe:
     trials: 1576
     table:
     - [788, 0, 0, 0, 0]
-    - [0, 330, 0, 0, 0]
-    - [0, 147, 3, 0, 0]
-    - [0, 76, 76, 2, 0]
-    - [0, 36, 74, 38, 6]
+    - [0, 329, 1, 0, 0]
+    - [0, 146, 4, 0, 0]
+    - [0, 76, 77, 1, 0]
+    - [0, 34, 70, 44, 6]
   right: *id001
 grasp:
   move R->L highest deep/config-1:

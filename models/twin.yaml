@@ -16,7 +16,8 @@
 format: clothsep-statistics/1
 name: twin-laundry-seed14
 provenance: 'Measured in the twin (clothsep 0.1.0): 1316 trials used, 4 discarded, 30 per cell, seed 14,
-  world laundry, frames counted by the project''s perception; actions and settings from paper.yaml.'
+  world laundry, frames counted by the project''s perception (recounted: the observation table from the
+  1316 trials whose frame was kept); actions and settings from paper.yaml.'
 discount: 0.95
 rewards:
   remove_several: -100.0
@@ -39,10 +40,10 @@ observe:
     trials: 2632
     table:
     - [1315, 1, 0, 0, 0]
-    - [0, 330, 0, 0, 0]
-    - [0, 170, 154, 3, 0]
-    - [0, 82, 111, 133, 3]
-    - [0, 36, 87, 76, 131]
+    - [0, 329, 1, 0, 0]
+    - [0, 158, 165, 4, 0]
+    - [0, 78, 103, 145, 3]
+    - [0, 34, 78, 79, 139]
   right: *id001
 grasp:
   move R->L highest deep/config-1:

@@ -83,12 +83,21 @@ class ColourClasses:
         stride: full-resolution pixels per grid step.
         value: ``(h, w)`` uint8 HSV value (0-255) of every garment pixel (0 elsewhere;
             None when not known): how light an achromatic pixel is.
+        value_bands: achromatic pixels darker than the lightest band's cut
+            (:func:`split_achromatic`) carry labels ``len(hue_peaks) + 1 + band``,
+            band 0 the darkest; 0: one achromatic class.
     """
 
     labels: NDArray[np.int16]
     hue_peaks: tuple[int, ...]
     stride: int
     value: NDArray[np.uint8] | None = None
+    value_bands: int = 0
+
+    @property
+    def n_classes(self) -> int:
+        """Class labels in use: achromatic, one per hue, one per darker value band."""
+        return len(self.hue_peaks) + 1 + self.value_bands
 
 
 def _hill_climb(hist: NDArray[np.float64]) -> NDArray[np.intp]:
@@ -187,6 +196,23 @@ def colour_classes(
     return ColourClasses(labels, tuple(kept), s, value)
 
 
+def split_achromatic(classes: ColourClasses, value_cuts: Sequence[int]) -> ColourClasses:
+    """The achromatic class split by HSV value: black, grey, white garments apart.
+
+    ``value_cuts`` (increasing, 0-255, ``CountParams.value_cuts``): an achromatic
+    pixel darker than ``value_cuts[i]`` (and not darker than the cut before) gets
+    the label of band ``i``, ``len(hue_peaks) + 1 + i``; the lightest keep
+    :data:`ACHROMATIC`.  No cuts, or no values known: ``classes`` unchanged.
+    """
+    if not value_cuts or classes.value is None:
+        return classes
+    band = np.searchsorted(np.asarray(value_cuts), classes.value, side="right")
+    darker = (classes.labels == ACHROMATIC) & (band < len(value_cuts))
+    first = len(classes.hue_peaks) + 1
+    labels = np.where(darker, first + band, classes.labels).astype(np.int16)
+    return ColourClasses(labels, classes.hue_peaks, classes.stride, classes.value, len(value_cuts))
+
+
 def _units(
     classes: ColourClasses, region: NDArray[np.bool_], params: CountParams
 ) -> tuple[NDArray[np.int32], int, tuple[int, int, int, int]]:
@@ -205,7 +231,7 @@ def _units(
         (``n_piles * n_classes``, pile 0 being the background); and the box
         ``(r0, r1, c0, c1)`` outside which there is no unit.
     """
-    n_cls = len(classes.hue_peaks) + 1
+    n_cls = classes.n_classes
     unit = np.full(region.shape, -1, dtype=np.int32)
     inside_all = np.ascontiguousarray(region, dtype=bool)
     x, y, w, h = cv2.boundingRect(inside_all.view(np.uint8))
@@ -389,7 +415,7 @@ def count_regions_with_homes(
     if not regions:
         return (), np.full(classes.labels.shape, -1, dtype=np.int8)
     s = classes.stride
-    n_cls = len(classes.hue_peaks) + 1
+    n_cls = classes.n_classes
     unit = np.full(classes.labels.shape, -1, dtype=np.int32)
     region = np.full(classes.labels.shape, -1, dtype=np.int8)
     region_of: list[NDArray[np.intp]] = []

@@ -203,6 +203,10 @@ class CountParams:
             (docs/perception.md, *Counting laundry*): Table II's cells more than 10
             points from the paper's, 8 with one achromatic class, 3 with these cuts
             (the rows for three and for more than three then match).
+        value_cuts: (``project`` mode only) the achromatic class split by HSV value
+            (0-255) cuts, increasing (:func:`perception.garments.split_achromatic`),
+            so a black, a grey and a white garment lying together count apart; empty:
+            one achromatic class.
         max_colours: with ``colour_join``, pieces of one colour in one pile
             that no step keeps apart are one garment only if together they
             show at most this many colour classes (a garment has a base
@@ -239,6 +243,7 @@ class CountParams:
     join_level: float = 0.8
     max_colours: int = 2
     histogram_value_cuts: tuple[int, ...] = (65, 155)
+    value_cuts: tuple[int, ...] = (65, 155)
     hidden_layers: bool = False
     hidden_quantile: float = 0.4
     hidden_base_m: float = 0.011
@@ -276,12 +281,14 @@ class PerceptionParams:
     mode: PerceptionMode = "project"
 
     def __post_init__(self) -> None:
-        cuts = self.count.histogram_value_cuts
-        if any(not 0 < c < 256 for c in cuts) or any(b <= a for a, b in itertools.pairwise(cuts)):
-            raise PerceptionInputError(
-                "params: count.histogram_value_cuts: expected increasing values in 1..255, "
-                f"found {cuts}"
-            )
+        for name in ("histogram_value_cuts", "value_cuts"):
+            cuts = getattr(self.count, name)
+            if any(not 0 < c < 256 for c in cuts) or any(
+                b <= a for a, b in itertools.pairwise(cuts)
+            ):
+                raise PerceptionInputError(
+                    f"params: count.{name}: expected increasing values in 1..255, found {cuts}"
+                )
         c = self.count
         if not 0.0 < c.hidden_quantile < 1.0 or c.hidden_base_m < 0.0 or c.hidden_max_seen < 1:
             raise PerceptionInputError(

@@ -39,6 +39,7 @@ from perception.garments import (
     counted_elsewhere,
     frame_nadir,
     min_component_pixels,
+    split_achromatic,
     visible_area_m2,
 )
 from perception.grasp import GraspPoint, WrinkledPoint
@@ -220,7 +221,12 @@ def perceive(
         )
     else:
         (left_seen, right_seen, *stray_near), home = count_regions_with_homes(
-            classes, regions, min_px, p.count, heights=smoothed, nadir=frame_nadir(frame)
+            split_achromatic(classes, p.count.value_cuts),
+            regions,
+            min_px,
+            p.count,
+            heights=smoothed,
+            nadir=frame_nadir(frame),
         )
     hidden = [0, 0]
     if p.mode == "project" and p.count.hidden_layers:

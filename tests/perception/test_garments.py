@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from perception.garments import cap_count, count_label
+from perception.params import CountParams, PerceptionParams
 from perception.perceive import perceive
-from perception.synthetic import PALETTE, add_layer, rectangle
+from perception.synthetic import PALETTE, HeightField, add_layer, rectangle
 from tests.perception.scenes import patches, shoot, table
 
 
@@ -27,26 +30,28 @@ def test_noise_free_and_noisy_frames_give_the_same_counts() -> None:
     assert clean == (2, 4)
 
 
-def test_garments_of_different_grey_levels_are_one_achromatic_class() -> None:
+def _white_and_black(spacing_m: float) -> HeightField:
+    """A white and a black garment ``spacing_m`` apart centre to centre (0.14 m wide)."""
     field = table()
     for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
-        shape = rectangle(field, (0.2 + 0.2 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
+        shape = rectangle(field, (0.25 + spacing_m * n, 0.0), (0.14, 0.12), 0.0, 0.01)
         field = add_layer(field, shape, rgb)
-    separate = perceive(shoot(field))
-    assert separate.right.raw_count == 2
-    # Side by side at one level, touching: one blob of one (achromatic) class,
-    # and no depth step between them.
-    field = table()
-    for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
-        shape = rectangle(field, (0.25 + 0.14 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
-        field = add_layer(field, shape, rgb)
-    assert perceive(shoot(field)).right.raw_count == 1
-    # One lying on the other: the depth step tells them apart.
-    field = table()
-    for n, rgb in enumerate([(240, 240, 240), (30, 30, 30)]):
-        shape = rectangle(field, (0.25 + 0.10 * n, 0.0), (0.14, 0.12), 0.0, 0.01)
-        field = add_layer(field, shape, rgb)
-    assert perceive(shoot(field)).right.raw_count == 2
+    return field
+
+
+def test_garments_of_different_grey_levels_count_apart_by_their_value() -> None:
+    one_class = PerceptionParams(count=replace(CountParams(), value_cuts=()))
+    assert perceive(shoot(_white_and_black(0.2))).right.raw_count == 2
+    # Side by side at one level, touching, no depth step between them: the value
+    # bands (black, grey, white) tell them apart; with one achromatic class they
+    # are one blob of one class.
+    touching = shoot(_white_and_black(0.14))
+    assert perceive(touching).right.raw_count == 2
+    assert perceive(touching, one_class).right.raw_count == 1
+    # One lying on the other: the depth step tells them apart either way.
+    on_top = shoot(_white_and_black(0.10))
+    assert perceive(on_top).right.raw_count == 2
+    assert perceive(on_top, one_class).right.raw_count == 2
 
 
 def test_touching_garments_of_different_hues_are_told_apart() -> None:
