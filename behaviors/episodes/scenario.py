@@ -459,7 +459,13 @@ def _paper_row(check: _Checker, data: Mapping[str, Any]) -> str:
 def load_scenario(
     path: str | os.PathLike[str], overrides: Mapping[str, Any] | None = None
 ) -> Scenario:
-    """Read and validate a scenario file, with ``overrides`` (field → value) applied first."""
+    """Read and validate a scenario file, with ``overrides`` (field → value) applied first.
+
+    An override of ``planner`` to one that is not the POMDP's drops the file's
+    ``deadline`` (the POMDP planner's own; ``run default.yaml --planner mdp`` is the
+    MDP on the same piles) unless the overrides set a ``deadline`` too; a file that
+    names both itself is refused.
+    """
     source = Path(path)
     try:
         text = source.read_text(encoding="utf-8")
@@ -474,5 +480,8 @@ def load_scenario(
         line = f"line {where.line + 1}" if where is not None else "(parse)"
         raise ExecutiveInputError(f"{source}: {line}: not valid YAML") from None
     if overrides and isinstance(data, dict):
+        planner = overrides.get("planner", "pomdp")
+        if planner != "pomdp" and "deadline" not in overrides:
+            data = {key: value for key, value in data.items() if key != "deadline"}
         data = {**data, **overrides}
     return scenario_from_dict(data, source=str(source), base=source.resolve().parent)

@@ -52,6 +52,21 @@ def test_a_bad_deadline_is_one_message_naming_file_field_and_expected_value(
     assert expected in message
 
 
+def test_a_planner_override_drops_the_pomdps_deadline_but_the_file_cannot_name_both(
+    tmp_path: Path,
+) -> None:
+    path = write_scenario(tmp_path, deadline={"actions_left": 6, "rollouts": 200})
+    for planner in ("mdp", "greedy", "oracle"):
+        scenario = load_scenario(path, {"planner": planner})
+        assert scenario.planner == planner and scenario.deadline is None
+    assert load_scenario(path, {"planner": "pomdp"}).deadline == Deadline(6, 200)
+    with pytest.raises(ExecutiveInputError, match="no deadline for planner mdp"):
+        load_scenario(path, {"planner": "mdp", "deadline": {"actions_left": 6, "rollouts": 9}})
+    both = write_scenario(tmp_path, planner="mdp", deadline={"actions_left": 6, "rollouts": 9})
+    with pytest.raises(ExecutiveInputError, match="no deadline for planner mdp"):
+        load_scenario(both)
+
+
 def test_the_bundled_deadline_scenarios_build_the_counting_planner() -> None:
     import numpy as np
 
