@@ -1,12 +1,12 @@
 # The bundled default, planned online by pomdp-py's POMCP instead of the offline policy
 name: default-pomcp
-description: "The bundled default, planned online by pomdp-py's POMCP (1000 simulations per decision) on the model calibrated in the twin instead of the offline policy"
+description: "The bundled default, planned online by pomdp-py's POMCP (1000 simulations per decision) on the default's model instead of the offline policy (no deadline: that is the offline POMDP planner's)"
 seed: 7
 world: laundry                 # the hard world (twin/world.py)
 garments: {draw: 3}            # 3 garments drawn like laundry from each episode's seed
 occlusion: partial             # partial: garments overlap; total: some lie fully under others
-model: ../models/twin.yaml     # the clothes model calibrated in the twin (clothsep calibrate)
-policy: ../models/twin.policy  # not read by POMCP (kept so the default's fields are all here)
+model: ../models/twin-partial-handled.yaml    # the default's: calibrated in the twin, told its piles' kind
+policy: ../models/twin-partial-handled.policy # not read by POMCP (kept so the default's fields are all here)
 planner: pomcp                 # pomdp-py's POMCP, a tree search per decision
 planning_budget:               # per decision (behaviors/episodes/scenario_budget.py)
   simulations: 1000            # reproducible (seconds: T is not)

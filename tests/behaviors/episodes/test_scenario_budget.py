@@ -90,5 +90,6 @@ def test_the_bundled_pomcp_scenario_is_the_default_but_for_its_planner() -> None
     default = load_scenario(SCENARIO_DIR / "default.yaml").to_dict()
     pomcp = load_scenario(SCENARIO_DIR / "default-pomcp.yaml").to_dict()
     assert pomcp["planner"] == "pomcp" and pomcp.pop("planning_budget")
+    assert default.pop("deadline") and "deadline" not in pomcp  # the offline POMDP planner's own
     different = {k for k in default if default[k] != pomcp[k]}
     assert different == {"name", "description", "planner"}
