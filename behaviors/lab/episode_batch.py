@@ -83,10 +83,8 @@ def run_episode_batch(
 
     rows: dict[int, dict[str, Any]] = {}
     if resume:
-        for index, job in enumerate(jobs):
-            row = finished_row(job)
-            if row is not None:
-                rows[index] = row
+        found = {index: finished_row(job) for index, job in enumerate(jobs)}
+        rows.update(timed_rows(found, out))
     todo = [i for i in range(len(jobs)) if i not in rows]
     progress = Progress(len(jobs), quiet=quiet)
     progress.resumed(bool(row["separated"]) for row in rows.values())
@@ -157,6 +155,26 @@ def wall_records(path: Path) -> list[tuple[str, int, int, float]]:
         except (ValueError, KeyError, TypeError):
             continue
     return records
+
+
+def timed_rows(found: dict[int, dict[str, Any] | None], out: Path) -> dict[int, dict[str, Any]]:
+    """The resumed rows of a batch: ``found`` (job index → the row of its complete log,
+    or None) kept where ``out/walls.jsonl`` holds the episode's wall time.
+
+    A worker writes its episode's log before the batch records the episode's wall time,
+    so a batch killed in between leaves a complete log with no wall time: that episode
+    runs again (the same log, byte for byte, and now its wall time).  A folder without
+    ``walls.jsonl`` (a batch from before wall times were kept) keeps every complete log.
+    """
+    complete = {index: row for index, row in found.items() if row is not None}
+    if not (out / WALLS_FILE).is_file():
+        return complete
+    timed = {(name, seed) for name, seed, _, _ in wall_records(out / WALLS_FILE)}
+    return {
+        index: row
+        for index, row in complete.items()
+        if (str(row["scenario"]), int(row["seed"])) in timed
+    }
 
 
 def wall_times(out: Path, rows: Sequence[dict[str, Any]]) -> dict[str, list[float]]:
