@@ -28,7 +28,13 @@ from perception.areas import (
     stray_region,
 )
 from perception.cloud import organised_points, sample_world_points
-from perception.garments import colour_classes, count_regions, frame_nadir, min_component_pixels
+from perception.garments import (
+    colour_classes,
+    count_regions,
+    frame_nadir,
+    min_component_pixels,
+    split_achromatic,
+)
 from perception.highest import highest_point, robust_heights
 from perception.params import PerceptionParams
 from perception.perceive import perceive, table_cloud
@@ -80,7 +86,9 @@ def run(repeats: int) -> dict[str, Any]:
         near = stray_region(pts.world, labels, frame.table, params.foreground.stray_margin_m)
         smoothed = smooth_heights(heights, params.foreground.median_px)
         g, stray = foreground(heights, labels, near, params.foreground, smoothed)
-        classes = colour_classes(frame.color, g | stray, params.count)
+        classes = split_achromatic(
+            colour_classes(frame.color, g | stray, params.count), params.count.value_cuts
+        )
         k = frame.intrinsics
         min_px = min_component_pixels(frame.depth, g | stray, k.fx, k.fy, params.count)
         regions = [g & (labels == a) for a in (Area.LEFT, Area.RIGHT)]
