@@ -27,7 +27,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from perception.garments import ColourClasses
+from perception.garments import ColourClasses, split_achromatic
 
 
 def class_pixels(
@@ -42,16 +42,10 @@ def class_pixels(
         then one bin per cut for the achromatic pixels darker than it (and lighter
         than the cut before): with cuts ``(65, 155)``, black then grey.
     """
-    s = classes.stride
-    sub = region[::s, ::s]
-    labels = classes.labels[sub].astype(np.int64)
-    n = len(classes.hue_peaks) + 1
-    if value_cuts and classes.value is not None:
-        band = np.searchsorted(np.asarray(value_cuts), classes.value[sub], side="right")
-        darker = (labels == 0) & (band < len(value_cuts))
-        labels = np.where(darker, n + band, labels)
-        n += len(value_cuts)
-    out: NDArray[np.int64] = np.bincount(labels[labels >= 0], minlength=n)
+    split = split_achromatic(classes, value_cuts)
+    s = split.stride
+    labels = split.labels[region[::s, ::s]].astype(np.int64)
+    out: NDArray[np.int64] = np.bincount(labels[labels >= 0], minlength=split.n_classes)
     return out
 
 
@@ -73,8 +67,9 @@ def count_colour_histogram(
     Returns:
         ``(len(regions),)`` raw counts (not capped).
     """
+    split = split_achromatic(classes, value_cuts)
     counts = []
     for region in regions:
-        pixels = class_pixels(classes, region, value_cuts)
+        pixels = class_pixels(split, region)
         counts.append(int(np.count_nonzero((pixels >= min_pixels) & (pixels > 0))))
     return tuple(counts)
