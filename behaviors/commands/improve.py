@@ -39,6 +39,19 @@ def register(subparsers: argparse._SubParsersAction[Any]) -> None:
     add_batch_options(p)
     p.add_argument("--out", type=Path, required=True, help="folder for the rounds")
     p.add_argument("--quiet", action="store_true", help="no per-episode lines, no progress")
+    p.add_argument(
+        "--estimate",
+        action="store_true",
+        help="run nothing: print the rounds' expected wall time on --workers (episodes not "
+        "yet in --out, from recorded wall times or a few probe episodes, and the solves)",
+    )
+    p.add_argument(
+        "--probes",
+        type=int,
+        help="with --estimate: probe episodes when no wall time is recorded (default: "
+        "one per worker)",
+    )
+    p.add_argument("--json", action="store_true", help="with --estimate: print it as JSON")
     p.set_defaults(func=_improve)
 
 
@@ -79,6 +92,33 @@ def _solve(timeout: float) -> Any:
     return run
 
 
+def _estimate(args: argparse.Namespace) -> int:
+    from behaviors.errors import ExecutiveInputError
+    from behaviors.lab.estimate import printed, probe_episodes
+    from behaviors.lab.improve_estimate import estimate_improve
+
+    if args.cluster:
+        raise ExecutiveInputError(
+            "improve: --estimate: expected the local pool, not --cluster (the estimate is "
+            "for this machine's workers)"
+        )
+    if args.probes is not None and args.probes < 1:
+        raise ExecutiveInputError(f"improve: --probes: expected >= 1, found {args.probes}")
+    estimates = estimate_improve(
+        args.scenario,
+        rounds=args.rounds,
+        episodes=args.episodes,
+        first_seed=args.first_seed,
+        out=args.out,
+        workers=args.workers,
+        probes=args.probes if args.probes is not None else args.workers,
+        solve_timeout_s=args.solve_timeout,
+        probe=probe_episodes,
+    )
+    print(printed(estimates, args.workers, args.json))
+    return 0
+
+
 def _improve(args: argparse.Namespace) -> int:
     from behaviors.errors import ExecutiveInputError
     from behaviors.lab.experiments import render_table, table_iii
@@ -95,6 +135,11 @@ def _improve(args: argparse.Namespace) -> int:
         raise ExecutiveInputError(
             f"improve: --solve-timeout: expected a positive number, found {args.solve_timeout}"
         )
+
+    if (args.probes is not None or args.json) and not args.estimate:
+        raise ExecutiveInputError("improve: --probes, --json: expected --estimate as well")
+    if args.estimate:
+        return _estimate(args)
 
     def on_round(r: Round) -> None:
         if r.learned is not None:

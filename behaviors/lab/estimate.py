@@ -46,7 +46,9 @@ class Estimate:
         samples: episodes the wall times come from.
         measured_workers: workers side by side when they were measured.
         source: where they come from (file names, or the probes).
-        unit: what is run (``episodes``; ``trials`` for a calibration).
+        unit: what is run (``episodes``; ``trials`` for a calibration; ``solves``).
+        parallel: the workers share the runs (``False``: one process runs them all,
+            as a solve does).
     """
 
     scenario: str
@@ -58,10 +60,11 @@ class Estimate:
     measured_workers: int
     source: str
     unit: str = "episodes"
+    parallel: bool = True
 
     def seconds(self, workers: int) -> float:
-        """Expected wall seconds of the episodes to run on ``workers`` side by side."""
-        return self.mean_s * self.to_run / max(workers, 1)
+        """Expected wall seconds of the runs still to do on ``workers`` side by side."""
+        return self.mean_s * self.to_run / (max(workers, 1) if self.parallel else 1)
 
 
 def read_walls(paths: Iterable[Path]) -> dict[str, tuple[WallsByWorkers, list[str]]]:
@@ -171,6 +174,13 @@ def render(estimates: Sequence[Estimate], workers: int) -> str:
         resumed = f" ({e.done} already in the folder)" if e.done else ""
         if e.samples == 0:
             lines.append(f"  {e.scenario}: nothing to run{resumed}")
+            continue
+        if not e.parallel:
+            what = e.unit.removesuffix("s") if e.to_run == 1 else e.unit
+            lines.append(
+                f"  {e.scenario}: {e.to_run} {what}, {e.mean_s:.0f} s each, one process "
+                f"({e.source}): {duration(e.seconds(workers))}"
+            )
             continue
         at = f"{e.measured_workers} side by side"
         one = e.unit.removesuffix("s")
