@@ -109,7 +109,7 @@ def test_wilson_interval_known_values() -> None:
         (19, 20, 76, 99), (41, 50, 69, 90), (79, 100, 70, 86), (78, 100, 69, 85),
         (38, 100, 29, 48), (77, 100, 68, 84), (91, 100, 84, 95), (87, 100, 79, 92),
         (86, 100, 78, 91), (81, 100, 72, 87), (39, 100, 30, 49),
-        (57, 100, 47, 66),
+        (57, 100, 47, 66), (89, 100, 81, 94),
     ],
 )  # fmt: skip
 def test_the_printed_intervals_read_as_printed(successes: int, n: int, low: int, high: int) -> None:
