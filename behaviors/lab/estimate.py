@@ -158,6 +158,22 @@ def estimate_scenario(
     return estimate_from(scenario, len(seeds_to_run), done, seconds, workers, source)
 
 
+def solve_estimate(label: str, timeout_s: float) -> Estimate:
+    """A solve still to run: ``timeout_s`` seconds (its budget) in one process."""
+    return Estimate(
+        label,
+        to_run=1,
+        done=0,
+        mean_s=timeout_s,
+        median_s=timeout_s,
+        samples=1,
+        measured_workers=1,
+        source="its time budget",
+        unit="solves",
+        parallel=False,
+    )
+
+
 def duration(seconds: float) -> str:
     """``seconds`` for a reader: ``45 s``, ``12 min``, ``3.4 h``."""
     if seconds < 90:

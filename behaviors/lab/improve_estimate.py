@@ -25,6 +25,7 @@ from behaviors.lab.estimate import (
     estimate_scenario,
     nearest_workers,
     read_walls,
+    solve_estimate,
 )
 from behaviors.lab.experiments import EpisodeJob
 from behaviors.lab.improve import round_dir, round_seeds
@@ -69,20 +70,7 @@ def estimate_improve(
         to_run = seeds[done:]
         label = f"round {index}"
         if index > 0 and not (folder / "model.policy").is_file():
-            estimates.append(
-                Estimate(
-                    f"round {index} solve",
-                    to_run=1,
-                    done=0,
-                    mean_s=solve_timeout_s,
-                    median_s=solve_timeout_s,
-                    samples=1,
-                    measured_workers=1,
-                    source="--solve-timeout",
-                    unit="solves",
-                    parallel=False,
-                )
-            )
+            estimates.append(solve_estimate(f"round {index} solve", solve_timeout_s))
         if not to_run:
             estimates.append(Estimate(label, 0, done, 0.0, 0.0, 0, workers, "nothing to run"))
             continue

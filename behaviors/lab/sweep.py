@@ -458,6 +458,7 @@ def estimate_sweep(
         estimate_from,
         nearest_workers,
         read_walls,
+        solve_estimate,
     )
     from planning.clothes import load_clothes_model
 
@@ -507,6 +508,8 @@ def estimate_sweep(
             estimates.append(
                 replace(per_trial, scenario=label, to_run=left, done=done, source=source)
             )
+        if not (folder / "model.policy").is_file():
+            estimates.append(solve_estimate(f"point {index} solve", spec.solve_timeout_s))
         for planner in spec.planners:
             finished = len(_episode_rows(folder / planner / "episodes.jsonl"))
             to_run = max(spec.episodes - finished, 0)

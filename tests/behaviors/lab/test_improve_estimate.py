@@ -53,7 +53,7 @@ def test_every_round_is_timed_by_round_0s_walls_and_each_solve_by_its_timeout(
     assert [e.seconds(2) for e in estimates] == [150.0, 120.0, 150.0, 120.0, 150.0]
     assert estimates[2].source == "as round 0's: walls.jsonl"
     text = render(estimates, 2)
-    assert "round 1 solve: 1 solve, 120 s each, one process (--solve-timeout): 2 min" in text
+    assert "round 1 solve: 1 solve, 120 s each, one process (its time budget): 2 min" in text
     assert text.endswith("total: 12 min of wall time")
 
 

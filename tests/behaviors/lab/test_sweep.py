@@ -216,16 +216,20 @@ def test_the_estimate_probes_the_calibration_once_and_takes_episodes_from_record
     assert names == [
         "shared calibration",
         "point 0 calibration",
+        "point 0 solve",
         "point 0 pomdp",
         "point 0 mdp",
         "point 0 greedy",
         "point 1 calibration",
+        "point 1 solve",
         "point 1 pomdp",
         "point 1 greedy",
     ]
-    calibration = figures["scenarios"][5]
+    calibration = figures["scenarios"][6]
     assert calibration["trials_to_run"] == probed[1] and calibration["wall_s"] == probed[1] * 12 / 2
-    pomdp = figures["scenarios"][2]
+    solve = figures["scenarios"][2]  # its time budget, one process whatever the workers
+    assert solve["solves_to_run"] == 1 and solve["wall_s"] == sweep.load_sweep(path).solve_timeout_s
+    pomdp = figures["scenarios"][3]
     assert pomdp["episodes_to_run"] == 30 and "laundry-3-total-seeds" in pomdp["source"]
     # no oracle row of the base scenario with recorded wall times: said, not guessed
     assert figures["not_estimated"] == [
