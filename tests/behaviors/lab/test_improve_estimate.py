@@ -12,18 +12,7 @@ from behaviors.cli import main
 from behaviors.lab.estimate import render
 from behaviors.lab.improve_estimate import estimate_improve
 from tests.behaviors.conftest import write_scenario
-
-
-class FakeProbe:
-    """A named fake: records what it was asked to run and returns fixed wall times."""
-
-    def __init__(self, seconds: float) -> None:
-        self.seconds = seconds
-        self.calls: list[tuple[str, list[int], int]] = []
-
-    def __call__(self, path: str, seeds: Sequence[int], workers: int) -> list[float]:
-        self.calls.append((path, list(seeds), workers))
-        return [self.seconds] * len(seeds)
+from tests.behaviors.lab.test_estimate import FakeProbe
 
 
 def _walls(path: Path, name: str, seconds: Sequence[float], workers: int = 2) -> None:
