@@ -110,6 +110,7 @@ def test_wilson_interval_known_values() -> None:
         (38, 100, 29, 48), (77, 100, 68, 84), (91, 100, 84, 95), (87, 100, 79, 92),
         (86, 100, 78, 91), (81, 100, 72, 87), (39, 100, 30, 49),
         (57, 100, 47, 66), (89, 100, 81, 94), (70, 100, 60, 78),
+        (17, 100, 11, 26), (2, 100, 1, 7),
     ],
 )  # fmt: skip
 def test_the_printed_intervals_read_as_printed(successes: int, n: int, low: int, high: int) -> None:
